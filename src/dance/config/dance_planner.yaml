@@ -1,0 +1,12 @@
+dance_planner:
+  ros__parameters:
+    robot: humanoid20
+    solver: auto
+    lead_time: 3.0            # s from publishing the plan to the music's start
+    trajectory_rate_hz: 50.0
+    weights:
+      beat: 1.0
+      repetition: 1.0
+      intensity: 1.0
+      transition: 1.0
+      connectivity: 1.0

@@ -1,0 +1,3 @@
+motion_library:
+  ros__parameters:
+    robot: humanoid20

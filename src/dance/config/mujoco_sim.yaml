@@ -1,0 +1,4 @@
+mujoco_sim:
+  ros__parameters:
+    robot: humanoid20
+    control_rate: 100.0

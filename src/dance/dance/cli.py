@@ -1,0 +1,260 @@
+"""The ROS-free ``dance`` command line."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from dance import DEFAULT_SONG
+
+EXIT_OK, EXIT_ERROR, EXIT_USAGE = 0, 1, 2
+
+
+class CliError(Exception):
+    pass
+
+
+def _progress(label: str) -> Callable[[float], None]:
+    from tqdm import tqdm
+
+    bar = tqdm(total=100, desc=label, unit="%", leave=False, disable=not sys.stderr.isatty(), bar_format="{l_bar}{bar}| {elapsed}")
+
+    def update(fraction: float) -> None:
+        bar.n = int(fraction * 100)
+        bar.refresh()
+        if fraction >= 1.0:
+            bar.close()
+
+    return update
+
+
+def _say(message: str) -> None:
+    print(message, file=sys.stderr)
+
+
+def _analysis(args: argparse.Namespace) -> Any:
+    from music_analyzer.analysis import MusicAnalysis, analyze
+
+    if getattr(args, "analysis", None):
+        return MusicAnalysis.from_json(args.analysis)
+    return analyze(args.song, n_clusters=args.clusters, progress=lambda step: _say(f"analysis: {step}"))
+
+
+def _library(args: argparse.Namespace) -> Any:
+    from dance_description import load_robot
+    from motion_library.library import MotionLibrary
+
+    folders = args.clips or None
+    return MotionLibrary(folders, load_robot(args.robot))
+
+
+def _plan(args: argparse.Namespace, analysis: Any, library: Any) -> Any:
+    from dance_planner.planner import parse_weights, plan_dance
+
+    weights = parse_weights(args.weights) if args.weights else {}
+    return plan_dance(analysis, library, weights, solver=args.solver, baseline=args.baseline, seed=args.seed)
+
+
+def cmd_analyze(args: argparse.Namespace) -> int:
+    analysis = _analysis(args)
+    print(analysis.summary())
+    if args.json:
+        analysis.to_json(args.json)
+        print(f"analysis JSON: {args.json}")
+    if args.plot:
+        from dance.plots import plot_analysis
+
+        plot_analysis(analysis, Path(args.plot))
+        print(f"plot: {args.plot}")
+    return EXIT_OK
+
+
+def cmd_clips(args: argparse.Namespace) -> int:
+    library = _library(args)
+    rows = []
+    for entry in library.entries:
+        clip, f = entry.clip, entry.features
+        rows.append({"clip": entry.key, "beats": clip.beats, "tempo_bpm": clip.tempo_bpm, "tags": list(clip.tags),
+                     "intensity": f.intensity, "span": f.span, "density": f.density,
+                     "beat_agreement": entry.beat_agreement})
+    print(f"{'clip':28s} {'BPM':>5} {'I (m)':>7} {'S (m)':>7} {'D':>6} {'beats on beat':>13}")
+    for r in rows:
+        print(f"{r['clip']:28s} {r['tempo_bpm']:5.0f} {r['intensity']:7.2f} {r['span']:7.2f} {r['density']:6.3f} {r['beat_agreement']:13.0%}")
+    print(f"{len(rows)} clips ({len({e.clip.name for e in library.entries})} files) from {', '.join(map(str, library.folders))}")
+    checks = []
+    if args.check:
+        from motion_library.feasibility import check_clip
+        from servo_driver.mujoco_backend import MujocoBackend
+
+        sim = MujocoBackend(robot=library.robot)
+        sim.connect()
+        selected = [e for e in library.entries if not args.only or e.key in args.only]
+        for n, entry in enumerate(selected):
+            check = check_clip(entry, library.robot, sim)
+            checks.append(check.to_dict())
+            verdict = "ok  " if check.passed else "FAIL"
+            print(f"[{n + 1}/{len(selected)}] {verdict} {check.clip:28s} tilt {check.max_tilt_deg:4.1f} deg, "
+                  f"slide {check.max_foot_slide * 100:4.2f} cm, speed {check.peak_speed_ratio:4.0%} "
+                  f"{'; '.join(check.problems)}")
+        failed = [c["clip"] for c in checks if not c["passed"]]
+        print(f"feasibility: {len(checks) - len(failed)}/{len(checks)} clips pass" + (f"; failing: {', '.join(failed)}" if failed else ""))
+    if args.json:
+        Path(args.json).write_text(json.dumps({"clips": rows, "checks": checks}, indent=1) + "\n")
+    if args.plot:
+        from motion_library.plots import plot_feature_spread
+
+        plot_feature_spread(library, Path(args.plot))
+        print(f"plot: {args.plot}")
+    return EXIT_OK if all(c["passed"] for c in checks) else EXIT_ERROR
+
+
+def cmd_plan(args: argparse.Namespace) -> int:
+    analysis = _analysis(args)
+    library = _library(args)
+    plan = _plan(args, analysis, library)
+    print(f"structure {analysis.labels}; solver {plan.solver}; E = {plan.score:.3f}"
+          f"{' (proven optimal)' if plan.proven_optimal else f' (gap <= {plan.gap:.1%})'} in {plan.seconds:.2f} s")
+    print("  " + ", ".join(f"{k} {v:.3f}" for k, v in plan.criteria.items()))
+    for s in plan.segments:
+        print(f"  {s.index:3d} {s.label} {s.start:7.2f}-{s.end:7.2f} s  {s.clip:26s} warp {s.warp:5.1%}")
+    for note in plan.synthesis.notes:
+        print(f"  note: {note}")
+    if args.json:
+        plan.to_json(args.json)
+        print(f"plan JSON: {args.json}")
+    if args.plot:
+        from dance.plots import plot_plan
+
+        plot_plan(analysis, plan, Path(args.plot))
+        print(f"plot: {args.plot}")
+    return EXIT_OK
+
+
+def cmd_perform(args: argparse.Namespace) -> int:
+    if args.port:
+        raise CliError("performing on Dynamixel hardware (--port) is not available yet; use --sim")
+    from dance.perform import perform_in_sim, write_report
+
+    started = time.perf_counter()
+    analysis = _analysis(args)
+    library = _library(args)
+    plan = _plan(args, analysis, library)
+    _say(f"plan: {plan.solver}, E = {plan.score:.3f}; performing {analysis.duration:.0f} s in MuJoCo")
+    performance = perform_in_sim(analysis, plan, library, Path(args.video) if args.video else None, _progress("dancing"))
+    report = performance.report
+    print(f"{Path(analysis.audio).name}: fell {report['fell']}, bas {report['bas']:.3f}, beat offset median "
+          f"{report['beat_offset_ms']['median']:.0f} ms p95 {report['beat_offset_ms']['p95']:.0f} ms, "
+          f"limit violations {report['limit_violations']}, peak speed {report['peak_speed_ratio']:.0%} of no-load, "
+          f"tracking RMSE {report['tracking_rmse_rad']:.3f} rad ({time.perf_counter() - started:.1f} s)")
+    if args.report:
+        write_report(report, Path(args.report))
+        print(f"report: {args.report}")
+    if args.video:
+        print(f"video: {args.video}")
+    if args.plot:
+        from dance.plots import plot_plan
+
+        plot_plan(analysis, plan, Path(args.plot))
+        print(f"timeline: {args.plot}")
+    return EXIT_ERROR if report["fell"] else EXIT_OK
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    args.song, args.analysis = str(DEFAULT_SONG), None
+    args.video = None if args.no_video else str(out / "dance.mp4")
+    args.report, args.plot = str(out / "report.json"), str(out / "timeline.png")
+    print(f"demo: the bundled song {DEFAULT_SONG.name}, performed in MuJoCo; outputs in {out}/")
+    return cmd_perform(args)
+
+
+def parser() -> argparse.ArgumentParser:
+    top = argparse.ArgumentParser(prog="dance", description="Make a humanoid robot dance to recorded music (ROS-free).")
+    sub = top.add_subparsers(dest="command", metavar="COMMAND")
+
+    def song_args(p: argparse.ArgumentParser, song: bool = True) -> None:
+        if song:
+            p.add_argument("song", nargs="?", default=str(DEFAULT_SONG), help="audio file (default: the bundled song)")
+        p.add_argument("--clusters", type=int, default=0, metavar="N", help="structure clusters (0: automatic)")
+
+    def plan_args(p: argparse.ArgumentParser) -> None:
+        p.add_argument("--analysis", metavar="A.json", help="reuse an analysis JSON instead of analysing the song")
+        p.add_argument("--solver", default="auto", choices=["auto", "exact", "exhaustive", "genetic"])
+        p.add_argument("--baseline", choices=["lowest", "random", "beat-intensity"], help="plan a baseline instead")
+        p.add_argument("--weights", metavar="W", help="criterion weights, e.g. beat=1,repetition=1,intensity=1,transition=1,connectivity=1")
+        p.add_argument("--seed", type=int, default=0, help="seed of the random baseline and the genetic solver")
+        p.add_argument("--robot", default="humanoid20", help="robot description name or folder")
+        p.add_argument("--clips", action="append", metavar="DIR", help="clip library folder (repeatable; default: the bundled library)")
+
+    p = sub.add_parser("analyze", help="beats, segments, features and structure of a song")
+    song_args(p)
+    p.add_argument("--json", metavar="OUT.json")
+    p.add_argument("--plot", metavar="OUT.png")
+    p.set_defaults(func=cmd_analyze)
+
+    p = sub.add_parser("clips", help="list the motion library with its features; --check plays every clip in MuJoCo")
+    p.add_argument("--json", metavar="OUT.json")
+    p.add_argument("--plot", metavar="OUT.png", help="the intensity/span/density spread")
+    p.add_argument("--check", action="store_true", help="physical feasibility of every clip in MuJoCo")
+    p.add_argument("--only", action="append", metavar="CLIP", help="check only these clips (repeatable)")
+    p.add_argument("--robot", default="humanoid20")
+    p.add_argument("--clips", action="append", metavar="DIR")
+    p.set_defaults(func=cmd_clips)
+
+    p = sub.add_parser("plan", help="choose clips for every segment and synthesise the trajectory")
+    song_args(p)
+    plan_args(p)
+    p.add_argument("--json", metavar="OUT.json")
+    p.add_argument("--plot", metavar="OUT.png", help="timeline of labels, clips and criteria")
+    p.set_defaults(func=cmd_plan)
+
+    def perform_args(p: argparse.ArgumentParser) -> None:
+        plan_args(p)
+        p.add_argument("--sim", action="store_true", default=True, help="perform in MuJoCo (default)")
+        p.add_argument("--port", metavar="DEV", help="perform on Dynamixel servos at this serial port")
+        p.add_argument("--report", metavar="OUT.json")
+        p.add_argument("--plot", metavar="OUT.png", help="the plan timeline")
+
+    p = sub.add_parser("perform", help="analyse, plan and dance a song in MuJoCo")
+    song_args(p)
+    perform_args(p)
+    p.add_argument("--video", metavar="OUT.mp4", help="render the simulated robot with the song as audio")
+    p.set_defaults(func=cmd_perform)
+
+    p = sub.add_parser("demo", help="perform the bundled song in MuJoCo: video, timeline and report")
+    song_args(p, song=False)
+    perform_args(p)
+    p.add_argument("--out", default="demo-output", help="output folder (default: demo-output)")
+    p.add_argument("--no-video", action="store_true", help="skip rendering the video")
+    p.set_defaults(func=cmd_demo)
+    return top
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    if not getattr(args, "func", None):
+        parser().print_help()
+        return EXIT_USAGE
+    from dance_description import RobotError
+    from dance_planner.problem import PlanningError
+    from motion_library.clip import ClipError
+    from music_analyzer.errors import AnalysisError
+
+    try:
+        return int(args.func(args))
+    except (AnalysisError, ClipError, PlanningError, RobotError, CliError) as error:
+        print(f"dance {args.command}: error: {error}", file=sys.stderr)
+        return EXIT_ERROR
+    except KeyboardInterrupt:
+        print(f"dance {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

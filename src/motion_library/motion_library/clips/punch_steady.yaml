@@ -1,0 +1,42 @@
+# composed by motion_library.choreography; edit freely
+name: punch_steady
+beats: 16
+tempo_bpm: 108
+description: arms punch_alt then punch_alt, legs still, head still
+tags: [arms, punch]
+mirrorable: false
+keyframes:
+- beat: 0
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 1
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 2
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 3
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 4
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 5
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 6
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 7
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 8
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 9
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 10
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 11
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 12
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 13
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 14
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}
+- beat: 15
+  pose: {l_elbow: 1.303, l_shoulder_pitch: 0.662, l_shoulder_roll: 0.1, r_elbow: 0.547, r_shoulder_pitch: 1.138, r_shoulder_roll: -0.1}
+- beat: 16
+  pose: {l_elbow: 0.492, l_shoulder_pitch: 1.172, l_shoulder_roll: 0.1, r_elbow: 1.358, r_shoulder_pitch: 0.628, r_shoulder_roll: -0.1}

@@ -1,0 +1,81 @@
+"""Node motion_library: serves the clips' features (ListClips) and trajectories (GetClip).
+
+Features are computed once per clip file and cached; every request re-checks the files'
+modification times, so an edited clip is served fresh without a restart.
+"""
+
+from __future__ import annotations
+
+import rclpy
+from builtin_interfaces.msg import Duration
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.node import Node
+from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+from dance_description import load_robot
+from dance_interfaces.msg import ClipFeatures
+from dance_interfaces.srv import GetClip, ListClips
+from motion_library.clip import ClipError
+from motion_library.library import DEFAULT_CLIPS, ClipEntry, MotionLibrary
+
+DEFAULT_RATE_HZ = 100.0
+
+
+def features_msg(entry: ClipEntry) -> ClipFeatures:
+    clip = entry.clip
+    return ClipFeatures(name=entry.key, n_beats=clip.beats, native_tempo_bpm=clip.tempo_bpm, tags=list(clip.tags),
+                        mirrorable=clip.mirrorable, intensity=entry.features.intensity, span=entry.features.span,
+                        density=entry.features.density)
+
+
+class MotionLibraryNode(Node):
+    def __init__(self) -> None:
+        super().__init__("motion_library")
+        self.declare_parameter("clip_folders", [str(DEFAULT_CLIPS)], ParameterDescriptor(description="folders of clip YAML files"))
+        self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
+        folders = list(self.get_parameter("clip_folders").value)
+        self.library = MotionLibrary(folders, load_robot(self.get_parameter("robot").value))
+        self.create_service(ListClips, "/motion_library/list_clips", self.list_clips)
+        self.create_service(GetClip, "/motion_library/get_clip", self.get_clip)
+        self.get_logger().info(f"{len(self.library)} clips from {', '.join(folders)}")
+
+    def _refresh(self) -> None:
+        try:
+            if self.library.reload():
+                self.get_logger().info(f"clip files changed: {len(self.library)} clips")
+        except ClipError as error:
+            self.get_logger().error(f"keeping the previous library: {error}")
+
+    def list_clips(self, request: ListClips.Request, response: ListClips.Response) -> ListClips.Response:
+        self._refresh()
+        response.clips = [features_msg(e) for e in self.library.entries]
+        return response
+
+    def get_clip(self, request: GetClip.Request, response: GetClip.Response) -> GetClip.Response:
+        self._refresh()
+        key = request.name + ("~mirrored" if request.mirrored and not request.name.endswith("~mirrored") else "")
+        try:
+            entry = self.library.get(key)
+            times, positions, velocities = entry.clip.sample(request.tempo_bpm or None, request.rate_hz or DEFAULT_RATE_HZ)
+        except ClipError as error:
+            response.success, response.message = False, str(error)
+            return response
+        trajectory = JointTrajectory(joint_names=list(entry.clip.joint_names))
+        for t, q, v in zip(times, positions, velocities):
+            sec = int(t)
+            trajectory.points.append(JointTrajectoryPoint(positions=q.tolist(), velocities=v.tolist(),
+                                                          time_from_start=Duration(sec=sec, nanosec=int((t - sec) * 1e9))))
+        response.success, response.clip, response.trajectory = True, features_msg(entry), trajectory
+        return response
+
+
+def main(args: list[str] | None = None) -> None:
+    rclpy.init(args=args)
+    node = MotionLibraryNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()

@@ -1,0 +1,131 @@
+"""Beat and downbeat tracking at the metrical level a dancer would use.
+
+librosa's ``beat_track`` with its defaults is the baseline. This tracker changes four things:
+1. the tempo prior is centred on dance tempo (115 BPM, log-normal, one octave wide), and a tempo
+   outside [70, 150] BPM is folded by an octave when the folded level has support, so 200 BPM
+   punk is danced at 100 and a 60 BPM ballad at 120 where its eighth notes carry;
+2. the tempo may vary: a local tempo curve (narrow prior around the global tempo, smoothed over
+   ~8 s) drives librosa's dynamic-programming tracker, so gradual tempo changes do not drift;
+3. off-beat locking is checked: when the onset energy between the beats is clearly stronger than
+   on them, the beats move by half a period;
+4. downbeats: for 3 and 4 beats per bar and every phase, the bar-start score is the contrast of
+   bass onsets and harmonic (chroma) change on that phase against the others; the best
+   (meter, phase) wins, 4/4 favoured on near ties.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import librosa
+import numpy as np
+import scipy.ndimage
+import scipy.stats
+
+from music_analyzer.errors import AnalysisError
+
+DANCE_TEMPO = 115.0
+DANCE_RANGE = (70.0, 150.0)
+
+
+@dataclass(frozen=True)
+class BeatTrack:
+    tempo_bpm: float
+    beats: np.ndarray  # s
+    downbeats: np.ndarray  # s
+    beats_per_bar: int
+    first_downbeat: int  # index into beats
+    beat_strength: float  # periodicity of the onset envelope at the tempo, 0..1
+
+
+def onset_envelope(y: np.ndarray, sr: int, hop_length: int) -> np.ndarray:
+    return librosa.onset.onset_strength(y=y, sr=sr, hop_length=hop_length, aggregate=np.median)
+
+
+def _global_tempo(oenv: np.ndarray, sr: int, hop_length: int) -> tuple[float, float]:
+    prior = scipy.stats.lognorm(loc=np.log(DANCE_TEMPO), scale=DANCE_TEMPO, s=1.0)
+    tempo = float(librosa.feature.tempo(onset_envelope=oenv, sr=sr, hop_length=hop_length, prior=prior)[0])
+    ac = librosa.autocorrelate(oenv - oenv.mean(), max_size=int(4.0 * sr / hop_length))
+    ac = ac / (ac[0] + 1e-12)
+
+    def support(bpm: float) -> float:
+        lag = 60.0 * sr / hop_length / bpm
+        i = int(round(lag))
+        return float(ac[i - 1 : i + 2].max()) if 1 <= i < ac.size - 1 else 0.0
+
+    lo, hi = DANCE_RANGE
+    if tempo > hi and support(tempo / 2) > 0.3 * support(tempo):
+        tempo /= 2
+    elif tempo < lo and support(tempo * 2) > 0.5 * support(tempo):
+        tempo *= 2
+    return tempo, max(0.0, support(tempo))
+
+
+def _local_tempo(oenv: np.ndarray, sr: int, hop_length: int, tempo: float) -> np.ndarray:
+    prior = scipy.stats.lognorm(loc=np.log(tempo), scale=tempo, s=0.12)
+    local = librosa.feature.tempo(
+        onset_envelope=oenv, sr=sr, hop_length=hop_length, aggregate=None, prior=prior, ac_size=6.0
+    )
+    frames = max(1, int(round(8.0 * sr / hop_length)))
+    return scipy.ndimage.median_filter(local, size=frames, mode="nearest")
+
+
+def _fix_offbeat(beats: np.ndarray, oenv: np.ndarray) -> np.ndarray:
+    if beats.size < 4:
+        return beats
+    mids = ((beats[:-1] + beats[1:]) / 2).round().astype(int)
+    on, off = oenv[beats].mean(), oenv[mids].mean()
+    return mids if off > 1.25 * on else beats
+
+
+def _downbeat_phase(beat_frames: np.ndarray, y: np.ndarray, sr: int, hop_length: int) -> tuple[int, int]:
+    mel = librosa.feature.melspectrogram(y=y, sr=sr, hop_length=hop_length, n_fft=2048, n_mels=64, fmax=8000)
+    bass = librosa.onset.onset_strength(S=librosa.power_to_db(mel[:6]), sr=sr)
+    chroma = librosa.feature.chroma_stft(S=np.abs(librosa.stft(y, n_fft=2048, hop_length=hop_length)) ** 2, sr=sr)
+    n = min(bass.size, chroma.shape[1])
+    sync_bass = librosa.util.sync(bass[None, :n], beat_frames[beat_frames < n], aggregate=np.max)[0]
+    sync_chroma = librosa.util.sync(chroma[:, :n], beat_frames[beat_frames < n], aggregate=np.mean)
+    change = np.r_[0.0, np.linalg.norm(np.diff(sync_chroma, axis=1), axis=0)]
+    score = scipy.stats.zscore(sync_bass[1:], nan_policy="omit") + scipy.stats.zscore(change[1:], nan_policy="omit")
+    score = np.nan_to_num(score)
+    best = (4, 0, -np.inf)
+    for meter, bias in ((4, 1.1), (3, 1.0)):
+        for phase in range(meter):
+            picked = np.zeros(score.size, dtype=bool)
+            picked[phase::meter] = True
+            if picked.all() or not picked.any():
+                continue
+            contrast = (score[picked].mean() - score[~picked].mean()) * bias
+            if contrast > best[2]:
+                best = (meter, phase, contrast)
+    return best[0], best[1]
+
+
+def track_beats(y: np.ndarray, sr: int, hop_length: int = 512, oenv: np.ndarray | None = None) -> BeatTrack:
+    """Beats, downbeats and tempo of mono audio ``y`` at ``sr``."""
+    oenv = onset_envelope(y, sr, hop_length) if oenv is None else oenv
+    if oenv.size < 8 or not np.any(oenv > 0):
+        raise AnalysisError("no onsets found: the audio has no rhythm to track")
+    tempo, strength = _global_tempo(oenv, sr, hop_length)
+    curve = _local_tempo(oenv, sr, hop_length, tempo)
+    _, frames = librosa.beat.beat_track(onset_envelope=oenv, sr=sr, hop_length=hop_length, bpm=curve, tightness=200)
+    frames = _fix_offbeat(np.asarray(frames, dtype=int), oenv)
+    if frames.size < 2:
+        raise AnalysisError("fewer than two beats found")
+    meter, phase = _downbeat_phase(frames, y, sr, hop_length)
+    times = librosa.frames_to_time(frames, sr=sr, hop_length=hop_length)
+    periods = np.diff(times)
+    return BeatTrack(
+        tempo_bpm=float(60.0 / np.median(periods)),
+        beats=times,
+        downbeats=times[phase::meter],
+        beats_per_bar=meter,
+        first_downbeat=phase,
+        beat_strength=strength,
+    )
+
+
+def track_beats_librosa(y: np.ndarray, sr: int, hop_length: int = 512) -> tuple[float, np.ndarray]:
+    """The baseline: librosa's default beat tracker (tempo in BPM, beat times in s)."""
+    tempo, frames = librosa.beat.beat_track(y=y, sr=sr, hop_length=hop_length)
+    return float(np.atleast_1d(tempo)[0]), librosa.frames_to_time(frames, sr=sr, hop_length=hop_length)

@@ -1,0 +1,172 @@
+"""The thirty GTZAN features (Tzanetakis and Cook 2002) of every segment of a song.
+
+Frame-level features are computed once over the whole song and then aggregated per segment,
+so the cost does not grow with the number of segments. Definitions: the package README.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import librosa
+import numpy as np
+import scipy.ndimage
+import scipy.signal
+
+TIMBRAL = ["centroid", "rolloff", "flux", "zero_crossings"] + [f"mfcc{i}" for i in range(1, 6)]
+FEATURE_NAMES: tuple[str, ...] = tuple(
+    [f"{name}_{stat}" for name in TIMBRAL for stat in ("mean", "var")]
+    + ["low_energy"]
+    + ["beat_A0", "beat_A1", "beat_RA", "beat_P1", "beat_P2", "beat_SUM"]
+    + ["pitch_FA0", "pitch_UP0", "pitch_FP0", "pitch_IPO1", "pitch_SUM"]
+)
+assert len(FEATURE_NAMES) == 30
+
+WINDOW = 512  # analysis window at 22050 Hz (23 ms), as in GTZAN
+TEXTURE_FRAMES = 43  # ~1 s texture window
+PITCH_FFT = 4096
+BEAT_BPM_RANGE = (40.0, 200.0)
+
+
+@dataclass(frozen=True)
+class FrameFeatures:
+    """Whole-song frame features; ``timbral`` is (9, frames) at hop WINDOW."""
+
+    timbral: np.ndarray
+    rms: np.ndarray
+    onset: np.ndarray  # the beat tracker's (median) onset envelope
+    onset_times: np.ndarray  # s, onsets picked from the mean mel spectral flux: how busy the music is
+    pitch_frames: np.ndarray  # (128, pitch frames): spectral-peak salience per MIDI note
+    sr: int
+
+
+def frame_features(y: np.ndarray, sr: int, onset: np.ndarray) -> FrameFeatures:
+    spectrum = np.abs(librosa.stft(y, n_fft=WINDOW, hop_length=WINDOW, center=True))
+    centroid = librosa.feature.spectral_centroid(S=spectrum, sr=sr)[0]
+    rolloff = librosa.feature.spectral_rolloff(S=spectrum, sr=sr, roll_percent=0.85)[0]
+    normalised = spectrum / (spectrum.sum(axis=0, keepdims=True) + 1e-12)
+    flux = np.r_[0.0, np.sqrt((np.diff(normalised, axis=1) ** 2).sum(axis=0))]
+    zcr = librosa.feature.zero_crossing_rate(y, frame_length=WINDOW, hop_length=WINDOW)[0]
+    mel = librosa.feature.melspectrogram(S=spectrum**2, sr=sr, n_mels=40)
+    mfcc = librosa.feature.mfcc(S=librosa.power_to_db(mel), n_mfcc=6)[1:6]
+    n = min(centroid.size, zcr.size, mfcc.shape[1])
+    timbral = np.vstack([centroid[:n], rolloff[:n], flux[:n], zcr[:n], mfcc[:, :n]])
+    rms = librosa.feature.rms(S=spectrum, frame_length=WINDOW)[0][:n]
+    flux_envelope = librosa.onset.onset_strength(S=librosa.power_to_db(mel), sr=sr)
+    onset_times = librosa.onset.onset_detect(
+        onset_envelope=flux_envelope, sr=sr, hop_length=WINDOW, units="time", backtrack=False
+    )
+    return FrameFeatures(
+        timbral=timbral, rms=rms, onset=onset, onset_times=onset_times, pitch_frames=_pitch_salience(y, sr), sr=sr
+    )
+
+
+def _pitch_salience(y: np.ndarray, sr: int) -> np.ndarray:
+    """Per frame, the three strongest spectral peaks between 60 Hz and 2 kHz, binned by MIDI note."""
+    spectrum = np.abs(librosa.stft(y, n_fft=PITCH_FFT, hop_length=PITCH_FFT // 2))
+    freqs = librosa.fft_frequencies(sr=sr, n_fft=PITCH_FFT)
+    band = (freqs >= 60.0) & (freqs <= 2000.0)
+    sub = spectrum[band]
+    notes = np.clip(np.round(librosa.hz_to_midi(freqs[band])).astype(int), 0, 127)
+    peaks = (sub[1:-1] > sub[:-2]) & (sub[1:-1] >= sub[2:])
+    peak_mag = np.zeros_like(sub)
+    peak_mag[1:-1][peaks] = sub[1:-1][peaks]
+    top = np.argsort(peak_mag, axis=0)[-3:]
+    salience = np.zeros((128, sub.shape[1]))
+    cols = np.arange(sub.shape[1])
+    floor = 0.05 * (peak_mag.max(axis=0) + 1e-12)
+    for row in top:
+        mag = peak_mag[row, cols]
+        keep = mag > floor
+        np.add.at(salience, (notes[row[keep]], cols[keep]), mag[keep])
+    return salience
+
+
+def _running_stats(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    mean = scipy.ndimage.uniform_filter1d(values, TEXTURE_FRAMES, axis=-1, mode="nearest")
+    square = scipy.ndimage.uniform_filter1d(values**2, TEXTURE_FRAMES, axis=-1, mode="nearest")
+    return mean, np.maximum(square - mean**2, 0.0)
+
+
+def _beat_histogram(onset: np.ndarray, sr: int) -> np.ndarray:
+    fps = sr / WINDOW
+    env = onset - onset.mean()
+    ac = librosa.autocorrelate(env)
+    zero = ac[0] if ac.size and ac[0] > 0 else 1.0
+    lags = np.arange(ac.size)
+    with np.errstate(divide="ignore"):
+        bpm = np.where(lags > 0, 60.0 * fps / np.maximum(lags, 1), np.inf)
+    in_range = (bpm >= BEAT_BPM_RANGE[0]) & (bpm <= BEAT_BPM_RANGE[1])
+    hist = np.clip(ac / zero, 0.0, None) * in_range
+    peaks, _ = scipy.signal.find_peaks(hist)
+    order = peaks[np.argsort(hist[peaks])[::-1]]
+    first = order[0] if order.size else 0
+    second = next((p for p in order[1:] if abs(bpm[p] / bpm[first] - 1.0) > 0.05), first)
+    total = hist.sum() + 1e-12
+    a0, a1 = hist[first] / total, hist[second] / total
+    return np.array([
+        a0,
+        a1,
+        hist[second] / (hist[first] + 1e-12),
+        bpm[first] if np.isfinite(bpm[first]) else 0.0,
+        bpm[second] if np.isfinite(bpm[second]) else 0.0,
+        float(np.clip(ac[lags > 0][in_range[lags > 0]], 0, None).sum() / max(onset.size, 1)),
+    ])
+
+
+def _pitch_histogram(salience: np.ndarray) -> np.ndarray:
+    unfolded = salience.sum(axis=1)
+    folded = np.zeros(12)
+    np.add.at(folded, (7 * (np.arange(128) % 12)) % 12, unfolded)  # circle of fifths
+    total = folded.sum()
+    if total <= 0:
+        return np.zeros(5)
+    order = np.argsort(folded)[::-1]
+    interval = (order[1] - order[0]) % 12
+    return np.array([
+        folded[order[0]] / total,
+        float(np.argmax(unfolded)),
+        float(order[0]),
+        float(min(interval, 12 - interval)),
+        float(total / max(salience.shape[1], 1)),
+    ])
+
+
+def segment_features(frames: FrameFeatures, bounds: list[tuple[float, float]]) -> np.ndarray:
+    """(n_segments, 30) features, in FEATURE_NAMES order, of the segments [start, end) in s."""
+    fps = frames.sr / WINDOW
+    pitch_fps = frames.sr / (PITCH_FFT // 2)
+    mean, var = _running_stats(frames.timbral)
+    rms_mean, _ = _running_stats(frames.rms)
+    rows = []
+    for start, end in bounds:
+        a, b = int(start * fps), max(int(start * fps) + 1, int(end * fps))
+        timbral = np.column_stack([mean[:, a:b].mean(axis=1), var[:, a:b].mean(axis=1)]).ravel()
+        low_energy = float(np.mean(frames.rms[a:b] < rms_mean[a:b]))
+        beat = _beat_histogram(frames.onset[a:b], frames.sr)
+        pa, pb = int(start * pitch_fps), max(int(start * pitch_fps) + 1, int(end * pitch_fps))
+        pitch = _pitch_histogram(frames.pitch_frames[:, pa:pb])
+        rows.append(np.concatenate([timbral, [low_energy], beat, pitch]))
+    return np.array(rows).reshape(len(bounds), len(FEATURE_NAMES))
+
+
+def segment_intensity(frames: FrameFeatures, bounds: list[tuple[float, float]]) -> np.ndarray:
+    """Music intensity per segment in [0, 1] over the song: loudness and onset activity, equally.
+
+    Loudness (mean RMS level in dB) carries the dynamics, onset activity (onsets per second) how
+    busy the rhythm is; a dancer feels both as energy. Each is scaled to
+    [0, 1] over the song because the planner matches relative, not absolute, intensity.
+    """
+    fps = frames.sr / WINDOW
+    loudness, activity = [], []
+    for start, end in bounds:
+        a, b = int(start * fps), max(int(start * fps) + 1, int(end * fps))
+        loudness.append(float(np.mean(librosa.amplitude_to_db(frames.rms[a:b] + 1e-6, ref=1.0))))
+        activity.append(float(np.sum((frames.onset_times >= start) & (frames.onset_times < end)) / max(end - start, 1e-3)))
+
+    def scale(values: list[float]) -> np.ndarray:
+        v = np.asarray(values)
+        span = v.max() - v.min() if v.size else 0.0
+        return (v - v.min()) / span if span > 1e-9 else np.full(v.size, 0.5)
+
+    return 0.5 * scale(loudness) + 0.5 * scale(activity)

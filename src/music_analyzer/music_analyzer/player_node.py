@@ -1,0 +1,77 @@
+"""Node music_player: plays the song so its first sample sounds at the plan's start stamp, and
+publishes /music/beat at each beat. With audio_output "null" (the default, and the fallback
+where no sound device exists) it keeps time without sound."""
+
+from __future__ import annotations
+
+import rclpy
+from builtin_interfaces.msg import Time
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.time import Time as RosTime
+
+from dance_interfaces.msg import Beat, DancePlan
+from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
+from music_analyzer.player import BeatClock
+
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+class MusicPlayerNode(Node):
+    def __init__(self) -> None:
+        super().__init__("music_player")
+        self.declare_parameter("latency_offset", 0.0, ParameterDescriptor(
+            description="s the audio output lags; the player starts this much earlier",
+            floating_point_range=[FloatingPointRange(from_value=-1.0, to_value=1.0, step=0.0)]))
+        self.declare_parameter("audio_output", "null", ParameterDescriptor(description="'null' keeps time without sound"))
+        self.analysis: MusicAnalysisMsg | None = None
+        self.clock_: BeatClock | None = None
+        self.beat_pub = self.create_publisher(Beat, "/music/beat", 10)
+        self.create_subscription(MusicAnalysisMsg, "/music/analysis", self.on_analysis, LATCHED)
+        self.create_subscription(DancePlan, "/dance/plan", self.on_plan, LATCHED)
+        self.create_timer(0.005, self.tick)
+        if self.get_parameter("audio_output").value != "null":
+            self.get_logger().warning("only the null audio output is available here; keeping time without sound")
+
+    def on_analysis(self, msg: MusicAnalysisMsg) -> None:
+        self.analysis = msg
+
+    def on_plan(self, plan: DancePlan) -> None:
+        if self.analysis is None:
+            self.get_logger().warning("a plan arrived before the analysis; waiting for /music/analysis")
+            return
+        a = self.analysis
+        start = RosTime.from_msg(plan.header.stamp).nanoseconds * 1e-9 - float(self.get_parameter("latency_offset").value)
+        import numpy as np
+
+        self.clock_ = BeatClock(
+            beats=np.asarray(a.beats), downbeats=set(a.downbeats),
+            segment_starts=np.array([s.start for s in a.segments]), segment_ends=np.array([s.end for s in a.segments]),
+            labels=a.labels, start=start)
+        self.get_logger().info(f"playing {plan.audio} from t={start:.3f}")
+
+    def tick(self) -> None:
+        if self.clock_ is None:
+            return
+        now = self.get_clock().now().nanoseconds * 1e-9
+        for index, song_time, downbeat, segment, label in self.clock_.due(now):
+            stamp = self.clock_.start + song_time
+            msg = Beat(index=index, downbeat=downbeat, segment_index=segment, label=label, song_time=song_time)
+            msg.header.stamp = Time(sec=int(stamp), nanosec=int((stamp % 1) * 1e9))
+            self.beat_pub.publish(msg)
+        if self.clock_.finished:
+            self.get_logger().info("song finished")
+            self.clock_ = None
+
+
+def main(args: list[str] | None = None) -> None:
+    rclpy.init(args=args)
+    node = MusicPlayerNode()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()

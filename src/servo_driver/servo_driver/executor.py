@@ -1,0 +1,127 @@
+"""The trajectory executor: interpolation, replacement, hold, safety filter, tracking, watchdog.
+
+When the stream of commands stops (a trajectory ends and no new one comes), the executor holds
+the last commanded pose. The watchdog counts control ticks that come later than
+``watchdog_timeout`` after the previous one; the node reports them on /diagnostics.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dance_description import JointTable
+from servo_driver.safety import SafetyFilter
+from servo_driver.trajectory import Trajectory, validate
+
+
+@dataclass
+class Tracking:
+    """Tracking error of measured against commanded positions."""
+
+    samples: int = 0
+    sum_squares: float = 0.0
+    max_error: float = 0.0
+    last_rms: float = 0.0
+    last_max: float = 0.0
+
+    def add(self, error: np.ndarray) -> None:
+        self.last_rms = float(np.sqrt(np.mean(error**2)))
+        self.last_max = float(np.max(np.abs(error))) if error.size else 0.0
+        self.samples += 1
+        self.sum_squares += self.last_rms**2
+        self.max_error = max(self.max_error, self.last_max)
+
+    @property
+    def rms(self) -> float:
+        return float(np.sqrt(self.sum_squares / self.samples)) if self.samples else 0.0
+
+
+@dataclass
+class ExecutorState:
+    active: Trajectory | None = None
+    hold: np.ndarray | None = None
+    last_step: float | None = None
+    watchdog_trips: int = 0
+    events: list[str] = field(default_factory=list)
+
+
+class TrajectoryExecutor:
+    """Turns trajectories into safe goals at the control rate. ROS-free; nodes and CLI share it."""
+
+    def __init__(self, joints: JointTable, rate_hz: float = 100.0, initial: np.ndarray | None = None,
+                 watchdog_timeout: float = 0.1) -> None:
+        if rate_hz <= 0:
+            raise ValueError(f"control rate must be positive, got {rate_hz}")
+        self.joints = joints
+        self.rate_hz = rate_hz
+        self.dt = 1.0 / rate_hz
+        self.watchdog_timeout = watchdog_timeout
+        start = joints.rest.copy() if initial is None else np.asarray(initial, dtype=float)
+        self.safety = SafetyFilter(joints, self.dt, start)
+        self.state = ExecutorState(hold=self.safety.position.copy())
+        self.tracking = Tracking()
+        self.desired = self.safety.position.copy()
+
+    @property
+    def command(self) -> np.ndarray:
+        return self.safety.position.copy()
+
+    def submit(self, trajectory: Trajectory, now: float) -> Trajectory:
+        """Validate and make ``trajectory`` the running one, replacing any other.
+
+        A zero start time means now. Joints it does not name hold their current command.
+        Raises TrajectoryRejected (the robot keeps its pose).
+        """
+        checked = validate(trajectory, self.joints)
+        start = checked.start_time if checked.start_time > 0 else now
+        full = np.tile(self.command, (checked.times.size, 1))
+        index = [self.joints.index(n) for n in checked.joint_names]
+        full[:, index] = checked.positions
+        velocities = None
+        if checked.velocities is not None:
+            velocities = np.zeros_like(full)
+            velocities[:, index] = checked.velocities
+        self.state.active = Trajectory(self.joints.names, checked.times, full, velocities, start)
+        if self.state.active.end_time < now:
+            self.state.events.append("trajectory ends before now: holding its last point")
+        return self.state.active
+
+    def stop(self) -> None:
+        """Drop the trajectory and hold the current command."""
+        self.state.active = None
+        self.state.hold = self.command
+
+    def step(self, now: float, measured: np.ndarray | None = None) -> np.ndarray:
+        """The safe goal for time ``now``; call once per control period."""
+        last = self.state.last_step
+        if last is not None and now - last > self.watchdog_timeout:
+            # a late tick is not a reason to abandon the dance: the safety filter bounds the
+            # catch-up; the stall is counted and reported
+            self.state.watchdog_trips += 1
+            self.state.events.append(f"control loop stalled {now - last:.3f} s")
+        self.state.last_step = now
+        active = self.state.active
+        if active is not None:
+            desired, _ = active.sample(now)
+            if now >= active.end_time:
+                self.state.hold = active.positions[-1].copy()
+                self.state.active = None
+        else:
+            desired = self.state.hold if self.state.hold is not None else self.command
+        self.desired = desired
+        goal = self.safety(desired)
+        if measured is not None:
+            self.tracking.add(np.asarray(measured) - goal)
+        return goal
+
+    def progress(self, now: float) -> float:
+        active = self.state.active
+        if active is None:
+            return 1.0
+        return float(np.clip((now - active.start_time) / max(active.duration, 1e-9), 0.0, 1.0))
+
+    @property
+    def busy(self) -> bool:
+        return self.state.active is not None

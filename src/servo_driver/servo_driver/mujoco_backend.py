@@ -1,0 +1,166 @@
+"""The MuJoCo backend: the humanoid of dance_description with servo-like position actuators.
+
+Physics at the model's 2 ms step. ``realtime=False`` steps as fast as the CPU allows (tests,
+``dance perform``); ``realtime=True`` paces simulated time to the wall clock (the sim node).
+It watches for a fall (torso below ``fall_height`` of its standing height, or tilted more than
+``fall_tilt``) and for foot sliding (a sole in floor contact moving horizontally).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from dance_description import RobotDescription, load_robot
+from servo_driver.backend import Backend, BackendError, Fault, JointStates, ServoStatus
+
+SLIDE_TOLERANCE = 0.01  # m a sole may move while in contact before it counts as sliding
+
+
+@dataclass
+class BalanceReport:
+    fell: bool = False
+    fall_time: float | None = None
+    min_torso_height: float = float("inf")
+    max_tilt: float = 0.0  # rad
+    max_foot_slide: float = 0.0  # m
+    standing_height: float = 0.0
+
+
+@dataclass
+class MujocoBackend(Backend):
+    robot: RobotDescription = field(default_factory=load_robot)
+    realtime: bool = False
+    fall_height: float = 0.6  # fraction of the standing torso height
+    fall_tilt: float = 0.8  # rad
+
+    def __post_init__(self) -> None:
+        self.joint_names = self.robot.joints.names
+        self.model: mujoco.MjModel | None = None
+        self.report = BalanceReport()
+        self._faults: list[Fault] = []
+        self._wall_start = 0.0
+        self._torque = True
+
+    # -- Backend interface --
+    def connect(self) -> None:
+        try:
+            self.model = mujoco.MjModel.from_xml_path(str(self.robot.mjcf_path))
+        except ValueError as error:
+            raise BackendError(f"{self.robot.mjcf_path}: MuJoCo cannot load the model: {error}") from None
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        self._qpos = np.array([m.jnt_qposadr[m.joint(n).id] for n in self.joint_names])
+        self._dof = np.array([m.jnt_dofadr[m.joint(n).id] for n in self.joint_names])
+        self._actuator = np.array([m.actuator(n).id for n in self.joint_names])
+        self._torso = m.body(self.robot.torso_body).id
+        self._feet = [m.geom(f).id for f in self.robot.feet]
+        self._floor = m.geom("floor").id
+        self._kp = m.actuator_gainprm[self._actuator, 0].copy()
+        self.reset(self.robot.joints.rest)
+
+    def reset(self, pose: np.ndarray) -> None:
+        """Stand the robot in ``pose`` with its lowest sole on the floor, and let it settle."""
+        m, d = self._model(), self.data
+        mujoco.mj_resetData(m, d)
+        d.qpos[self._qpos] = pose
+        d.ctrl[self._actuator] = pose
+        mujoco.mj_kinematics(m, d)
+        lowest = min(self._geom_bottom(g) for g in self._feet)
+        d.qpos[2] -= lowest
+        mujoco.mj_forward(m, d)
+        for _ in range(int(0.3 / m.opt.timestep)):
+            mujoco.mj_step(m, d)
+        d.time = 0.0
+        self.report = BalanceReport(standing_height=float(d.xpos[self._torso][2]))
+        self._contact_anchor: dict[int, np.ndarray] = {}
+        self._wall_start = time.monotonic()
+
+    def _geom_bottom(self, geom: int) -> float:
+        d = self.data
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * self._model().geom_size[geom]
+        world = d.geom_xpos[geom] + corners @ d.geom_xmat[geom].reshape(3, 3).T
+        return float(world[:, 2].min())
+
+    def configure(self) -> None:
+        self._model()
+
+    def set_torque(self, enabled: bool) -> None:
+        m = self._model()
+        self._torque = enabled
+        m.actuator_gainprm[self._actuator, 0] = self._kp if enabled else 0.0
+        m.actuator_biasprm[self._actuator, 1] = -self._kp if enabled else 0.0
+
+    def write_goals(self, positions: np.ndarray) -> None:
+        self.data.ctrl[self._actuator] = positions
+
+    def read_states(self) -> JointStates:
+        d = self.data
+        return JointStates(
+            position=d.qpos[self._qpos].copy(),
+            velocity=d.qvel[self._dof].copy(),
+            effort=d.actuator_force[self._actuator].copy(),
+            stamp=float(d.time),
+        )
+
+    def now(self) -> float:
+        return float(self.data.time)
+
+    def wait_until(self, t: float) -> None:
+        m, d = self._model(), self.data
+        steps = int(np.ceil((t - d.time) / m.opt.timestep - 1e-6))
+        if steps > 0:
+            mujoco.mj_step(m, d, nstep=steps)
+            self._watch()  # once a control period is fast enough to catch a fall or a slide
+        if self.realtime:
+            delay = self._wall_start + t - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+
+    def faults(self) -> list[Fault]:
+        out, self._faults = self._faults, []
+        return out
+
+    def status(self) -> list[ServoStatus]:
+        return [ServoStatus(joint=n, temperature=40.0, voltage=12.0) for n in self.joint_names]
+
+    # -- balance watch --
+    def _model(self) -> mujoco.MjModel:
+        if self.model is None:
+            raise BackendError("MuJoCo backend used before connect()")
+        return self.model
+
+    def torso_tilt(self) -> float:
+        z_axis = self.data.xmat[self._torso].reshape(3, 3)[:, 2]
+        return float(np.arccos(np.clip(z_axis[2], -1.0, 1.0)))
+
+    def _watch(self) -> None:
+        d, r = self.data, self.report
+        height = float(d.xpos[self._torso][2])
+        tilt = self.torso_tilt()
+        r.min_torso_height = min(r.min_torso_height, height)
+        r.max_tilt = max(r.max_tilt, tilt)
+        if not r.fell and (height < self.fall_height * r.standing_height or tilt > self.fall_tilt):
+            r.fell, r.fall_time = True, float(d.time)
+            self._faults.append(Fault("robot", "fall", f"the robot fell at t={d.time:.2f} s "
+                                      f"(torso {height:.3f} m, tilt {np.degrees(tilt):.0f} deg)", fatal=True))
+        touching = set()
+        for c in d.contact[: d.ncon]:
+            pair = {int(c.geom1), int(c.geom2)}
+            if self._floor in pair:
+                touching |= pair & set(self._feet)
+        for foot in self._feet:
+            position = d.geom_xpos[foot][:2].copy()
+            if foot not in touching:
+                self._contact_anchor.pop(foot, None)
+                continue
+            anchor = self._contact_anchor.setdefault(foot, position)
+            slide = float(np.linalg.norm(position - anchor))
+            if slide > r.max_foot_slide:
+                if r.max_foot_slide <= SLIDE_TOLERANCE < slide:
+                    name = mujoco.mj_id2name(self._model(), mujoco.mjtObj.mjOBJ_GEOM, foot)
+                    self._faults.append(Fault(str(name), "foot_slide", f"{name} slid {slide * 100:.1f} cm at t={d.time:.2f} s"))
+                r.max_foot_slide = slide

@@ -1,0 +1,65 @@
+"""The safety filter every command passes on its way to a servo.
+
+Per control period dt and joint: the goal is clamped to the joint limits; the velocity toward it
+is limited so the joint can still stop at the goal under the acceleration limit
+(|v| <= sqrt(2 a |e|)); then the change of velocity is limited to a dt, the velocity to the
+speed limit, and the result clamped to the limits again. So no command leaves the limits or
+exceeds the speed limit, whatever the input (NaN included: a NaN goal holds the last command).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dance_description import JointTable
+
+
+@dataclass
+class SafetyStats:
+    position_clamps: int = 0
+    velocity_limits: int = 0
+    acceleration_limits: int = 0
+    non_finite: int = 0
+
+    @property
+    def interventions(self) -> int:
+        return self.position_clamps + self.velocity_limits + self.acceleration_limits + self.non_finite
+
+
+class SafetyFilter:
+    def __init__(self, joints: JointTable, dt: float, initial: np.ndarray) -> None:
+        if dt <= 0:
+            raise ValueError(f"control period must be positive, got {dt}")
+        self.joints = joints
+        self.dt = dt
+        self.position = np.clip(np.asarray(initial, dtype=float), joints.lower, joints.upper)
+        self.velocity = np.zeros_like(self.position)
+        self.stats = SafetyStats()
+
+    def reset(self, position: np.ndarray) -> None:
+        self.position = np.clip(np.asarray(position, dtype=float), self.joints.lower, self.joints.upper)
+        self.velocity = np.zeros_like(self.position)
+
+    def __call__(self, goal: np.ndarray) -> np.ndarray:
+        j, dt = self.joints, self.dt
+        goal = np.asarray(goal, dtype=float)
+        finite = np.isfinite(goal)
+        self.stats.non_finite += int((~finite).sum())
+        goal = np.where(finite, goal, self.position)
+        clamped = np.clip(goal, j.lower, j.upper)
+        self.stats.position_clamps += int(np.sum(np.abs(clamped - goal) > 1e-9))
+        error = clamped - self.position
+        wanted = error / dt
+        stoppable = np.sqrt(2.0 * j.acceleration_limit * np.abs(error))
+        wanted = np.clip(wanted, -stoppable, stoppable)
+        change = np.clip(wanted - self.velocity, -j.acceleration_limit * dt, j.acceleration_limit * dt)
+        self.stats.acceleration_limits += int(np.sum(np.abs(change - (wanted - self.velocity)) > 1e-9))
+        velocity = self.velocity + change
+        limited = np.clip(velocity, -j.velocity_limit, j.velocity_limit)
+        self.stats.velocity_limits += int(np.sum(np.abs(limited - velocity) > 1e-9))
+        position = np.clip(self.position + limited * dt, j.lower, j.upper)
+        self.velocity = (position - self.position) / dt
+        self.position = position
+        return position.copy()

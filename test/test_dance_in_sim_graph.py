@@ -1,0 +1,61 @@
+"""The whole sim graph (music player on its null output): /joint_states follow the planned dance."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+from rclpy.time import Time
+from ros_graph import select
+from test_graph import LATCHED, SONG, wait_for
+
+
+def test_joint_states_follow_the_planned_dance(ros_graph: Any, ros_node: Any) -> None:
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory
+
+    from dance_interfaces.msg import Beat, DancePlan
+
+    trajectories: list[JointTrajectory] = []
+    plans: list[DancePlan] = []
+    states: list[tuple[float, np.ndarray]] = []
+    beats: list[Beat] = []
+    diagnostics: list[DiagnosticArray] = []
+    ros_node.create_subscription(JointTrajectory, "/dance_controller/joint_trajectory", trajectories.append, LATCHED)
+    ros_node.create_subscription(DancePlan, "/dance/plan", plans.append, LATCHED)
+    ros_node.create_subscription(Beat, "/music/beat", beats.append, 50)
+    ros_node.create_subscription(DiagnosticArray, "/diagnostics", diagnostics.append, 10)
+    names: list[str] = []
+
+    def on_state(msg: JointState) -> None:
+        names[:] = list(msg.name)
+        states.append((Time.from_msg(msg.header.stamp).nanoseconds * 1e-9, np.array(msg.position)))
+
+    ros_node.create_subscription(JointState, "/joint_states", on_state, 50)
+    ros_graph.start(select(["music_analyzer", "music_player", "motion_library", "dance_planner", "mujoco_sim"]), {"music": SONG})
+    assert wait_for(ros_node, lambda: bool(trajectories and plans), 120.0), {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}
+    trajectory = trajectories[0]
+    start = Time.from_msg(trajectory.header.stamp).nanoseconds * 1e-9
+    music_start = Time.from_msg(plans[0].header.stamp).nanoseconds * 1e-9
+    first_segment = plans[0].segments[0].start
+    until = music_start + first_segment + 8.0
+    assert wait_for(ros_node, lambda: bool(states) and states[-1][0] > until, until - time.time() + 30.0)
+
+    times = np.array([p.time_from_start.sec + p.time_from_start.nanosec * 1e-9 for p in trajectory.points]) + start
+    planned = np.array([p.positions for p in trajectory.points])
+    order = [list(trajectory.joint_names).index(n) for n in names]
+    window = [(t, q) for t, q in states if music_start + first_segment <= t <= until]
+    assert len(window) > 200, "joint states at the control rate during the dance"
+    measured = np.array([q for _, q in window])
+    expected = np.column_stack([np.interp([t for t, _ in window], times, planned[:, j]) for j in order])
+    rmse = float(np.sqrt(np.mean((measured - expected) ** 2)))
+    moved = float(np.ptp(measured, axis=0).max())
+    assert moved > 0.15, f"the robot dances, it does not stand still (range {moved:.3f} rad): {ros_graph.log('mujoco_sim')[-3000:]}"
+    assert rmse < 0.12, f"joint states follow the plan (RMSE {rmse:.3f} rad)"
+    robot = [s for d in diagnostics for s in d.status if s.name.endswith(": robot")]
+    assert robot and all(s.level == DiagnosticStatus.OK for s in robot), [s.message for s in robot]
+    heard = [b for b in beats if b.segment_index >= 0]
+    assert heard and heard[0].label == plans[0].segments[0].label
+    assert all(ros_graph.alive().values())
