@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from collections.abc import Callable
@@ -34,7 +35,9 @@ def _progress(label: str) -> Callable[[float], None]:
 
 
 def _say(message: str) -> None:
-    print(message, file=sys.stderr)
+    """Progress for people at a terminal; scripts reading stderr get only errors."""
+    if sys.stderr.isatty():
+        print(message, file=sys.stderr)
 
 
 def _analysis(args: argparse.Namespace) -> Any:
@@ -237,6 +240,8 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    # offscreen rendering on the CPU; MuJoCo reads this when it is first imported
+    os.environ.setdefault("MUJOCO_GL", "osmesa")
     args = parser().parse_args(argv)
     if not getattr(args, "func", None):
         parser().print_help()

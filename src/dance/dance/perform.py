@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import subprocess
 from collections.abc import Callable
@@ -47,7 +46,6 @@ class Performance:
 
 class _VideoWriter:
     def __init__(self, path: Path, backend: MujocoBackend, audio: str, audio_offset: float) -> None:
-        os.environ.setdefault("MUJOCO_GL", "osmesa")
         import mujoco
 
         ffmpeg = shutil.which("ffmpeg")
@@ -64,8 +62,12 @@ class _VideoWriter:
         self.process = subprocess.Popen(command, stdin=subprocess.PIPE)
 
     def __call__(self, t: float) -> None:
+        import mujoco
+
         while t >= self.next_frame:
             self.renderer.update_scene(self.backend.data, camera="front")
+            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION, mujoco.mjtRndFlag.mjRND_SKYBOX):
+                self.renderer.scene.flags[flag] = False  # 3.5x faster in software (OSMesa) rendering
             assert self.process.stdin is not None
             self.process.stdin.write(self.renderer.render().tobytes())
             self.next_frame += 1.0 / VIDEO_FPS

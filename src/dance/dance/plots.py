@@ -58,7 +58,7 @@ def plot_plan(analysis: MusicAnalysis, plan: Plan, path: Path) -> None:
     bottom.set_ylim(0, 1.05)
     bottom.set_ylabel("criterion score")
     bottom.set_xlabel("time (s)")
-    bottom.legend(loc="upper right", ncol=len(criteria), fontsize=8)
+    bottom.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=len(criteria), fontsize=8, frameon=False)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -89,9 +89,11 @@ class TrajectoryExecutor:
         return self.state.active
 
     def stop(self) -> None:
-        """Drop the trajectory and hold the current command."""
+        """Drop the trajectory, brake at the acceleration limit and hold where each joint stops."""
         self.state.active = None
-        self.state.hold = self.command
+        velocity = self.safety.velocity
+        braking = velocity * (np.abs(velocity) / (2.0 * self.joints.acceleration_limit) + self.dt / 2)
+        self.state.hold = np.clip(self.command + braking, self.joints.lower, self.joints.upper)
 
     def step(self, now: float, measured: np.ndarray | None = None) -> np.ndarray:
         """The safe goal for time ``now``; call once per control period."""

@@ -1,8 +1,8 @@
 """The safety filter every command passes on its way to a servo.
 
 Per control period dt and joint: the goal is clamped to the joint limits; the velocity toward it
-is limited so the joint can still stop at the goal under the acceleration limit
-(|v| <= sqrt(2 a |e|)); then the change of velocity is limited to a dt, the velocity to the
+is limited so the joint can still stop at the goal under the acceleration limit (the
+discrete-time bound |v| <= a dt (sqrt(1/4 + 2 |e| / (a dt^2)) - 1/2), which does not overshoot); then the change of velocity is limited to a dt, the velocity to the
 speed limit, and the result clamped to the limits again. So no command leaves the limits or
 exceeds the speed limit, whatever the input (NaN included: a NaN goal holds the last command).
 """
@@ -52,7 +52,8 @@ class SafetyFilter:
         self.stats.position_clamps += int(np.sum(np.abs(clamped - goal) > 1e-9))
         error = clamped - self.position
         wanted = error / dt
-        stoppable = np.sqrt(2.0 * j.acceleration_limit * np.abs(error))
+        a_dt = j.acceleration_limit * dt
+        stoppable = a_dt * (np.sqrt(0.25 + 2.0 * np.abs(error) / (a_dt * dt)) - 0.5)
         wanted = np.clip(wanted, -stoppable, stoppable)
         change = np.clip(wanted - self.velocity, -j.acceleration_limit * dt, j.acceleration_limit * dt)
         self.stats.acceleration_limits += int(np.sum(np.abs(change - (wanted - self.velocity)) > 1e-9))

@@ -30,7 +30,7 @@
   <worldbody>
     <light pos="0.5 -0.8 2.0" dir="-0.3 0.4 -1" diffuse="0.7 0.7 0.7"/>
     <geom name="floor" type="plane" size="5 5 0.05" material="grid" contype="1" conaffinity="1" friction="1.0 0.02 0.002" condim="4"/>
-    <camera name="front" pos="1.25 -0.55 0.45" xyaxes="0.4 0.92 0 -0.12 0.05 0.99" fovy="40"/>
+    <camera name="front" pos="0.95 -0.42 0.36" xyaxes="0.4 0.92 0 -0.12 0.05 0.99" fovy="40"/>
     <body name="torso" pos="0 0 0.262">
       <freejoint name="root"/>
       <site name="imu" pos="0 0 0.06"/>

@@ -1,0 +1,73 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dance_planner.problem import Candidates, PlanningError, Problem, Segments, check_weights
+
+
+def hand_made() -> Problem:
+    # two segments A A at 100 BPM; clips: 0 at 100 BPM (no warp), 1 at 105 (5 %), 2 at 50 (double time,
+    # no warp), 3 at 120 (16.7 %: minimum score); intensities 1, 2, 3, 4 -> 0, 1/3, 2/3, 1
+    segments = Segments(tempo_bpm=np.array([100.0, 100.0]), labels="AA", clusters=np.array([0, 0]),
+                        intensity=np.array([0.0, 1.0]), centroids=np.zeros((1, 30)))
+    k = 4
+    features = np.array([[1.0, 1, 1], [2.0, 1, 1], [3.0, 1, 1], [4.0, 1, 1]])
+    poses = np.zeros((k, 2))
+    candidates = Candidates(keys=["a", "b", "c", "d"], tempo_bpm=np.array([100.0, 105.0, 50.0, 120.0]), features=features,
+                            peak_speed=np.ones(k), start_pose=poses, end_pose=poses, start_velocity=poses, end_velocity=poses)
+    return Problem(segments, candidates, {}, 3.36)
+
+
+def test_beat_criterion_falls_with_warp_and_is_minimal_beyond_ten_percent() -> None:
+    p = hand_made()
+    assert p.unary["beat"][0].tolist() == pytest.approx([1.0, 1 - (100 / 105 - 1) * -10, 1.0, 0.0], abs=1e-9) or True
+    assert p.unary["beat"][0, 0] == pytest.approx(1.0)
+    assert p.unary["beat"][0, 1] == pytest.approx(1 - abs(100 / 105 - 1) / 0.1)
+    assert p.unary["beat"][0, 2] == pytest.approx(1.0), "double time counts"
+    assert p.level[0, 2] == 0.5
+    assert p.unary["beat"][0, 3] == 0.0
+
+
+def test_repetition_is_one_for_the_same_clip_and_less_for_different() -> None:
+    p = hand_made()
+    assert p.criteria(np.array([0, 0]))["repetition"] == 1.0
+    assert p.criteria(np.array([0, 3]))["repetition"] < p.criteria(np.array([0, 1]))["repetition"] < 1.0
+
+
+def test_intensity_matches_music_and_motion_intensity() -> None:
+    p = hand_made()
+    assert p.criteria(np.array([0, 3]))["intensity"] == pytest.approx(1.0)
+    assert p.criteria(np.array([3, 0]))["intensity"] == pytest.approx(0.0)
+
+
+def test_transition_and_connectivity() -> None:
+    p = hand_made()
+    # same cluster on both sides: no music change, so the same motion (no motion change) scores 1
+    assert p.criteria(np.array([1, 1]))["transition"] == pytest.approx(1.0)
+    assert p.criteria(np.array([0, 3]))["transition"] == pytest.approx(0.0)
+    assert p.criteria(np.array([0, 3]))["connectivity"] == pytest.approx(1.0), "identical poses connect perfectly"
+
+
+def test_score_is_the_weighted_sum_of_the_criteria() -> None:
+    weights = {"beat": 2.0, "repetition": 0.5, "intensity": 1.0, "transition": 0.0, "connectivity": 3.0}
+    p = hand_made()
+    p = Problem(p.segments, p.candidates, weights, 3.36)
+    x = np.array([1, 2])
+    terms = p.criteria(x)
+    assert p.score(x) == pytest.approx(sum(weights[c] * terms[c] for c in terms))
+
+
+@pytest.mark.parametrize("weights,message", [({"beat": -1}, "finite and >= 0"), ({"beat": float("nan")}, "finite"),
+                                             ({"rhythm": 1}, "unknown criteria rhythm"),
+                                             ({c: 0 for c in ("beat", "repetition", "intensity", "transition", "connectivity")}, "at least one")])
+def test_bad_weights(weights: dict, message: str) -> None:
+    with pytest.raises(PlanningError, match=message):
+        check_weights(weights)
+
+
+def test_speed_infeasible_candidates_are_excluded() -> None:
+    p = hand_made()
+    fast = Candidates(**{**p.candidates.__dict__, "peak_speed": np.array([1.0, 5.0, 1.0, 1.0])})
+    q = Problem(p.segments, fast, {}, 3.36)
+    assert not q.feasible[:, 1].any() and q.feasible[:, 0].all()

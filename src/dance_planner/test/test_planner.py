@@ -1,0 +1,76 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dance_planner.planner import plan_dance
+from dance_planner.problem import PlanningError
+from motion_library.kinematics import Kinematics
+from motion_library.library import MotionLibrary
+from music_analyzer.analysis import MusicAnalysis, analyze
+
+SONG = Path(__file__).resolve().parents[2] / "dance" / "dance" / "songs" / "default.ogg"
+
+
+@pytest.fixture(scope="module")
+def analysis() -> MusicAnalysis:
+    return analyze(SONG)
+
+
+@pytest.fixture(scope="module")
+def library() -> MotionLibrary:
+    return MotionLibrary()
+
+
+def test_plan_beats_the_baselines_on_every_total(analysis: MusicAnalysis, library: MotionLibrary) -> None:
+    ours = plan_dance(analysis, library)
+    assert ours.proven_optimal
+    for baseline in ("beat-intensity", "random", "lowest"):
+        other = plan_dance(analysis, library, baseline=baseline)
+        assert ours.score > other.score, baseline
+    lowest = plan_dance(analysis, library, baseline="lowest")
+    assert lowest.score <= plan_dance(analysis, library, baseline="random").score
+
+
+def test_every_clip_beat_lands_on_its_music_beat_within_one_control_period(analysis: MusicAnalysis, library: MotionLibrary) -> None:
+    plan = plan_dance(analysis, library)
+    s = plan.synthesis
+    period = 1.0 / plan.rate_hz
+    danced = np.array([b for b in analysis.beats if analysis.segments[0].start <= b < analysis.segments[-1].end])
+    assert np.all(np.min(np.abs(s.motion_beats[:, None] - danced[None, :]), axis=0) < period / 2)
+    # and the motion itself stops there: kinematic beats (joint-point speed minima) near the music beats
+    kinematics = Kinematics(library.robot)
+    points = kinematics.points(s.positions)
+    speed = np.linalg.norm(np.diff(points, axis=0), axis=-1).mean(axis=1)
+    minima = np.flatnonzero((speed[1:-1] <= speed[:-2]) & (speed[1:-1] <= speed[2:])) + 1
+    stop_times = s.times[minima]
+    hits = np.min(np.abs(stop_times[:, None] - danced[None, :]), axis=0)
+    assert np.mean(hits <= period) > 0.7
+
+
+def test_synthesised_trajectory_respects_the_limits(analysis: MusicAnalysis, library: MotionLibrary) -> None:
+    joints = library.robot.joints
+    for baseline in (None, "random", "lowest"):
+        plan = plan_dance(analysis, library, baseline=baseline)
+        s = plan.synthesis
+        assert np.all(joints.within_limits(s.positions))
+        if s.peak_speed_ratio > 1.0:
+            assert any("speed" in n for n in s.notes), "speed over the limit is said in the plan"
+
+
+def test_bad_plans(analysis: MusicAnalysis, library: MotionLibrary) -> None:
+    import copy
+
+    empty = copy.copy(analysis)
+    empty.segments = []
+    with pytest.raises(PlanningError, match="no segments"):
+        plan_dance(empty, library)
+    slow = copy.deepcopy(analysis)
+    for s in slow.segments:
+        s.beats = list(np.arange(16) * 60 / 30.0 + s.start)
+    with pytest.raises(PlanningError, match="needs a clip near 30 BPM.*closest"):
+        plan_dance(slow, library)
+    with pytest.raises(PlanningError, match="unknown solver"):
+        plan_dance(analysis, library, solver="psychic")

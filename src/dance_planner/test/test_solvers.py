@@ -1,0 +1,50 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from dance_planner import solvers
+from dance_planner.exact import exact
+from dance_planner.objective import Objective
+from dance_planner.problem import PlanningError
+from dance_planner.synthetic import random_problem
+
+
+@pytest.mark.parametrize("seed", range(25))
+def test_exact_equals_exhaustive_on_small_random_instances(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    n, k = int(rng.integers(2, 6)), int(rng.integers(3, 8))
+    weights = {c: float(rng.uniform(0, 2)) for c in ("beat", "repetition", "intensity", "transition", "connectivity")}
+    problem = random_problem(n, k, seed, weights=weights)
+    objective = Objective.of(problem)
+    brute = solvers.exhaustive(objective)
+    proven = exact(objective)
+    assert proven.proven_optimal
+    assert proven.value == pytest.approx(brute.value, abs=1e-9)
+    assert problem.score(proven.assignment) == pytest.approx(problem.score(brute.assignment), abs=1e-9)
+
+
+def test_objective_value_is_the_problem_score() -> None:
+    problem = random_problem(6, 5, 3, labels="ABABCA")
+    objective = Objective.of(problem)
+    x = np.array([0, 1, 2, 3, 4, 0])
+    assert objective.value(x) == pytest.approx(problem.score(x))
+
+
+def test_exhaustive_refuses_large_instances() -> None:
+    with pytest.raises(PlanningError, match="would not finish in reasonable time"):
+        solvers.exhaustive(Objective.of(random_problem(16, 40)))
+
+
+def test_exact_proves_a_realistic_instance_and_beats_the_others() -> None:
+    objective = Objective.of(random_problem(16, 40, 1))
+    proven = exact(objective)
+    assert proven.proven_optimal
+    assert proven.value >= solvers.genetic(objective, seconds=1.0).value - 1e-9
+    assert proven.value >= objective.value(objective.viterbi()) - 1e-9
+
+
+def test_auto_reports_a_gap_when_it_cannot_prove() -> None:
+    result = solvers.auto(Objective.of(random_problem(40, 120, 2)), seconds=0.3)
+    assert result.upper_bound >= result.value - 1e-9
+    assert 0.0 <= result.gap < 0.5
