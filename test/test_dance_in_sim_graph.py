@@ -59,3 +59,42 @@ def test_joint_states_follow_the_planned_dance(ros_graph: Any, ros_node: Any) ->
     heard = [b for b in beats if b.segment_index >= 0]
     assert heard and heard[0].label == plans[0].segments[0].label
     assert all(ros_graph.alive().values())
+
+
+def test_the_same_dance_on_dynamixel_servos_through_the_bus_emulator(ros_graph: Any, ros_node: Any) -> None:
+    """sim:=false: dynamixel_driver on the real dynamixel-sdk, the emulator on a pseudo-terminal."""
+    from trajectory_msgs.msg import JointTrajectory
+
+    from dance_interfaces.msg import DancePlan
+    from servo_driver.dynamixel.config import load_bus_config
+    from servo_driver.dynamixel.emulator import BusEmulator
+    from servo_driver.dynamixel.units import ticks_to_rad
+
+    config = load_bus_config("humanoid20_dynamixel")
+    trajectories: list[JointTrajectory] = []
+    plans: list[DancePlan] = []
+    ros_node.create_subscription(JointTrajectory, "/dance_controller/joint_trajectory", trajectories.append, LATCHED)
+    ros_node.create_subscription(DancePlan, "/dance/plan", plans.append, LATCHED)
+    with BusEmulator({s.id: s.model for s in config.servos}, baudrate=config.baudrate) as bus:
+        nodes = select(["music_analyzer", "motion_library", "dance_planner", "dynamixel_driver"], sim=False)
+        ros_graph.start(nodes, {"music": SONG, "port": bus.device, "baudrate": str(config.baudrate)})
+        assert wait_for(ros_node, lambda: bool(trajectories and plans), 120.0), {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}
+        trajectory = trajectories[0]
+        start = Time.from_msg(trajectory.header.stamp).nanoseconds * 1e-9
+        music_start = Time.from_msg(plans[0].header.stamp).nanoseconds * 1e-9
+        until = music_start + plans[0].segments[0].start + 6.0
+        wait_for(ros_node, lambda: time.time() > until, until - time.time() + 5.0)
+        times = np.array([p.time_from_start.sec + p.time_from_start.nanosec * 1e-9 for p in trajectory.points]) + start
+        planned = np.array([p.positions for p in trajectory.points])
+        names = list(trajectory.joint_names)
+        offset = time.time() - time.monotonic()  # the emulator logs monotonic time
+        errors = []
+        for servo in config.servos:
+            goals = [(t + offset, g) for t, g in bus.goals(servo.id) if music_start + 1.0 <= t + offset <= until]
+            assert len(goals) > 200, f"{servo.joint}: goals reach the bus at the control rate"
+            goal_rad = ticks_to_rad(np.array([g for _, g in goals]), 1.0, 0.0)
+            expected = np.interp([t for t, _ in goals], times, planned[:, names.index(servo.joint)])
+            errors.append(np.sqrt(np.mean((goal_rad - expected) ** 2)))
+        worst = config.servos[int(np.argmax(errors))].joint
+        assert max(errors) < 0.05, f"the servos' goals follow the plan (worst: {worst}, RMSE {max(errors):.3f} rad): {ros_graph.log('dynamixel_driver')[-2000:]}"
+        assert ros_graph.alive()["dynamixel_driver"]

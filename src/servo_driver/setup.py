@@ -19,5 +19,5 @@ setup(
     maintainer_email="dance@example.org",
     description="The trajectory executor and safety filter, the Dynamixel backend, the MuJoCo backend; nodes dynamixel_driver and mujoco_sim.",
     license="Apache-2.0",
-    entry_points={"console_scripts": ["mujoco_sim = servo_driver.mujoco_sim_node:main"]},
+    entry_points={"console_scripts": ["mujoco_sim = servo_driver.mujoco_sim_node:main", "dynamixel_driver = servo_driver.dynamixel_driver_node:main"]},
 )

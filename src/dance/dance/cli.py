@@ -177,6 +177,25 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return cmd_perform(args)
 
 
+def cmd_emulate_bus(args: argparse.Namespace) -> int:
+    from dance_description import load_robot
+    from servo_driver.dynamixel.config import load_bus_config
+    from servo_driver.dynamixel.emulator import BusEmulator
+
+    config = load_bus_config(args.config, baudrate=args.baudrate)
+    config.arrays(load_robot(args.robot).joints.names)  # every joint of the robot has a servo
+    with BusEmulator({s.id: s.model for s in config.servos}, baudrate=config.baudrate) as bus:
+        print(bus.device, flush=True)
+        _say(f"{len(config.servos)} emulated {', '.join(sorted({s.model for s in config.servos}))} servos at "
+             f"{config.baudrate} baud on {bus.device}; point the driver at it (port:={bus.device}); Ctrl-C stops")
+        try:
+            while True:
+                time.sleep(1.0)
+        except KeyboardInterrupt:
+            pass
+    return EXIT_OK
+
+
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="dance", description="Make a humanoid robot dance to recorded music (ROS-free).")
     sub = top.add_subparsers(dest="command", metavar="COMMAND")
@@ -229,6 +248,12 @@ def parser() -> argparse.ArgumentParser:
     perform_args(p)
     p.add_argument("--video", metavar="OUT.mp4", help="render the simulated robot with the song as audio")
     p.set_defaults(func=cmd_perform)
+
+    p = sub.add_parser("emulate-bus", help="a Dynamixel bus emulator on a pseudo-terminal; prints its device path")
+    p.add_argument("--config", default="humanoid20_dynamixel", help="driver config: a file or a shipped name")
+    p.add_argument("--baudrate", type=int, help="override the config's baud rate")
+    p.add_argument("--robot", default="humanoid20")
+    p.set_defaults(func=cmd_emulate_bus)
 
     p = sub.add_parser("demo", help="perform the bundled song in MuJoCo: video, timeline and report")
     song_args(p, song=False)

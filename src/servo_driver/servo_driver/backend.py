@@ -46,6 +46,7 @@ class Backend(abc.ABC):
     """What the executor needs of a robot: goals in, states out, time, and faults."""
 
     joint_names: tuple[str, ...]
+    simulated: bool = False  # True: time passes only when wait_until steps it (MuJoCo)
 
     @abc.abstractmethod
     def connect(self) -> None: ...

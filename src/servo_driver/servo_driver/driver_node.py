@@ -1,18 +1,18 @@
-"""The ROS interface shared by mujoco_sim and dynamixel_driver: one node class over any Backend.
+"""The ROS interface shared by mujoco_sim and dynamixel_driver: one DriverInterface over any Backend.
 
-Subscribes dance_controller/joint_trajectory (header stamp = start time), runs the executor at
-``control_rate`` Hz, publishes /joint_states and /diagnostics, and serves
-dance_controller/set_torque (std_srvs/SetBool) and dance_controller/stop (std_srvs/Trigger).
+It subscribes dance_controller/joint_trajectory (header stamp = start time), runs the executor
+at ``control_rate`` Hz, publishes /joint_states and /diagnostics, and serves
+dance_controller/set_torque (std_srvs/SetBool: torque off only after moving to the rest pose)
+and dance_controller/stop (std_srvs/Trigger: brake and hold). A fatal fault (a fall, the bus
+lost) stops commanding; a lost bus is retried every ``RECOVER_PERIOD`` s and, once back, the
+robot holds the pose it is in.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-
 import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
@@ -20,12 +20,14 @@ from sensor_msgs.msg import JointState
 from std_srvs.srv import SetBool, Trigger
 from trajectory_msgs.msg import JointTrajectory
 
-from dance_description import RobotDescription, load_robot
+from dance_description import RobotDescription
 from servo_driver.backend import Backend, BackendError
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory, TrajectoryRejected
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+RECOVER_PERIOD = 0.5  # s between reconnection attempts
+REST_SPEED = 0.4  # rad/s of the slow moves to and from the rest pose
 
 
 def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
@@ -36,91 +38,136 @@ def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
     return Trajectory(tuple(msg.joint_names), times, positions, velocities, Time.from_msg(msg.header.stamp).nanoseconds * 1e-9)
 
 
-class DriverNode(Node):
-    def __init__(self, name: str, make_backend: Callable[[RobotDescription], Backend]) -> None:
-        super().__init__(name)
-        self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
-        self.declare_parameter("control_rate", 100.0, ParameterDescriptor(
-            description="executor rate in Hz", floating_point_range=[FloatingPointRange(from_value=10.0, to_value=1000.0, step=0.0)]))
-        self.robot = load_robot(self.get_parameter("robot").value)
-        rate = float(self.get_parameter("control_rate").value)
-        self.backend = make_backend(self.robot)
-        self.backend.connect()
-        self.backend.configure()
-        self.backend.set_torque(True)
-        state = self.backend.read_states()
-        self.executor_core = TrajectoryExecutor(self.robot.joints, rate, initial=state.position)
-        self.joint_pub = self.create_publisher(JointState, "/joint_states", 10)
-        self.diagnostics_pub = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.create_subscription(JointTrajectory, "dance_controller/joint_trajectory", self.on_trajectory, LATCHED)
-        self.create_service(SetBool, "dance_controller/set_torque", self.on_torque)
-        self.create_service(Trigger, "dance_controller/stop", self.on_stop)
+def to_rest(robot: RobotDescription, start: np.ndarray) -> Trajectory:
+    """A slow move from ``start`` to the rest pose."""
+    rest = robot.joints.rest
+    seconds = max(1.0, float(np.max(np.abs(rest - start))) / REST_SPEED)
+    return Trajectory(robot.joints.names, np.array([0.0, seconds]), np.array([start, rest]))
+
+
+class DriverInterface:
+    def __init__(self, node: Node, backend: Backend, robot: RobotDescription, rate: float) -> None:
+        self.node, self.backend, self.robot = node, backend, robot
+        state = backend.read_states()
+        self.executor = TrajectoryExecutor(robot.joints, rate, initial=state.position)
         self.faults: list[str] = []
-        self.create_timer(1.0 / rate, self.tick)
-        self.create_timer(1.0, self.publish_diagnostics)
+        self.stopped = False  # commanding stopped by a fatal fault
+        self.torque_off_at_rest = False
+        self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
+        self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        self.handles = [
+            node.create_subscription(JointTrajectory, "dance_controller/joint_trajectory", self.on_trajectory, LATCHED),
+            node.create_service(SetBool, "dance_controller/set_torque", self.on_torque),
+            node.create_service(Trigger, "dance_controller/stop", self.on_stop),
+            node.create_timer(1.0 / rate, self.tick),
+            node.create_timer(1.0, self.publish_diagnostics),
+            node.create_timer(RECOVER_PERIOD, self.try_recover),
+        ]
+
+    def destroy(self) -> None:
+        for handle in self.handles:
+            kind = type(handle).__name__
+            {"Subscription": self.node.destroy_subscription, "Service": self.node.destroy_service,
+             "Timer": self.node.destroy_timer}[kind](handle)
+        self.node.destroy_publisher(self.joint_pub)
+        self.node.destroy_publisher(self.diagnostics_pub)
 
     def now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
+        return self.node.get_clock().now().nanoseconds * 1e-9
+
+    def report(self, message: str) -> None:
+        self.faults.append(message)
+        self.node.get_logger().error(message)
 
     def on_trajectory(self, msg: JointTrajectory) -> None:
-        try:
-            active = self.executor_core.submit(trajectory_from_msg(msg), self.now())
-        except TrajectoryRejected as error:
-            self.get_logger().error(f"trajectory rejected, holding the pose: {error}")
+        if self.stopped:
+            self.node.get_logger().error("trajectory refused: commanding is stopped after a fault")
             return
-        self.get_logger().info(f"trajectory of {active.duration:.1f} s starts in {active.start_time - self.now():.2f} s")
+        try:
+            active = self.executor.submit(trajectory_from_msg(msg), self.now())
+        except TrajectoryRejected as error:
+            self.node.get_logger().error(f"trajectory rejected, holding the pose: {error}")
+            return
+        self.node.get_logger().info(f"trajectory of {active.duration:.1f} s starts in {active.start_time - self.now():.2f} s")
 
     def on_torque(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
-        self.executor_core.stop()
-        self.backend.set_torque(bool(request.data))
-        response.success, response.message = True, f"torque {'on' if request.data else 'off'}"
+        try:
+            if request.data:
+                self.executor.reset(self.backend.read_states().position)
+                self.backend.set_torque(True)
+                response.message = "torque on"
+            else:
+                self.executor.submit(to_rest(self.robot, self.executor.command), self.now())
+                self.torque_off_at_rest = True
+                response.message = "moving to the rest pose; torque goes off there"
+            response.success = True
+        except BackendError as error:
+            response.success, response.message = False, str(error)
         return response
 
     def on_stop(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
-        self.executor_core.stop()
-        response.success, response.message = True, "holding the current pose"
+        self.executor.stop()
+        response.success, response.message = True, "braking and holding the current pose"
         return response
 
     def tick(self) -> None:
+        if self.stopped:
+            return
         try:
             state = self.backend.read_states()
-            goal = self.executor_core.step(self.now(), state.position)
+            goal = self.executor.step(self.now(), state.position)
             self.backend.write_goals(goal)
-            self.backend.wait_until(self.backend.now() + self.executor_core.dt)
+            if self.backend.simulated:  # hardware time passes by itself; the simulator's is stepped
+                self.backend.wait_until(self.backend.now() + self.executor.dt)
         except BackendError as error:
-            self.executor_core.stop()
-            self.faults.append(str(error))
-            self.get_logger().error(str(error))
-            return
+            state = None
+            self.report(str(error))
         for fault in self.backend.faults():
-            self.faults.append(fault.message)
-            self.get_logger().error(fault.message)
+            self.report(fault.message)
             if fault.fatal:
-                self.executor_core.stop()
-        msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),
-                         velocity=state.velocity.tolist(), effort=state.effort.tolist())
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self.joint_pub.publish(msg)
+                self.executor.stop()
+                self.stopped = True
+        if self.torque_off_at_rest and not self.executor.busy:
+            self.backend.set_torque(False)
+            self.torque_off_at_rest = False
+        if state is not None:
+            msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),
+                             velocity=state.velocity.tolist(), effort=state.effort.tolist())
+            msg.header.stamp = self.node.get_clock().now().to_msg()
+            self.joint_pub.publish(msg)
+
+    def try_recover(self) -> None:
+        recover = getattr(self.backend, "recover", None)
+        lost = getattr(self.backend, "lost", False)
+        if not (self.stopped and lost and recover is not None):
+            return
+        if recover():
+            held = self.backend.read_states().position
+            self.executor.reset(held)
+            self.stopped = False
+            self.node.get_logger().warning("the bus is back: holding the current pose")
 
     def publish_diagnostics(self) -> None:
         array = DiagnosticArray()
-        array.header.stamp = self.get_clock().now().to_msg()
+        array.header.stamp = self.node.get_clock().now().to_msg()
+        name = self.node.get_name()
         for servo in self.backend.status():
             level = DiagnosticStatus.ERROR if servo.error_bits else DiagnosticStatus.OK
             array.status.append(DiagnosticStatus(
-                level=level, name=f"{self.get_name()}: {servo.joint}", hardware_id=servo.joint,
+                level=level, name=f"{name}: {servo.joint}", hardware_id=servo.joint,
                 message="error bits set" if servo.error_bits else "ok",
                 values=[KeyValue(key="temperature", value=f"{servo.temperature:.1f}"),
                         KeyValue(key="voltage", value=f"{servo.voltage:.1f}"),
                         KeyValue(key="error_bits", value=str(servo.error_bits)),
                         KeyValue(key="communication_errors", value=str(servo.communication_errors))]))
-        tracking = self.executor_core.tracking
+        tracking = self.executor.tracking
         array.status.append(DiagnosticStatus(
-            level=DiagnosticStatus.ERROR if self.faults else DiagnosticStatus.OK, name=f"{self.get_name()}: robot",
+            level=DiagnosticStatus.ERROR if self.faults else DiagnosticStatus.OK, name=f"{name}: robot",
             message="; ".join(self.faults[-3:]) or "ok",
             values=[KeyValue(key="tracking_error_rms", value=f"{tracking.last_rms:.4f}"),
-                    KeyValue(key="safety_interventions", value=str(self.executor_core.safety.stats.interventions)),
-                    KeyValue(key="control_stalls", value=str(self.executor_core.state.watchdog_trips))]))
+                    KeyValue(key="safety_interventions", value=str(self.executor.safety.stats.interventions)),
+                    KeyValue(key="control_stalls", value=str(self.executor.state.watchdog_trips)),
+                    KeyValue(key="commanding", value="stopped" if self.stopped else "on")]))
         self.diagnostics_pub.publish(array)
 
 

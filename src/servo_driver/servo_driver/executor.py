@@ -88,6 +88,12 @@ class TrajectoryExecutor:
             self.state.events.append("trajectory ends before now: holding its last point")
         return self.state.active
 
+    def reset(self, position: np.ndarray) -> None:
+        """Forget any trajectory and hold ``position`` (e.g. the measured pose after a reconnection)."""
+        self.safety.reset(position)
+        self.state.active = None
+        self.state.hold = self.safety.position.copy()
+
     def stop(self) -> None:
         """Drop the trajectory, brake at the acceleration limit and hold where each joint stops."""
         self.state.active = None
@@ -113,7 +119,8 @@ class TrajectoryExecutor:
         else:
             desired = self.state.hold if self.state.hold is not None else self.command
         self.desired = desired
-        goal = self.safety(desired)
+        elapsed = now - last if last is not None and now > last else self.dt
+        goal = self.safety(desired, elapsed)
         if measured is not None:
             self.tracking.add(np.asarray(measured) - goal)
         return goal

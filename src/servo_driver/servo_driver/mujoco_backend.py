@@ -39,6 +39,7 @@ class MujocoBackend(Backend):
 
     def __post_init__(self) -> None:
         self.joint_names = self.robot.joints.names
+        self.simulated = True
         self.model: mujoco.MjModel | None = None
         self.report = BalanceReport()
         self._faults: list[Fault] = []

@@ -3,12 +3,28 @@
 from __future__ import annotations
 
 import rclpy
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rclpy.node import Node
 
-from servo_driver.driver_node import DriverNode, spin
+from dance_description import load_robot
+from servo_driver.driver_node import DriverInterface, spin
 from servo_driver.mujoco_backend import MujocoBackend
+
+
+class MujocoSimNode(Node):
+    def __init__(self) -> None:
+        super().__init__("mujoco_sim")
+        self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
+        self.declare_parameter("control_rate", 100.0, ParameterDescriptor(
+            description="executor rate in Hz", floating_point_range=[FloatingPointRange(from_value=10.0, to_value=1000.0, step=0.0)]))
+        robot = load_robot(self.get_parameter("robot").value)
+        # the control timer paces the loop, so physics steps as fast as it can inside each tick
+        backend = MujocoBackend(robot=robot, realtime=False)
+        backend.connect()
+        backend.set_torque(True)
+        self.interface = DriverInterface(self, backend, robot, float(self.get_parameter("control_rate").value))
 
 
 def main(args: list[str] | None = None) -> None:
     rclpy.init(args=args)
-    # the node's timer paces the loop, so physics steps as fast as it can inside each tick
-    spin(DriverNode("mujoco_sim", lambda robot: MujocoBackend(robot=robot, realtime=False)))
+    spin(MujocoSimNode())

@@ -2,8 +2,8 @@
 
 Per control period dt and joint: the goal is clamped to the joint limits; the velocity toward it
 is limited so the joint can still stop at the goal under the acceleration limit (the
-discrete-time bound |v| <= a dt (sqrt(1/4 + 2 |e| / (a dt^2)) - 1/2), which does not overshoot); then the change of velocity is limited to a dt, the velocity to the
-speed limit, and the result clamped to the limits again. So no command leaves the limits or
+discrete-time bound |v| <= a dt (sqrt(1/4 + 2 |e| / (a dt^2)) - 1/2), which does not
+overshoot); then the change of velocity is limited to a dt, the velocity to the speed limit, and the result clamped to the limits again. So no command leaves the limits or
 exceeds the speed limit, whatever the input (NaN included: a NaN goal holds the last command).
 """
 
@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from dance_description import JointTable
+
+MAX_PERIODS = 3.0  # a late tick may move at most this many nominal periods' worth
 
 
 @dataclass
@@ -42,8 +44,10 @@ class SafetyFilter:
         self.position = np.clip(np.asarray(position, dtype=float), self.joints.lower, self.joints.upper)
         self.velocity = np.zeros_like(self.position)
 
-    def __call__(self, goal: np.ndarray) -> np.ndarray:
-        j, dt = self.joints, self.dt
+    def __call__(self, goal: np.ndarray, dt: float | None = None) -> np.ndarray:
+        """The safe command for ``goal`` after ``dt`` s (default: the nominal period)."""
+        j = self.joints
+        dt = self.dt if dt is None else float(np.clip(dt, 1e-4, MAX_PERIODS * self.dt))
         goal = np.asarray(goal, dtype=float)
         finite = np.isfinite(goal)
         self.stats.non_finite += int((~finite).sum())

@@ -1,0 +1,284 @@
+"""The Dynamixel backend on the official dynamixel-sdk (Protocol 2.0, X series).
+
+connect: open the port at the configured baud rate (and warn, with the fix, when the USB
+latency timer is above 1 ms); configure: ping every servo and check its model number, then
+with torque off set position-control mode, return delay time and a zero profile (the executor
+shapes the motion); each cycle one GroupSyncWrite of goal positions and one GroupSyncRead of
+present current, velocity and position; every ``error_poll`` cycles GroupSyncReads of input
+voltage and temperature and of the hardware error status. A bus that stops answering for ``lost_after``
+seconds, or a port that errors (cable pulled), is a fatal fault; ``recover()`` reopens the port.
+"""
+
+from __future__ import annotations
+
+import os
+import termios
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import dynamixel_sdk as sdk
+import numpy as np
+import serial
+
+from dance_description import RobotDescription
+from servo_driver.backend import Backend, BackendError, Fault, JointStates, ServoStatus
+from servo_driver.dynamixel import control_table as ct
+from servo_driver.dynamixel.config import BusConfig
+from servo_driver.dynamixel.units import (
+    AMPERE_PER_CURRENT_UNIT,
+    RAD_S_PER_VELOCITY_UNIT,
+    TORQUE_PER_AMPERE,
+    rad_to_ticks,
+    signed,
+    ticks_to_rad,
+)
+
+PORT_ERRORS = (serial.SerialException, OSError, termios.error)  # what a vanished device raises
+SETUP_TRIES = 3  # a dropped packet at start-up is retried before a servo counts as missing
+
+
+def latency_timer_ms(port: str) -> int | None:
+    """The FTDI USB latency timer of ``port`` (Linux sysfs), or None where there is none."""
+    name = Path(os.path.realpath(port)).name
+    path = Path(f"/sys/bus/usb-serial/devices/{name}/latency_timer")
+    try:
+        return int(path.read_text().strip())
+    except (OSError, ValueError):
+        return None
+
+
+@dataclass
+class DynamixelBackend(Backend):
+    robot: RobotDescription
+    bus: BusConfig
+    lost_after: float = 0.1  # s without an answer before the bus counts as lost
+    error_poll: int = 10  # cycles between hardware error reads
+    warnings: list[str] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.joint_names = self.robot.joints.names
+        self.ids, self.direction, self.offset = self.bus.arrays(self.joint_names)
+        self.port: sdk.PortHandler | None = None
+        self.packet = sdk.PacketHandler(self.bus.protocol)
+        n = len(self.joint_names)
+        self._position = np.zeros(n)
+        self._velocity = np.zeros(n)
+        self._effort = np.zeros(n)
+        self._voltage = np.full(n, np.nan)
+        self._temperature = np.full(n, np.nan)
+        self._errors = np.zeros(n, dtype=int)
+        self._comm_errors = np.zeros(n, dtype=int)
+        self._faults: list[Fault] = []
+        self._last_answer = time.monotonic()
+        self._cycles = 0
+        self.lost = False
+        self.disabled: set[int] = set()  # servo IDs left out after a hardware error (continue_without)
+
+    # -- set-up --
+    def connect(self) -> None:
+        port = self.bus.port
+        if not os.path.exists(port):
+            raise BackendError(f"serial port {port} does not exist: is the USB adapter plugged in? (config {self.bus.source})")
+        self.port = sdk.PortHandler(port)
+        try:
+            opened = self.port.openPort() and self.port.setBaudRate(self.bus.baudrate)
+        except PORT_ERRORS as error:
+            raise BackendError(f"cannot open serial port {port}: {error}") from None
+        if not opened:
+            raise BackendError(f"cannot open serial port {port} at {self.bus.baudrate} baud")
+        latency = latency_timer_ms(port)
+        if latency is not None and latency > 1:
+            name = Path(os.path.realpath(port)).name
+            self.warnings.append(f"USB latency timer of {port} is {latency} ms (1 ms wanted for 100 Hz control); fix: "
+                                 f"echo 1 | sudo tee /sys/bus/usb-serial/devices/{name}/latency_timer")
+        self.lost = False
+        self._last_answer = time.monotonic()
+
+    def _port(self) -> sdk.PortHandler:
+        if self.port is None:
+            raise BackendError("Dynamixel backend used before connect()")
+        return self.port
+
+    def _write(self, servo_id: int, entry: ct.Entry, value: int) -> None:
+        write = {1: self.packet.write1ByteTxRx, 2: self.packet.write2ByteTxRx, 4: self.packet.write4ByteTxRx}[entry.size]
+        for _ in range(SETUP_TRIES):
+            result, error = write(self._port(), servo_id, entry.address, value)
+            if result == sdk.COMM_SUCCESS:
+                return
+        if result != sdk.COMM_SUCCESS:
+            raise BackendError(f"servo {servo_id}: writing address {entry.address} failed: {self.packet.getTxRxResult(result)}")
+
+    def configure(self) -> None:
+        port = self._port()
+        missing, wrong = [], []
+        for servo in self.bus.servos:
+            for _ in range(SETUP_TRIES):
+                model, result, _ = self.packet.ping(port, servo.id)
+                if result == sdk.COMM_SUCCESS:
+                    break
+            if result != sdk.COMM_SUCCESS:
+                missing.append(f"{servo.joint} (ID {servo.id})")
+            elif model != ct.MODEL_NUMBERS[servo.model]:
+                wrong.append(f"{servo.joint} (ID {servo.id}) is model {model}, config says {servo.model} ({ct.MODEL_NUMBERS[servo.model]})")
+        if missing or wrong:
+            parts = ([f"no answer from {', '.join(missing)}"] if missing else []) + wrong
+            raise BackendError(f"{self.bus.port}: {'; '.join(parts)}")
+        for servo in self.bus.servos:
+            self._write(servo.id, ct.TORQUE_ENABLE, 0)
+            self._write(servo.id, ct.RETURN_DELAY_TIME, self.bus.return_delay_time)
+            self._write(servo.id, ct.OPERATING_MODE, ct.POSITION_CONTROL_MODE)
+            self._write(servo.id, ct.PROFILE_ACCELERATION, 0)
+            self._write(servo.id, ct.PROFILE_VELOCITY, 0)
+        self._make_groups()
+        self.read_states()
+        self._poll_errors()
+
+    def _make_groups(self) -> None:
+        """The SDK's group packets are bound to one port handler: made anew after a reconnection."""
+        port = self._port()
+        self._goal_writer = sdk.GroupSyncWrite(port, self.packet, ct.GOAL_POSITION.address, ct.GOAL_POSITION.size)
+        self._torque_writer = sdk.GroupSyncWrite(port, self.packet, ct.TORQUE_ENABLE.address, 1)
+        self._state_reader = sdk.GroupSyncRead(port, self.packet, ct.STATE_BLOCK.address, ct.STATE_BLOCK.size)
+        self._error_reader = sdk.GroupSyncRead(port, self.packet, ct.HARDWARE_ERROR_STATUS.address, 1)
+        self._health_reader = sdk.GroupSyncRead(port, self.packet, ct.HEALTH_BLOCK.address, ct.HEALTH_BLOCK.size)
+        for servo_id in self.ids:
+            self._state_reader.addParam(int(servo_id))
+            self._error_reader.addParam(int(servo_id))
+            self._health_reader.addParam(int(servo_id))
+
+    # -- the cycle --
+    def _lose(self, why: str) -> None:
+        if not self.lost:
+            self.lost = True
+            self._faults.append(Fault("bus", "communication", f"{self.bus.port}: {why}; commanding stopped", fatal=True))
+
+    def set_torque(self, enabled: bool) -> None:
+        self._torque_writer.clearParam()
+        for servo_id in self.ids:
+            if int(servo_id) not in self.disabled:
+                self._torque_writer.addParam(int(servo_id), [1 if enabled else 0])
+        try:
+            result = self._torque_writer.txPacket()
+        except PORT_ERRORS as error:
+            self._lose(f"port error ({error})")
+            raise BackendError(f"torque {'on' if enabled else 'off'} failed: {error}") from None
+        if result != sdk.COMM_SUCCESS:
+            raise BackendError(f"torque {'on' if enabled else 'off'} failed: {self.packet.getTxRxResult(result)}")
+
+    def write_goals(self, positions: np.ndarray) -> None:
+        if self.lost:
+            raise BackendError(f"{self.bus.port}: the bus is lost; not commanding")
+        ticks = rad_to_ticks(positions, self.direction, self.offset)
+        self._goal_writer.clearParam()
+        for servo_id, tick in zip(self.ids, ticks):
+            if int(servo_id) not in self.disabled:
+                self._goal_writer.addParam(int(servo_id), list(int(tick).to_bytes(4, "little")))
+        try:
+            result = self._goal_writer.txPacket()
+        except PORT_ERRORS as error:
+            self._lose(f"port error while writing goals ({error})")
+            raise BackendError(f"{self.bus.port}: {error}") from None
+        if result != sdk.COMM_SUCCESS:
+            self._lose(f"goal write failed: {self.packet.getTxRxResult(result)}")
+
+    def read_states(self) -> JointStates:
+        now = time.monotonic()
+        answered = 0
+        try:
+            self._state_reader.txRxPacket()
+            block = ct.STATE_BLOCK
+            for k, servo_id in enumerate(self.ids):
+                sid = int(servo_id)
+                if sid in self.disabled or not self._state_reader.isAvailable(sid, block.address, block.size):
+                    self._comm_errors[k] += sid not in self.disabled
+                    continue
+                answered += 1
+
+                def field_(entry: ct.Entry, sid: int = sid) -> int:
+                    return signed(self._state_reader.getData(sid, entry.address, entry.size), entry.size)
+
+                self._position[k] = ticks_to_rad(field_(ct.PRESENT_POSITION), self.direction[k], self.offset[k])
+                self._velocity[k] = field_(ct.PRESENT_VELOCITY) * RAD_S_PER_VELOCITY_UNIT / self.direction[k]
+                self._effort[k] = field_(ct.PRESENT_CURRENT) * AMPERE_PER_CURRENT_UNIT * TORQUE_PER_AMPERE / self.direction[k]
+            self._cycles += 1
+            if self._cycles % self.error_poll == 0:
+                self._poll_errors()
+        except PORT_ERRORS as error:
+            self._lose(f"port error ({error})")
+        if answered:
+            self._last_answer = now
+        elif now - self._last_answer > self.lost_after:
+            self._lose(f"no servo answered for {1000 * (now - self._last_answer):.0f} ms")
+        return JointStates(self._position.copy(), self._velocity.copy(), self._effort.copy(), now)
+
+    def _poll_errors(self) -> None:
+        self._health_reader.txRxPacket()
+        health = ct.HEALTH_BLOCK
+        for k, servo_id in enumerate(self.ids):
+            sid = int(servo_id)
+            if self._health_reader.isAvailable(sid, health.address, health.size):
+                self._voltage[k] = self._health_reader.getData(sid, ct.PRESENT_INPUT_VOLTAGE.address, 2) * 0.1
+                self._temperature[k] = self._health_reader.getData(sid, ct.PRESENT_TEMPERATURE.address, 1)
+        self._error_reader.txRxPacket()
+        for k, servo_id in enumerate(self.ids):
+            sid = int(servo_id)
+            if sid in self.disabled or not self._error_reader.isAvailable(sid, ct.HARDWARE_ERROR_STATUS.address, 1):
+                continue
+            bits = int(self._error_reader.getData(sid, ct.HARDWARE_ERROR_STATUS.address, 1))
+            if bits and not self._errors[k]:
+                names = ct.error_names(bits)
+                stop = self.bus.on_servo_error == "stop_all"
+                self._faults.append(Fault(self.joint_names[k], names[0] if names else "hardware_error",
+                                          f"{self.joint_names[k]} (ID {sid}): hardware error {', '.join(names) or bits}; "
+                                          + ("stopping all servos" if stop else "continuing without it"), fatal=stop))
+                if not stop:
+                    self.disabled.add(sid)
+            self._errors[k] = bits
+
+    def now(self) -> float:
+        return time.monotonic()
+
+    def wait_until(self, t: float) -> None:
+        delay = t - time.monotonic()
+        if delay > 0:
+            time.sleep(delay)
+
+    def faults(self) -> list[Fault]:
+        out, self._faults = self._faults, []
+        return out
+
+    def status(self) -> list[ServoStatus]:
+        return [ServoStatus(joint=j, temperature=float(self._temperature[k]), voltage=float(self._voltage[k]),
+                            error_bits=int(self._errors[k]), communication_errors=int(self._comm_errors[k]))
+                for k, j in enumerate(self.joint_names)]
+
+    def recover(self) -> bool:
+        """Reopen the port after the bus was lost; True when every servo answers again."""
+        try:
+            if self.port is not None and self.port.is_open:
+                self.port.closePort()
+        except PORT_ERRORS:
+            pass
+        try:
+            self.connect()
+            for servo_id in self.ids:
+                if int(servo_id) in self.disabled:
+                    continue
+                _, result, _ = self.packet.ping(self._port(), int(servo_id))
+                if result != sdk.COMM_SUCCESS:
+                    self.lost = True
+                    return False
+        except BackendError:
+            self.lost = True
+            return False
+        self._make_groups()
+        self.read_states()
+        return not self.lost
+
+    def close(self) -> None:
+        if self.port is not None and self.port.is_open:
+            try:
+                self.port.closePort()
+            except PORT_ERRORS:
+                pass

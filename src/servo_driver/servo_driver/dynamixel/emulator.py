@@ -1,0 +1,364 @@
+"""A Dynamixel Protocol 2.0 bus on a pseudo-terminal, for tests and for trying a config without
+hardware (``dance emulate-bus --config CONFIG``).
+
+Servos are XM430-W350 control tables that move toward their goal at a bounded speed. Each
+instruction costs its bytes' time on the bus at the configured baud rate (10 bits a byte), each
+reply the servo's return delay plus its bytes' time. Faults can be injected: a servo missing or
+silent, corrupted replies, hardware error bits, and the cable pulled (the device disappears) and
+plugged back (the same path returns). The real dynamixel-sdk, through pyserial, talks to
+``device``.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import multiprocessing.process
+import os
+import select
+import struct
+import tempfile
+import time
+import tty
+from dataclasses import dataclass, field
+from multiprocessing.connection import Connection
+from pathlib import Path
+
+from servo_driver.dynamixel import control_table as ct
+from servo_driver.dynamixel import protocol2 as p2
+from servo_driver.dynamixel.units import RAD_PER_TICK, RAD_S_PER_VELOCITY_UNIT
+
+FIRMWARE = 48
+
+
+@dataclass
+class EmulatedServo:
+    id: int
+    model_number: int = ct.MODEL_NUMBERS["XM430-W350"]
+    speed: float = 4.8  # rad/s no-load
+    table: bytearray = field(default_factory=lambda: bytearray(ct.TABLE_SIZE))
+    position: float = 2048.0  # ticks, continuous
+    silent: bool = False
+
+    def __post_init__(self) -> None:
+        self.set(ct.MODEL_NUMBER, self.model_number)
+        self.set(ct.FIRMWARE_VERSION, FIRMWARE)
+        self.set(ct.ID, self.id)
+        self.set(ct.BAUD_RATE, 3)
+        self.set(ct.RETURN_DELAY_TIME, 250)
+        self.set(ct.OPERATING_MODE, ct.POSITION_CONTROL_MODE)
+        self.set(ct.TEMPERATURE_LIMIT, 80)
+        self.set(ct.MAX_POSITION_LIMIT, 4095)
+        self.set(ct.STATUS_RETURN_LEVEL, 2)
+        self.set(ct.POSITION_P_GAIN, 800)
+        self.set(ct.SHUTDOWN, 52)
+        self.set(ct.PRESENT_INPUT_VOLTAGE, 120)
+        self.set(ct.PRESENT_TEMPERATURE, 38)
+        self.set(ct.GOAL_POSITION, 2048)
+        self.set(ct.PRESENT_POSITION, 2048)
+
+    def get(self, entry: ct.Entry) -> int:
+        return int.from_bytes(self.table[entry.address: entry.address + entry.size], "little")
+
+    def set(self, entry: ct.Entry, value: int) -> None:
+        self.table[entry.address: entry.address + entry.size] = (value & ((1 << (8 * entry.size)) - 1)).to_bytes(entry.size, "little")
+
+    def write(self, address: int, data: bytes) -> int:
+        """Write as the servo would; returns the status error byte."""
+        if address + len(data) > ct.TABLE_SIZE:
+            return p2.ERR_ACCESS
+        torque = self.get(ct.TORQUE_ENABLE)
+        if torque and address < ct.TORQUE_ENABLE.address:
+            return p2.ERR_ACCESS  # EEPROM area is locked while torque is on
+        self.table[address: address + len(data)] = data
+        if self.get(ct.HARDWARE_ERROR_STATUS):
+            self.set(ct.TORQUE_ENABLE, 0)  # shutdown keeps torque off until a reboot
+        return 0
+
+    def step(self, dt: float) -> None:
+        goal = float(self.get(ct.GOAL_POSITION))
+        velocity = 0.0
+        if self.get(ct.TORQUE_ENABLE) and not self.get(ct.HARDWARE_ERROR_STATUS):
+            reach = self.speed / RAD_PER_TICK * dt
+            move = max(-reach, min(reach, goal - self.position))
+            self.position += move
+            velocity = move * RAD_PER_TICK / dt / RAD_S_PER_VELOCITY_UNIT if dt > 0 else 0.0
+        self.set(ct.PRESENT_POSITION, int(round(self.position)))
+        self.set(ct.PRESENT_VELOCITY, int(round(velocity)))
+        self.set(ct.PRESENT_CURRENT, int(abs(velocity) * 2))
+
+    @property
+    def error_byte(self) -> int:
+        return p2.ALERT if self.get(ct.HARDWARE_ERROR_STATUS) else 0
+
+
+class BusEmulator:
+    """``with BusEmulator({1: "XM430-W350", ...}, baudrate=1_000_000) as bus: bus.device``.
+
+    The bus runs in a process of its own, as a real bus is another device: it does not share
+    the driver's interpreter (and its GIL). The methods below reach it over a pipe.
+    """
+
+    def __init__(self, servos: dict[int, str], baudrate: int = 1_000_000, folder: str | None = None) -> None:
+        self.device = str(Path(folder or tempfile.mkdtemp(prefix="dxl-bus-")) / "ttyDXL")
+        self._servos = dict(servos)
+        self.baudrate = baudrate
+        self._process: multiprocessing.process.BaseProcess | None = None
+        self._conn: Connection | None = None
+
+    def __enter__(self) -> BusEmulator:
+        self.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    def start(self) -> None:
+        context = multiprocessing.get_context("fork")
+        parent, child = context.Pipe()
+        self._process = context.Process(target=_run_bus, args=(self._servos, self.baudrate, self.device, child), daemon=True)
+        self._process.start()
+        self._conn = parent
+        if not self._conn.poll(5.0) or self._conn.recv() != "ready":
+            raise RuntimeError("the bus emulator did not start")
+
+    def stop(self) -> None:
+        if self._process is not None and self._process.is_alive():
+            self._call("stop")
+            self._process.join(timeout=2.0)
+            if self._process.is_alive():
+                self._process.kill()
+        self._process = None
+
+    def _call(self, op: str, *args: object) -> object:
+        assert self._conn is not None, "the emulator is not running"
+        self._conn.send((op, args))
+        return self._conn.recv()
+
+    # -- faults and inspection --
+    def unplug(self) -> None:
+        """The cable is pulled: the device disappears and the port errors."""
+        self._call("unplug")
+
+    def replug(self) -> None:
+        self._call("replug")
+
+    def remove(self, servo_id: int) -> None:
+        self._call("remove", servo_id)
+
+    def silence(self, servo_id: int, silent: bool = True) -> None:
+        self._call("silence", servo_id, silent)
+
+    def set_hardware_error(self, servo_id: int, bits: int) -> None:
+        self._call("set_hardware_error", servo_id, bits)
+
+    def set_model(self, servo_id: int, model_number: int) -> None:
+        self._call("set_model", servo_id, model_number)
+
+    def corrupt(self, replies: int) -> None:
+        """Corrupt the next ``replies`` status packets (one flipped byte each)."""
+        self._call("corrupt", replies)
+
+    def register(self, servo_id: int, entry: ct.Entry) -> int:
+        return int(self._call("register", servo_id, entry))  # type: ignore[call-overload]
+
+    def goals(self, servo_id: int) -> list[tuple[float, int]]:
+        """(time, goal ticks) of every goal write that reached servo ``servo_id``."""
+        return list(self._call("goals", servo_id))  # type: ignore[call-overload]
+
+    def stats(self) -> dict[str, object]:
+        """Instruction counts and the seconds the bus spent transmitting."""
+        return dict(self._call("stats"))  # type: ignore[call-overload]
+
+
+def _run_bus(servos: dict[int, str], baudrate: int, device: str, conn: Connection) -> None:
+    bus = _Bus(servos, baudrate, device)
+    bus.serve(conn)
+
+
+class _Bus:
+    def __init__(self, servos: dict[int, str], baudrate: int, device: str) -> None:
+        self.servos = {i: EmulatedServo(i, ct.MODEL_NUMBERS[m]) for i, m in servos.items()}
+        self.baudrate = baudrate
+        self.device = device
+        self.goal_log: list[tuple[float, int, int]] = []
+        self.instructions: dict[int, int] = {}
+        self.corrupt_replies = 0
+        self.bus_seconds = 0.0
+        self._master: int | None = None
+        self._slave: int | None = None
+        self._last_step = time.monotonic()
+        self._plug()
+
+    def _plug(self) -> None:
+        master, slave = os.openpty()
+        tty.setraw(slave)
+        tty.setraw(master)
+        self._master, self._slave = master, slave
+        self.parser = p2.Parser()  # a new cable: nothing half-received survives
+        link = Path(self.device)
+        if link.is_symlink() or link.exists():
+            link.unlink()
+        link.symlink_to(os.ttyname(slave))
+
+    def unplug(self) -> None:
+        for fd in (self._master, self._slave):
+            if fd is not None:
+                os.close(fd)
+        self._master = self._slave = None
+        if Path(self.device).is_symlink():
+            Path(self.device).unlink()
+
+    def replug(self) -> None:
+        self._plug()
+
+    def remove(self, servo_id: int) -> None:
+        self.servos.pop(servo_id, None)
+
+    def silence(self, servo_id: int, silent: bool) -> None:
+        self.servos[servo_id].silent = silent
+
+    def set_model(self, servo_id: int, model_number: int) -> None:
+        self.servos[servo_id].model_number = model_number
+        self.servos[servo_id].set(ct.MODEL_NUMBER, model_number)
+
+    def register(self, servo_id: int, entry: ct.Entry) -> int:
+        return self.servos[servo_id].get(entry)
+
+    def stats(self) -> dict[str, object]:
+        return {"instructions": dict(self.instructions), "bus_seconds": self.bus_seconds}
+
+    def set_hardware_error(self, servo_id: int, bits: int) -> None:
+        servo = self.servos[servo_id]
+        servo.set(ct.HARDWARE_ERROR_STATUS, bits)
+        servo.set(ct.TORQUE_ENABLE, 0)
+        if bits & ct.OVERHEATING_ERROR:
+            servo.set(ct.PRESENT_TEMPERATURE, 81)
+        if bits & ct.INPUT_VOLTAGE_ERROR:
+            servo.set(ct.PRESENT_INPUT_VOLTAGE, 90)
+
+    def corrupt(self, replies: int) -> None:
+        self.corrupt_replies = replies
+
+    def goals(self, servo_id: int) -> list[tuple[float, int]]:
+        return [(t, g) for t, i, g in self.goal_log if i == servo_id]
+
+    # -- the bus --
+    def _byte_time(self, count: int) -> float:
+        return count * 10.0 / self.baudrate
+
+    def _wait(self, seconds: float) -> None:
+        self.bus_seconds += seconds
+        end = time.perf_counter() + seconds
+        while time.perf_counter() < end:  # sub-millisecond: spin (this process is the bus)
+            pass
+
+    def _send(self, servo: EmulatedServo, data: bytes) -> None:
+        if self._master is None:
+            return
+        if self.corrupt_replies > 0:
+            self.corrupt_replies -= 1
+            data = data[:-3] + bytes([data[-3] ^ 0x5A]) + data[-2:]
+        self._wait(servo.get(ct.RETURN_DELAY_TIME) * 2e-6 + self._byte_time(len(data)))
+        try:
+            os.write(self._master, data)
+        except OSError:
+            pass
+
+    def _step_servos(self) -> None:
+        now = time.monotonic()
+        dt, self._last_step = now - self._last_step, now
+        for servo in self.servos.values():
+            servo.step(dt)
+
+    def serve(self, conn: Connection) -> None:
+        conn.send("ready")
+        while True:
+            watched: list = [conn] + ([self._master] if self._master is not None else [])
+            ready, _, _ = select.select(watched, [], [], 0.01)
+            if conn in ready:
+                op, args = conn.recv()
+                if op == "stop":
+                    self.unplug()
+                    conn.send(None)
+                    return
+                conn.send(getattr(self, op)(*args))
+                continue
+            data = b""
+            if self._master is not None and self._master in ready:
+                try:
+                    data = os.read(self._master, 4096)
+                except OSError:
+                    data = b""
+            self._step_servos()
+            if data:
+                for frame in self.parser.feed(data):
+                    if frame[0] == "crc":
+                        continue  # a servo ignores a packet whose CRC fails
+                    servo_id, instruction, params = frame
+                    self._wait(self._byte_time(len(params) + 10))
+                    self.instructions[instruction] = self.instructions.get(instruction, 0) + 1
+                    self._handle(servo_id, instruction, params)
+
+    def _targets(self, servo_id: int) -> list[EmulatedServo]:
+        if servo_id == p2.BROADCAST:
+            return [s for s in self.servos.values() if not s.silent]
+        servo = self.servos.get(servo_id)
+        return [servo] if servo is not None and not servo.silent else []
+
+    def _handle(self, servo_id: int, instruction: int, params: bytes) -> None:
+        now = time.monotonic()
+        if instruction == p2.PING:
+            for servo in self._targets(servo_id):
+                self._send(servo, p2.status(servo.id, servo.error_byte, struct.pack("<HB", servo.model_number, FIRMWARE)))
+        elif instruction == p2.READ:
+            address, size = struct.unpack("<HH", params[:4])
+            for servo in self._targets(servo_id):
+                self._send(servo, p2.status(servo.id, servo.error_byte, bytes(servo.table[address: address + size])))
+        elif instruction == p2.WRITE:
+            address = struct.unpack("<H", params[:2])[0]
+            for servo in self._targets(servo_id):
+                error = servo.write(address, params[2:])
+                self._log_goal(now, servo, address, params[2:])
+                if servo_id != p2.BROADCAST:
+                    self._send(servo, p2.status(servo.id, error or servo.error_byte))
+        elif instruction == p2.REBOOT:
+            for servo in self._targets(servo_id):
+                servo.set(ct.HARDWARE_ERROR_STATUS, 0)
+                servo.set(ct.TORQUE_ENABLE, 0)
+                self._send(servo, p2.status(servo.id, 0))
+        elif instruction == p2.SYNC_WRITE:
+            address, size = struct.unpack("<HH", params[:4])
+            for k in range(4, len(params), size + 1):
+                target = self.servos.get(params[k])
+                if target is not None and not target.silent:
+                    data = params[k + 1: k + 1 + size]
+                    target.write(address, data)
+                    self._log_goal(now, target, address, data)
+        elif instruction == p2.SYNC_READ:
+            address, size = struct.unpack("<HH", params[:4])
+            for servo_id_ in params[4:]:
+                for servo in self._targets(servo_id_):
+                    self._send(servo, p2.status(servo.id, servo.error_byte, bytes(servo.table[address: address + size])))
+        elif instruction == p2.BULK_READ:
+            for k in range(0, len(params), 5):
+                sid, address, size = struct.unpack("<BHH", params[k: k + 5])
+                for servo in self._targets(sid):
+                    self._send(servo, p2.status(servo.id, servo.error_byte, bytes(servo.table[address: address + size])))
+        elif instruction == p2.BULK_WRITE:
+            k = 0
+            while k + 5 <= len(params):
+                sid, address, size = struct.unpack("<BHH", params[k: k + 5])
+                data = params[k + 5: k + 5 + size]
+                target = self.servos.get(sid)
+                if target is not None and not target.silent:
+                    target.write(address, data)
+                    self._log_goal(now, target, address, data)
+                k += 5 + size
+        else:
+            for servo in self._targets(servo_id):
+                self._send(servo, p2.status(servo.id, p2.ERR_INSTRUCTION))
+
+    def _log_goal(self, now: float, servo: EmulatedServo, address: int, data: bytes) -> None:
+        start, end = ct.GOAL_POSITION.address, ct.GOAL_POSITION.address + ct.GOAL_POSITION.size
+        if address <= start and address + len(data) >= end:
+            self.goal_log.append((now, servo.id, servo.get(ct.GOAL_POSITION)))

@@ -1,0 +1,72 @@
+"""Dynamixel Protocol 2.0 framing, written from the protocol's description (for the emulator;
+the driver uses the official dynamixel-sdk): header FF FF FD 00, ID, length, instruction,
+parameters, CRC-16 (polynomial 0x8005), and byte stuffing (FF FF FD -> FF FF FD FD)."""
+
+from __future__ import annotations
+
+HEADER = bytes([0xFF, 0xFF, 0xFD, 0x00])
+PING, READ, WRITE, REBOOT, STATUS = 0x01, 0x02, 0x03, 0x08, 0x55
+SYNC_READ, SYNC_WRITE, BULK_READ, BULK_WRITE = 0x82, 0x83, 0x92, 0x93
+BROADCAST = 0xFE
+ERR_CRC, ERR_INSTRUCTION, ERR_ACCESS = 0x03, 0x02, 0x07
+ALERT = 0x80
+
+
+def crc16(data: bytes) -> int:
+    crc = 0
+    for byte in data:
+        crc ^= byte << 8
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x8005) if crc & 0x8000 else crc << 1
+            crc &= 0xFFFF
+    return crc
+
+
+def stuff(payload: bytes) -> bytes:
+    return payload.replace(b"\xff\xff\xfd", b"\xff\xff\xfd\xfd")
+
+
+def unstuff(payload: bytes) -> bytes:
+    return payload.replace(b"\xff\xff\xfd\xfd", b"\xff\xff\xfd")
+
+
+def packet(servo_id: int, instruction: int, parameters: bytes = b"") -> bytes:
+    body = stuff(bytes([instruction]) + parameters)
+    length = len(body) + 2
+    head = HEADER + bytes([servo_id, length & 0xFF, length >> 8])
+    crc = crc16(head + body)
+    return head + body + bytes([crc & 0xFF, crc >> 8])
+
+
+def status(servo_id: int, error: int, parameters: bytes = b"") -> bytes:
+    return packet(servo_id, STATUS, bytes([error]) + parameters)
+
+
+class Parser:
+    """Feeds bytes, yields (id, instruction, parameters) or ("crc", id) for a corrupt packet."""
+
+    def __init__(self) -> None:
+        self.buffer = bytearray()
+
+    def feed(self, data: bytes) -> list[tuple]:
+        self.buffer += data
+        out: list[tuple] = []
+        while True:
+            start = self.buffer.find(HEADER)
+            if start < 0:
+                del self.buffer[: max(0, len(self.buffer) - 3)]
+                return out
+            del self.buffer[:start]
+            if len(self.buffer) < 7:
+                return out
+            length = self.buffer[5] | self.buffer[6] << 8
+            if len(self.buffer) < 7 + length:
+                return out
+            frame = bytes(self.buffer[: 7 + length])
+            del self.buffer[: 7 + length]
+            crc = frame[-2] | frame[-1] << 8
+            if crc16(frame[:-2]) != crc:
+                out.append(("crc", frame[4]))
+                continue
+            body = unstuff(frame[7:-2])
+            out.append((frame[4], body[0], body[1:]))

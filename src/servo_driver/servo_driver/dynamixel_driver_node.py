@@ -1,0 +1,121 @@
+"""Node dynamixel_driver, a lifecycle node with mujoco_sim's ROS interface.
+
+configure: open the port, ping every servo, set them up (a bad port or a missing servo fails
+the transition with the reason and leaves nothing running); activate: torque on where the
+robot stands, then a slow move to the rest pose; deactivate: a slow move back to rest, then
+torque off; cleanup: close the port. With ``autostart`` (default) it configures and activates
+itself, so a plain launch needs no lifecycle manager.
+"""
+
+from __future__ import annotations
+
+import time
+
+import rclpy
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.lifecycle import Node as LifecycleNode
+from rclpy.lifecycle import State, TransitionCallbackReturn
+
+from dance_description import load_robot
+from servo_driver.backend import BackendError
+from servo_driver.driver_node import DriverInterface, spin, to_rest
+from servo_driver.dynamixel.backend import DynamixelBackend
+from servo_driver.dynamixel.config import load_bus_config
+
+
+class DynamixelDriverNode(LifecycleNode):
+    def __init__(self) -> None:
+        super().__init__("dynamixel_driver")
+        self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
+        self.declare_parameter("config", "humanoid20_dynamixel", ParameterDescriptor(
+            description="driver config: a file, or a shipped name (humanoid20_dynamixel, robotis_op3)"))
+        self.declare_parameter("port", "", ParameterDescriptor(description="serial port; empty: the config's"))
+        self.declare_parameter("baudrate", 0, ParameterDescriptor(
+            description="baud rate; 0: the config's", integer_range=[IntegerRange(from_value=0, to_value=4_500_000, step=1)]))
+        self.declare_parameter("control_rate", 100.0, ParameterDescriptor(
+            description="executor rate in Hz", floating_point_range=[FloatingPointRange(from_value=10.0, to_value=1000.0, step=0.0)]))
+        self.declare_parameter("autostart", True, ParameterDescriptor(description="configure and activate at start-up"))
+        self.backend: DynamixelBackend | None = None
+        self.interface: DriverInterface | None = None
+        if self.get_parameter("autostart").value:
+            self.create_timer(0.1, self._autostart)
+
+    def _autostart(self) -> None:
+        for timer in list(self.timers):
+            if timer.callback == self._autostart:  # once
+                self.destroy_timer(timer)
+        if self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
+            self.trigger_activate()
+
+    def on_configure(self, state: State) -> TransitionCallbackReturn:
+        try:
+            robot = load_robot(self.get_parameter("robot").value)
+            bus = load_bus_config(self.get_parameter("config").value, port=self.get_parameter("port").value or None,
+                                  baudrate=int(self.get_parameter("baudrate").value) or None)
+            backend = DynamixelBackend(robot, bus)
+            backend.connect()
+            backend.configure()
+        except (BackendError, ValueError) as error:
+            self.get_logger().error(f"configure failed: {error}")
+            return TransitionCallbackReturn.FAILURE
+        for warning in backend.warnings:
+            self.get_logger().warning(warning)
+        self.robot, self.backend = robot, backend
+        self.get_logger().info(f"{len(bus.servos)} servos answer on {bus.port} at {bus.baudrate} baud")
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_activate(self, state: State) -> TransitionCallbackReturn:
+        assert self.backend is not None
+        try:
+            self.backend.set_torque(True)
+        except BackendError as error:
+            self.get_logger().error(f"activate failed: {error}")
+            return TransitionCallbackReturn.FAILURE
+        self.interface = DriverInterface(self, self.backend, self.robot, float(self.get_parameter("control_rate").value))
+        self.interface.executor.submit(to_rest(self.robot, self.interface.executor.command), self.interface.now())
+        return super().on_activate(state)
+
+    def _rest_then_torque_off(self) -> None:
+        """Torque goes off only from the rest pose: move there first, slowly."""
+        interface, backend = self.interface, self.backend
+        if interface is None or backend is None:
+            return
+        if not interface.stopped:
+            interface.executor.submit(to_rest(self.robot, interface.executor.command), interface.now())
+            while interface.executor.busy:
+                try:
+                    state = backend.read_states()
+                    backend.write_goals(interface.executor.step(interface.now(), state.position))
+                except BackendError as error:
+                    self.get_logger().error(f"cannot reach the rest pose: {error}; torque stays on")
+                    return
+                time.sleep(interface.executor.dt)
+        try:
+            backend.set_torque(False)
+        except BackendError as error:
+            self.get_logger().error(f"torque off failed: {error}")
+
+    def on_deactivate(self, state: State) -> TransitionCallbackReturn:
+        self._rest_then_torque_off()
+        if self.interface is not None:
+            self.interface.destroy()
+            self.interface = None
+        return super().on_deactivate(state)
+
+    def on_cleanup(self, state: State) -> TransitionCallbackReturn:
+        if self.backend is not None:
+            self.backend.close()
+            self.backend = None
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_shutdown(self, state: State) -> TransitionCallbackReturn:
+        if self.interface is not None:
+            self._rest_then_torque_off()
+        if self.backend is not None:
+            self.backend.close()
+        return TransitionCallbackReturn.SUCCESS
+
+
+def main(args: list[str] | None = None) -> None:
+    rclpy.init(args=args)
+    spin(DynamixelDriverNode())
