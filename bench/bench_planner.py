@@ -10,6 +10,7 @@ import argparse
 import json
 import os
 import platform
+import sys
 
 from dance_planner import solvers
 from dance_planner.exact import exact
@@ -39,6 +40,7 @@ def main() -> None:
                          "gap_to_best": round((best - r.value) / abs(best), 6),
                          "gap_is_to": "optimum" if proven else "best known",
                          "gap_to_bound": round(r.gap, 6)})
+            print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
     print(json.dumps({"benchmark": "planner", "rows": rows,
                       "targets": {"exact_16x40_seconds": 1.0, "auto_64x640_seconds": 2.0, "auto_64x640_gap": 0.01},
                       "machine": {"cpus": os.cpu_count(), "platform": platform.platform()}}))

@@ -116,6 +116,26 @@ def cmd_clips(args: argparse.Namespace) -> int:
     return EXIT_OK if all(c["passed"] for c in checks) else EXIT_ERROR
 
 
+def cmd_import_bvh(args: argparse.Namespace) -> int:
+    import yaml
+
+    from dance_description import load_robot
+    from motion_library.bvh import import_bvh
+    from motion_library.clip import clip_to_dict
+
+    robot = load_robot(args.robot)
+    out = Path(args.out)
+    name = out.stem if out.suffix == ".yaml" else None
+    clip, info = import_bvh(args.file, robot, name=name, bpm=args.bpm, beats=args.beats, scheme=args.scheme)
+    path = out if out.suffix == ".yaml" else out / f"{clip.name}.yaml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"# imported by dance import-bvh from {Path(args.file).name}\n"
+                    + yaml.safe_dump(clip_to_dict(clip, robot.joints), sort_keys=False, default_flow_style=None, width=200))
+    print(f"{path}: {info['beats']} beats at {info['tempo_bpm']} BPM (tempo from the {info['bpm_from']}), "
+          f"{info['scheme']} skeleton, {info['clamped_values']} values clamped to the joint limits")
+    return EXIT_OK
+
+
 def cmd_plan(args: argparse.Namespace) -> int:
     analysis = _analysis(args)
     library = _library(args)
@@ -228,6 +248,15 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--robot", default="humanoid20")
     p.add_argument("--clips", action="append", metavar="DIR")
     p.set_defaults(func=cmd_clips)
+
+    p = sub.add_parser("import-bvh", help="retarget a BVH motion to the robot and write a clip")
+    p.add_argument("file", help="the BVH file")
+    p.add_argument("--out", required=True, metavar="CLIP", help="the clip file (.yaml) or a folder for it")
+    p.add_argument("--bpm", type=float, help="the motion's tempo (default: from its kinematic beats)")
+    p.add_argument("--beats", type=int, default=16, help="beats to keep (default 16)")
+    p.add_argument("--scheme", choices=["mixamo", "cmu", "biovision"], help="skeleton naming (default: detected)")
+    p.add_argument("--robot", default="humanoid20")
+    p.set_defaults(func=cmd_import_bvh)
 
     p = sub.add_parser("plan", help="choose clips for every segment and synthesise the trajectory")
     song_args(p)

@@ -20,6 +20,7 @@ from dance_planner.objective import Objective
 from dance_planner.solvers import EPS, SolverResult, _feasible_lists, local_search
 
 ROOT_ITERATIONS = 150
+DUAL_LIMIT = 30_000_000  # pairs x K x K entries of the Lagrangian tables; beyond it, no dual bound
 
 
 class _Dual:
@@ -109,6 +110,10 @@ def exact(objective: Objective, node_limit: int = 200_000, incumbent: np.ndarray
     n, k = objective.n, objective.k
     best_x = local_search(objective, objective.viterbi() if incumbent is None else incumbent)
     best = objective.value(best_x)
+    if len(objective.pairs) * k * k > DUAL_LIMIT:  # the tables would not fit: the local optimum and the static bound
+        from dance_planner.solvers import root_bound
+
+        return SolverResult(best_x, best, "exact", False, root_bound(objective), time.perf_counter() - start, 0)
     dual = _Dual(objective)
     root, points = dual.optimise(best, iterations, deadline)
     for x in points[-5:]:

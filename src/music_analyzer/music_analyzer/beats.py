@@ -1,16 +1,18 @@
 """Beat and downbeat tracking at the metrical level a dancer would use.
 
 librosa's ``beat_track`` with its defaults is the baseline. This tracker changes four things:
-1. the tempo prior is centred on dance tempo (115 BPM, log-normal, one octave wide), and a tempo
-   outside [70, 150] BPM is folded by an octave when the folded level has support, so 200 BPM
-   punk is danced at 100 and a 60 BPM ballad at 120 where its eighth notes carry;
+1. the dance level: among the metrical levels related to librosa's estimate (x1/3 to x3), the one
+   between 60 and 200 BPM with the best onset autocorrelation times a preference for 115 BPM
+   (log-normal, 0.6 octave), so 176 BPM is danced at 88 and a 3/4 bar is not taken for a beat;
 2. the tempo may vary: a local tempo curve (narrow prior around the global tempo, smoothed over
    ~8 s) drives librosa's dynamic-programming tracker, so gradual tempo changes do not drift;
-3. off-beat locking is checked: when the onset energy between the beats is clearly stronger than
-   on them, the beats move by half a period;
-4. downbeats: for 3 and 4 beats per bar and every phase, the bar-start score is the contrast of
-   bass onsets and harmonic (chroma) change on that phase against the others; the best
-   (meter, phase) wins, 4/4 favoured on near ties.
+3. off-beat locking is checked: when the onset energy, or the bass onset energy (the kick, where a
+   dancer steps), between the beats is clearly stronger than on them, the beats move half a period;
+4. downbeats: for 4, 3, 5 and 2 beats per bar and every phase, the bar-start score is the
+   contrast of bass onsets and harmonic (chroma) change on that phase against the others; the
+   best (meter, phase) wins, biased 4 > 3 > 5 > 2 on near ties;
+5. no trimming of beats by onset strength (librosa's trim drops a sustained last chorus): beats
+   are kept from the first to the last audible frame (-50 dB).
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ import scipy.stats
 from music_analyzer.errors import AnalysisError
 
 DANCE_TEMPO = 115.0
+METERS = ((4, 1.15), (3, 1.05), (5, 1.0), (2, 0.9))  # beats per bar and the bias toward it on near ties
 DANCE_RANGE = (70.0, 150.0)
 
 
@@ -42,23 +45,33 @@ def onset_envelope(y: np.ndarray, sr: int, hop_length: int) -> np.ndarray:
     return librosa.onset.onset_strength(y=y, sr=sr, hop_length=hop_length, aggregate=np.median)
 
 
+LEVELS = (1 / 3, 1 / 2, 2 / 3, 3 / 4, 1.0, 4 / 3, 3 / 2, 2.0, 3.0)
+LEVEL_OCTAVES = 0.6  # width of the dance-tempo preference, in octaves
+
+
 def _global_tempo(oenv: np.ndarray, sr: int, hop_length: int) -> tuple[float, float]:
+    """The dance level: among the levels related to librosa's estimate (x1/3 .. x3), the one in
+    60..200 BPM with the best autocorrelation support times a log-normal preference for 115 BPM."""
     prior = scipy.stats.lognorm(loc=np.log(DANCE_TEMPO), scale=DANCE_TEMPO, s=1.0)
-    tempo = float(librosa.feature.tempo(onset_envelope=oenv, sr=sr, hop_length=hop_length, prior=prior)[0])
+    estimate = float(librosa.feature.tempo(onset_envelope=oenv, sr=sr, hop_length=hop_length, prior=prior)[0])
     ac = librosa.autocorrelate(oenv - oenv.mean(), max_size=int(4.0 * sr / hop_length))
     ac = ac / (ac[0] + 1e-12)
 
     def support(bpm: float) -> float:
         lag = 60.0 * sr / hop_length / bpm
         i = int(round(lag))
-        return float(ac[i - 1 : i + 2].max()) if 1 <= i < ac.size - 1 else 0.0
+        return float(ac[max(i - 1, 1): i + 2].max()) if 1 <= i < ac.size - 1 else 0.0
 
-    lo, hi = DANCE_RANGE
-    if tempo > hi and support(tempo / 2) > 0.3 * support(tempo):
-        tempo /= 2
-    elif tempo < lo and support(tempo * 2) > 0.5 * support(tempo):
-        tempo *= 2
-    return tempo, max(0.0, support(tempo))
+    best, best_score = estimate, -np.inf
+    for level in LEVELS:
+        bpm = estimate * level
+        if not 60.0 <= bpm <= 200.0:
+            continue
+        preference = np.exp(-0.5 * (np.log2(bpm / DANCE_TEMPO) / LEVEL_OCTAVES) ** 2)
+        score = max(support(bpm), 0.0) * preference
+        if score > best_score:
+            best, best_score = bpm, score
+    return best, max(0.0, support(best))
 
 
 def _local_tempo(oenv: np.ndarray, sr: int, hop_length: int, tempo: float) -> np.ndarray:
@@ -70,12 +83,31 @@ def _local_tempo(oenv: np.ndarray, sr: int, hop_length: int, tempo: float) -> np
     return scipy.ndimage.median_filter(local, size=frames, mode="nearest")
 
 
-def _fix_offbeat(beats: np.ndarray, oenv: np.ndarray) -> np.ndarray:
+def _audible(y: np.ndarray, frames: np.ndarray, hop_length: int) -> np.ndarray:
+    """Beats between the first and the last frame louder than -50 dB of the song's peak."""
+    rms = librosa.feature.rms(y=y, frame_length=2 * hop_length, hop_length=hop_length)[0]
+    loud = np.flatnonzero(rms > rms.max() * 10 ** (-50 / 20))
+    if loud.size == 0:
+        return np.zeros(frames.size, dtype=bool)
+    return (frames >= loud[0]) & (frames <= loud[-1])
+
+
+def _fix_offbeat(beats: np.ndarray, oenv: np.ndarray, bass: np.ndarray) -> np.ndarray:
+    """Move the beats half a period when the onsets, or the bass (where a dancer steps), are
+    clearly stronger between them than on them."""
     if beats.size < 4:
         return beats
     mids = ((beats[:-1] + beats[1:]) / 2).round().astype(int)
-    on, off = oenv[beats].mean(), oenv[mids].mean()
-    return mids if off > 1.25 * on else beats
+    n = min(oenv.size, bass.size)
+    beats, mids = beats[beats < n], mids[mids < n]
+    off_onsets = oenv[mids].mean() > 1.25 * oenv[beats].mean()
+    off_bass = bass[mids].mean() > 1.25 * bass[beats].mean() and oenv[mids].mean() > 0.8 * oenv[beats].mean()
+    return mids if off_onsets or off_bass else beats
+
+
+def _bass_onsets(y: np.ndarray, sr: int, hop_length: int) -> np.ndarray:
+    mel = librosa.feature.melspectrogram(y=y, sr=sr, hop_length=hop_length, n_fft=2048, n_mels=64, fmax=8000)
+    return librosa.onset.onset_strength(S=librosa.power_to_db(mel[:6]), sr=sr)
 
 
 def _downbeat_phase(beat_frames: np.ndarray, y: np.ndarray, sr: int, hop_length: int) -> tuple[int, int]:
@@ -89,7 +121,7 @@ def _downbeat_phase(beat_frames: np.ndarray, y: np.ndarray, sr: int, hop_length:
     score = scipy.stats.zscore(sync_bass[1:], nan_policy="omit") + scipy.stats.zscore(change[1:], nan_policy="omit")
     score = np.nan_to_num(score)
     best = (4, 0, -np.inf)
-    for meter, bias in ((4, 1.1), (3, 1.0)):
+    for meter, bias in METERS:
         for phase in range(meter):
             picked = np.zeros(score.size, dtype=bool)
             picked[phase::meter] = True
@@ -108,8 +140,11 @@ def track_beats(y: np.ndarray, sr: int, hop_length: int = 512, oenv: np.ndarray 
         raise AnalysisError("no onsets found: the audio has no rhythm to track")
     tempo, strength = _global_tempo(oenv, sr, hop_length)
     curve = _local_tempo(oenv, sr, hop_length, tempo)
-    _, frames = librosa.beat.beat_track(onset_envelope=oenv, sr=sr, hop_length=hop_length, bpm=curve, tightness=200)
-    frames = _fix_offbeat(np.asarray(frames, dtype=int), oenv)
+    # trim=False: librosa trims trailing beats with weak onsets, which drops a sustained last chorus
+    _, frames = librosa.beat.beat_track(onset_envelope=oenv, sr=sr, hop_length=hop_length, bpm=curve, tightness=200, trim=False)
+    bass = _bass_onsets(y, sr, hop_length)
+    frames = _fix_offbeat(np.asarray(frames, dtype=int), oenv, bass)
+    frames = frames[_audible(y, frames, hop_length)]
     if frames.size < 2:
         raise AnalysisError("fewer than two beats found")
     meter, phase = _downbeat_phase(frames, y, sr, hop_length)

@@ -148,11 +148,9 @@ class MujocoBackend(Backend):
             r.fell, r.fall_time = True, float(d.time)
             self._faults.append(Fault("robot", "fall", f"the robot fell at t={d.time:.2f} s "
                                       f"(torso {height:.3f} m, tilt {np.degrees(tilt):.0f} deg)", fatal=True))
-        touching = set()
-        for c in d.contact[: d.ncon]:
-            pair = {int(c.geom1), int(c.geom2)}
-            if self._floor in pair:
-                touching |= pair & set(self._feet)
+        pairs = d.contact.geom[: d.ncon]
+        on_floor = pairs[(pairs == self._floor).any(axis=1)]
+        touching = set(on_floor.ravel().tolist()) & set(self._feet)
         for foot in self._feet:
             position = d.geom_xpos[foot][:2].copy()
             if foot not in touching:
