@@ -71,9 +71,12 @@ class Backend(abc.ABC):
     def wait_until(self, t: float) -> None:
         """Let time pass to ``t``: sleep on hardware, step physics in simulation."""
 
+    def report_fault(self, fault: Fault) -> None:
+        self.__dict__.setdefault("_pending_faults", []).append(fault)
+
     def faults(self) -> list[Fault]:
         """Faults noticed since the last call."""
-        return []
+        return self.__dict__.pop("_pending_faults", [])
 
     def status(self) -> list[ServoStatus]:
         return [ServoStatus(joint=n) for n in self.joint_names]

@@ -42,7 +42,6 @@ class MujocoBackend(Backend):
         self.simulated = True
         self.model: mujoco.MjModel | None = None
         self.report = BalanceReport()
-        self._faults: list[Fault] = []
         self._wall_start = 0.0
         self._torque = True
 
@@ -121,10 +120,6 @@ class MujocoBackend(Backend):
             if delay > 0:
                 time.sleep(delay)
 
-    def faults(self) -> list[Fault]:
-        out, self._faults = self._faults, []
-        return out
-
     def status(self) -> list[ServoStatus]:
         return [ServoStatus(joint=n, temperature=40.0, voltage=12.0) for n in self.joint_names]
 
@@ -146,7 +141,7 @@ class MujocoBackend(Backend):
         r.max_tilt = max(r.max_tilt, tilt)
         if not r.fell and (height < self.fall_height * r.standing_height or tilt > self.fall_tilt):
             r.fell, r.fall_time = True, float(d.time)
-            self._faults.append(Fault("robot", "fall", f"the robot fell at t={d.time:.2f} s "
+            self.report_fault(Fault("robot", "fall", f"the robot fell at t={d.time:.2f} s "
                                       f"(torso {height:.3f} m, tilt {np.degrees(tilt):.0f} deg)", fatal=True))
         pairs = d.contact.geom[: d.ncon]
         on_floor = pairs[(pairs == self._floor).any(axis=1)]
@@ -161,5 +156,5 @@ class MujocoBackend(Backend):
             if slide > r.max_foot_slide:
                 if r.max_foot_slide <= SLIDE_TOLERANCE < slide:
                     name = mujoco.mj_id2name(self._model(), mujoco.mjtObj.mjOBJ_GEOM, foot)
-                    self._faults.append(Fault(str(name), "foot_slide", f"{name} slid {slide * 100:.1f} cm at t={d.time:.2f} s"))
+                    self.report_fault(Fault(str(name), "foot_slide", f"{name} slid {slide * 100:.1f} cm at t={d.time:.2f} s"))
                 r.max_foot_slide = slide

@@ -69,7 +69,6 @@ class DynamixelBackend(Backend):
         self._temperature = np.full(n, np.nan)
         self._errors = np.zeros(n, dtype=int)
         self._comm_errors = np.zeros(n, dtype=int)
-        self._faults: list[Fault] = []
         self._last_answer = time.monotonic()
         self._cycles = 0
         self.lost = False
@@ -151,7 +150,7 @@ class DynamixelBackend(Backend):
     def _lose(self, why: str) -> None:
         if not self.lost:
             self.lost = True
-            self._faults.append(Fault("bus", "communication", f"{self.bus.port}: {why}; commanding stopped", fatal=True))
+            self.report_fault(Fault("bus", "communication", f"{self.bus.port}: {why}; commanding stopped", fatal=True))
 
     def set_torque(self, enabled: bool) -> None:
         self._torque_writer.clearParam()
@@ -229,7 +228,7 @@ class DynamixelBackend(Backend):
             if bits and not self._errors[k]:
                 names = ct.error_names(bits)
                 stop = self.bus.on_servo_error == "stop_all"
-                self._faults.append(Fault(self.joint_names[k], names[0] if names else "hardware_error",
+                self.report_fault(Fault(self.joint_names[k], names[0] if names else "hardware_error",
                                           f"{self.joint_names[k]} (ID {sid}): hardware error {', '.join(names) or bits}; "
                                           + ("stopping all servos" if stop else "continuing without it"), fatal=stop))
                 if not stop:
@@ -243,10 +242,6 @@ class DynamixelBackend(Backend):
         delay = t - time.monotonic()
         if delay > 0:
             time.sleep(delay)
-
-    def faults(self) -> list[Fault]:
-        out, self._faults = self._faults, []
-        return out
 
     def status(self) -> list[ServoStatus]:
         return [ServoStatus(joint=j, temperature=float(self._temperature[k]), voltage=float(self._voltage[k]),
