@@ -91,7 +91,7 @@ def test_the_same_dance_on_dynamixel_servos_through_the_bus_emulator(ros_graph: 
         errors = []
         for servo in config.servos:
             goals = [(t + offset, g) for t, g in bus.goals(servo.id) if music_start + 1.0 <= t + offset <= until]
-            assert len(goals) > 200, f"{servo.joint}: goals reach the bus at the control rate"
+            assert len(goals) > 200, f"{servo.joint}: goals reach the bus at the control rate: {ros_graph.log('dynamixel_driver')[-2000:]}"
             goal_rad = ticks_to_rad(np.array([g for _, g in goals]), 1.0, 0.0)
             expected = np.interp([t for t, _ in goals], times, planned[:, names.index(servo.joint)])
             errors.append(np.sqrt(np.mean((goal_rad - expected) ** 2)))

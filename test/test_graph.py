@@ -63,3 +63,10 @@ def test_bad_song_is_reported_and_the_graph_keeps_running(ros_graph: Any, ros_no
     ros_graph.start(select(["music_analyzer"]), {"music": missing})
     assert wait_for(ros_node, lambda: "no such file" in ros_graph.log("music_analyzer"), 30.0)
     assert ros_graph.alive()["music_analyzer"]
+
+
+def test_driver_on_a_missing_port_says_so_and_retries(ros_graph: Any, ros_node: Any) -> None:
+    ros_graph.start(select(["dynamixel_driver"], sim=False), {"port": "/dev/ttyNOPE7"})
+    assert wait_for(ros_node, lambda: ros_graph.log("dynamixel_driver").count("serial port /dev/ttyNOPE7 does not exist") >= 2, 30.0), \
+        ros_graph.log("dynamixel_driver")
+    assert ros_graph.alive()["dynamixel_driver"]

@@ -22,6 +22,9 @@ from servo_driver.driver_node import DriverInterface, spin, to_rest
 from servo_driver.dynamixel.backend import DynamixelBackend
 from servo_driver.dynamixel.config import load_bus_config
 
+AUTOSTART_RETRY = 2.0  # s between configure attempts
+AUTOSTART_TRIES = 15
+
 
 class DynamixelDriverNode(LifecycleNode):
     def __init__(self) -> None:
@@ -37,15 +40,21 @@ class DynamixelDriverNode(LifecycleNode):
         self.declare_parameter("autostart", True, ParameterDescriptor(description="configure and activate at start-up"))
         self.backend: DynamixelBackend | None = None
         self.interface: DriverInterface | None = None
+        self.start_attempts = 0
         if self.get_parameter("autostart").value:
-            self.create_timer(0.1, self._autostart)
+            self.autostart_timer = self.create_timer(0.1, self._autostart)
 
     def _autostart(self) -> None:
-        for timer in list(self.timers):
-            if timer.callback == self._autostart:  # once
-                self.destroy_timer(timer)
+        """Configure and activate; a failed configure (servos still powering up, a busy bus) is
+        retried every AUTOSTART_RETRY s, up to AUTOSTART_TRIES times, each failure logged."""
+        self.start_attempts += 1
+        self.autostart_timer.timer_period_ns = int(AUTOSTART_RETRY * 1e9)
         if self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
+            self.destroy_timer(self.autostart_timer)
             self.trigger_activate()
+        elif self.start_attempts >= AUTOSTART_TRIES:
+            self.destroy_timer(self.autostart_timer)
+            self.get_logger().error(f"giving up after {self.start_attempts} attempts; configure by hand once it is fixed")
 
     def on_configure(self, state: State) -> TransitionCallbackReturn:
         try:

@@ -155,6 +155,8 @@ def test_servo_hardware_error_is_reported_with_the_policy(bus: BusEmulator, poli
     backend.bus = load_bus_config("humanoid20_dynamixel", port=bus.device).__class__(**{**backend.bus.__dict__, "on_servo_error": policy})
     bus.set_hardware_error(13, ct.OVERHEATING_ERROR)
     backend.read_states()
+    assert not backend.faults(), "one poll is not enough: two must agree"
+    backend.read_states()
     faults = backend.faults()
     assert faults and faults[0].kind == "overheating" and "r_knee (ID 13)" in faults[0].message
     assert faults[0].fatal == (policy == "stop_all")

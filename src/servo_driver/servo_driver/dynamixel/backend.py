@@ -6,7 +6,8 @@ with torque off set position-control mode, return delay time and a zero profile 
 shapes the motion); each cycle one GroupSyncWrite of goal positions and one GroupSyncRead of
 present current, velocity and position; every ``error_poll`` cycles GroupSyncReads of input
 voltage and temperature and of the hardware error status. A bus that stops answering for ``lost_after``
-seconds, or a port that errors (cable pulled), is a fatal fault; ``recover()`` reopens the port.
+seconds (a streak of failed reads that long), or a port that errors (cable pulled), is a fatal
+fault; ``recover()`` reopens the port.
 """
 
 from __future__ import annotations
@@ -68,8 +69,9 @@ class DynamixelBackend(Backend):
         self._voltage = np.full(n, np.nan)
         self._temperature = np.full(n, np.nan)
         self._errors = np.zeros(n, dtype=int)
+        self._error_seen = np.zeros(n, dtype=int)  # bits of the last poll, not yet confirmed
         self._comm_errors = np.zeros(n, dtype=int)
-        self._last_answer = time.monotonic()
+        self._silent_since: float | None = None  # first failed read of the current streak
         self._cycles = 0
         self.lost = False
         self.disabled: set[int] = set()  # servo IDs left out after a hardware error (continue_without)
@@ -92,7 +94,7 @@ class DynamixelBackend(Backend):
             self.warnings.append(f"USB latency timer of {port} is {latency} ms (1 ms wanted for 100 Hz control); fix: "
                                  f"echo 1 | sudo tee /sys/bus/usb-serial/devices/{name}/latency_timer")
         self.lost = False
-        self._last_answer = time.monotonic()
+        self._silent_since = None
 
     def _port(self) -> sdk.PortHandler:
         if self.port is None:
@@ -206,9 +208,11 @@ class DynamixelBackend(Backend):
         except PORT_ERRORS as error:
             self._lose(f"port error ({error})")
         if answered:
-            self._last_answer = now
-        elif now - self._last_answer > self.lost_after:
-            self._lose(f"no servo answered for {1000 * (now - self._last_answer):.0f} ms")
+            self._silent_since = None
+        elif self._silent_since is None:
+            self._silent_since = now
+        elif now - self._silent_since > self.lost_after:
+            self._lose(f"no servo answered for {1000 * (now - self._silent_since):.0f} ms")
         return JointStates(self._position.copy(), self._velocity.copy(), self._effort.copy(), now)
 
     def _poll_errors(self) -> None:
@@ -225,6 +229,10 @@ class DynamixelBackend(Backend):
             if sid in self.disabled or not self._error_reader.isAvailable(sid, ct.HARDWARE_ERROR_STATUS.address, 1):
                 continue
             bits = int(self._error_reader.getData(sid, ct.HARDWARE_ERROR_STATUS.address, 1))
+            # two consecutive polls must agree: a late reply to an earlier read can be taken for
+            # this one after a timeout (the SDK checks the ID, not the length)
+            confirmed, self._error_seen[k] = bits if bits == self._error_seen[k] else 0, bits
+            bits = confirmed
             if bits and not self._errors[k]:
                 names = ct.error_names(bits)
                 stop = self.bus.on_servo_error == "stop_all"
