@@ -140,8 +140,14 @@ def cmd_plan(args: argparse.Namespace) -> int:
     analysis = _analysis(args)
     library = _library(args)
     plan = _plan(args, analysis, library)
-    print(f"structure {analysis.labels}; solver {plan.solver}; E = {plan.score:.3f}"
-          f"{' (proven optimal)' if plan.proven_optimal else f' (gap <= {plan.gap:.1%})'} in {plan.seconds:.2f} s")
+    from dance_planner.planner import BASELINES
+
+    if plan.solver in BASELINES and plan.solver != "lowest":
+        quality = ""
+    else:
+        quality = " (proven optimal)" if plan.proven_optimal else f" (gap <= {plan.gap:.1%})"
+    print(f"structure {analysis.labels}; {'baseline' if plan.solver in BASELINES else 'solver'} {plan.solver}; "
+          f"E = {plan.score:.3f}{quality} in {plan.seconds:.2f} s")
     print("  " + ", ".join(f"{k} {v:.3f}" for k, v in plan.criteria.items()))
     for s in plan.segments:
         print(f"  {s.index:3d} {s.label} {s.start:7.2f}-{s.end:7.2f} s  {s.clip:26s} warp {s.warp:5.1%}")
@@ -313,6 +319,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"dance {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (dance plan | head): stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
 
 
 if __name__ == "__main__":
