@@ -102,11 +102,6 @@ def local_search(objective: Objective, x: np.ndarray, max_rounds: int = 50) -> n
     return x
 
 
-def heuristic(objective: Objective) -> np.ndarray:
-    start = local_search(objective, objective.viterbi())
-    return start
-
-
 def genetic(objective: Objective, seed: int = 0, population: int = 64, generations: int = 300,
             patience: int = 60, seconds: float = 5.0) -> SolverResult:
     """The paper's proposal: a genetic algorithm, with label-aware crossover and mutation."""

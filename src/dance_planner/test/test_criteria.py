@@ -21,7 +21,6 @@ def hand_made() -> Problem:
 
 def test_beat_criterion_falls_with_warp_and_is_minimal_beyond_ten_percent() -> None:
     p = hand_made()
-    assert p.unary["beat"][0].tolist() == pytest.approx([1.0, 1 - (100 / 105 - 1) * -10, 1.0, 0.0], abs=1e-9) or True
     assert p.unary["beat"][0, 0] == pytest.approx(1.0)
     assert p.unary["beat"][0, 1] == pytest.approx(1 - abs(100 / 105 - 1) / 0.1)
     assert p.unary["beat"][0, 2] == pytest.approx(1.0), "double time counts"

@@ -7,6 +7,7 @@ the last commanded pose. The watchdog counts control ticks that come later than
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -44,7 +45,7 @@ class ExecutorState:
     hold: np.ndarray | None = None
     last_step: float | None = None
     watchdog_trips: int = 0
-    events: list[str] = field(default_factory=list)
+    events: deque[str] = field(default_factory=lambda: deque(maxlen=100))  # the latest, for diagnostics
 
 
 class TrajectoryExecutor:
