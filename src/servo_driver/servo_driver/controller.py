@@ -1,4 +1,9 @@
-"""The control loop over any backend: tick at the executor's rate, log what was commanded and measured."""
+"""The control loop over any backend, ROS-free: the per-tick rules the nodes and ``execute`` share.
+
+Each tick reads the states, steps the executor, writes the safe goals and collects the backend's
+faults. A fatal fault (a fall, the bus lost) stops commanding; a requested torque-off first
+moves slowly to the rest pose; after a lost bus comes back, the robot holds the pose it is in.
+"""
 
 from __future__ import annotations
 
@@ -7,9 +12,68 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from servo_driver.backend import Backend, Fault
+from dance_description import RobotDescription
+from servo_driver.backend import Backend, BackendError, Fault, JointStates
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory
+
+REST_SPEED = 0.4  # rad/s of the slow moves to and from the rest pose
+
+
+def to_rest(robot: RobotDescription, start: np.ndarray) -> Trajectory:
+    """A slow move from ``start`` to the rest pose."""
+    rest = robot.joints.rest
+    seconds = max(1.0, float(np.max(np.abs(rest - start))) / REST_SPEED)
+    return Trajectory(robot.joints.names, np.array([0.0, seconds]), np.array([start, rest]))
+
+
+@dataclass
+class ControlLoop:
+    backend: Backend
+    executor: TrajectoryExecutor
+    stopped: bool = False  # commanding stopped by a fatal fault
+    torque_off_when_idle: bool = False
+    messages: list[str] = field(default_factory=list)  # every fault and error, in order
+    last_goal: np.ndarray | None = None
+
+    def tick(self, now: float) -> tuple[JointStates | None, list[Fault]]:
+        """One control period at ``now``: the states read (None if the read failed) and new faults."""
+        if self.stopped:
+            return None, []
+        state: JointStates | None = None
+        errors = []
+        try:
+            state = self.backend.read_states()
+            self.last_goal = self.executor.step(now, state.position)
+            self.backend.write_goals(self.last_goal)
+        except BackendError as error:  # a backend that cannot be read or written is not commanded
+            errors.append(Fault("backend", "communication", str(error), fatal=True))
+        faults = errors + [f for f in self.backend.faults() if f.message not in {e.message for e in errors}]
+        for fault in faults:
+            self.messages.append(fault.message)
+            if fault.fatal:
+                self.executor.stop()
+                self.stopped = True
+        if self.torque_off_when_idle and not self.executor.busy and not self.stopped:
+            self.backend.set_torque(False)
+            self.torque_off_when_idle = False
+        return state, faults
+
+    def torque_off_at_rest(self, robot: RobotDescription, now: float) -> None:
+        """Torque goes off only from the rest pose: move there slowly first."""
+        self.executor.submit(to_rest(robot, self.executor.command), now)
+        self.torque_off_when_idle = True
+
+    def try_recover(self) -> bool:
+        """After a lost bus: reconnect if the backend can; on success hold the measured pose."""
+        recover = getattr(self.backend, "recover", None)
+        if not (self.stopped and getattr(self.backend, "lost", False) and recover is not None):
+            return False
+        if not recover():
+            return False
+        self.executor.reset(self.backend.read_states().position)
+        self.stopped = False
+        return True
 
 
 @dataclass
@@ -29,31 +93,28 @@ def execute(
     trajectory: Trajectory,
     settle: float = 0.3,
     on_tick: Callable[[float, np.ndarray, np.ndarray], None] | None = None,
-    stop_on_fatal: bool = True,
 ) -> ExecutionLog:
     """Run ``trajectory`` to its end plus ``settle`` seconds; returns the log.
 
     A trajectory whose start time is 0 starts at the backend's current time. Stops early, holding
-    the pose, on a fatal fault (a fall, lost communication) when ``stop_on_fatal``.
+    the pose, on a fatal fault (a fall, lost communication); the faults are in the log.
     """
     now = backend.now()
     active = executor.submit(trajectory, now)
     end = active.end_time + settle
+    loop = ControlLoop(backend, executor)
     log = ExecutionLog()
     tick = now
     while tick < end:
-        state = backend.read_states()
-        goal = executor.step(tick, state.position)
-        backend.write_goals(goal)
-        log.times.append(tick)
-        log.commanded.append(goal)
-        log.measured.append(state.position)
-        if on_tick is not None:
-            on_tick(tick, goal, state.position)
-        faults = backend.faults()
+        state, faults = loop.tick(tick)
         log.faults.extend(faults)
-        if stop_on_fatal and any(f.fatal for f in faults):
-            executor.stop()
+        if state is not None and loop.last_goal is not None:
+            log.times.append(tick)
+            log.commanded.append(loop.last_goal)
+            log.measured.append(state.position)
+            if on_tick is not None:
+                on_tick(tick, loop.last_goal, state.position)
+        if loop.stopped:
             break
         tick += executor.dt
         backend.wait_until(tick)

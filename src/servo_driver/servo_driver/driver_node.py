@@ -3,9 +3,8 @@
 It subscribes dance_controller/joint_trajectory (header stamp = start time), runs the executor
 at ``control_rate`` Hz, publishes /joint_states and /diagnostics, and serves
 dance_controller/set_torque (std_srvs/SetBool: torque off only after moving to the rest pose)
-and dance_controller/stop (std_srvs/Trigger: brake and hold). A fatal fault (a fall, the bus
-lost) stops commanding; a lost bus is retried every ``RECOVER_PERIOD`` s and, once back, the
-robot holds the pose it is in.
+and dance_controller/stop (std_srvs/Trigger: brake and hold). The per-tick rules are the core's
+(controller.ControlLoop); a lost bus is retried every ``RECOVER_PERIOD`` s.
 """
 
 from __future__ import annotations
@@ -22,14 +21,12 @@ from trajectory_msgs.msg import JointTrajectory
 
 from dance_description import RobotDescription
 from servo_driver.backend import Backend, BackendError
+from servo_driver.controller import ControlLoop
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory, TrajectoryRejected
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 RECOVER_PERIOD = 0.5  # s between reconnection attempts
-REST_SPEED = 0.4  # rad/s of the slow moves to and from the rest pose
-
-
 def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
     times = np.array([p.time_from_start.sec + p.time_from_start.nanosec * 1e-9 for p in msg.points])
     positions = np.array([list(p.positions) for p in msg.points], dtype=float).reshape(len(msg.points), -1)
@@ -38,21 +35,12 @@ def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
     return Trajectory(tuple(msg.joint_names), times, positions, velocities, Time.from_msg(msg.header.stamp).nanoseconds * 1e-9)
 
 
-def to_rest(robot: RobotDescription, start: np.ndarray) -> Trajectory:
-    """A slow move from ``start`` to the rest pose."""
-    rest = robot.joints.rest
-    seconds = max(1.0, float(np.max(np.abs(rest - start))) / REST_SPEED)
-    return Trajectory(robot.joints.names, np.array([0.0, seconds]), np.array([start, rest]))
-
-
 class DriverInterface:
     def __init__(self, node: Node, backend: Backend, robot: RobotDescription, rate: float) -> None:
         self.node, self.backend, self.robot = node, backend, robot
         state = backend.read_states()
         self.executor = TrajectoryExecutor(robot.joints, rate, initial=state.position)
-        self.faults: list[str] = []
-        self.stopped = False  # commanding stopped by a fatal fault
-        self.torque_off_at_rest = False
+        self.loop = ControlLoop(backend, self.executor)
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.handles = [
@@ -72,12 +60,12 @@ class DriverInterface:
         self.node.destroy_publisher(self.joint_pub)
         self.node.destroy_publisher(self.diagnostics_pub)
 
+    @property
+    def stopped(self) -> bool:
+        return self.loop.stopped
+
     def now(self) -> float:
         return self.node.get_clock().now().nanoseconds * 1e-9
-
-    def report(self, message: str) -> None:
-        self.faults.append(message)
-        self.node.get_logger().error(message)
 
     def on_trajectory(self, msg: JointTrajectory) -> None:
         if self.stopped:
@@ -97,8 +85,7 @@ class DriverInterface:
                 self.backend.set_torque(True)
                 response.message = "torque on"
             else:
-                self.executor.submit(to_rest(self.robot, self.executor.command), self.now())
-                self.torque_off_at_rest = True
+                self.loop.torque_off_at_rest(self.robot, self.now())
                 response.message = "moving to the rest pose; torque goes off there"
             response.success = True
         except BackendError as error:
@@ -111,40 +98,20 @@ class DriverInterface:
         return response
 
     def tick(self) -> None:
-        if self.stopped:
+        state, faults = self.loop.tick(self.now())
+        for fault in faults:
+            self.node.get_logger().error(fault.message)
+        if state is None:
             return
-        try:
-            state = self.backend.read_states()
-            goal = self.executor.step(self.now(), state.position)
-            self.backend.write_goals(goal)
-            if self.backend.simulated:  # hardware time passes by itself; the simulator's is stepped
-                self.backend.wait_until(self.backend.now() + self.executor.dt)
-        except BackendError as error:
-            state = None
-            self.report(str(error))
-        for fault in self.backend.faults():
-            self.report(fault.message)
-            if fault.fatal:
-                self.executor.stop()
-                self.stopped = True
-        if self.torque_off_at_rest and not self.executor.busy:
-            self.backend.set_torque(False)
-            self.torque_off_at_rest = False
-        if state is not None:
-            msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),
-                             velocity=state.velocity.tolist(), effort=state.effort.tolist())
-            msg.header.stamp = self.node.get_clock().now().to_msg()
-            self.joint_pub.publish(msg)
+        if self.backend.simulated:  # hardware time passes by itself; the simulator's is stepped
+            self.backend.wait_until(self.backend.now() + self.executor.dt)
+        msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),
+                         velocity=state.velocity.tolist(), effort=state.effort.tolist())
+        msg.header.stamp = self.node.get_clock().now().to_msg()
+        self.joint_pub.publish(msg)
 
     def try_recover(self) -> None:
-        recover = getattr(self.backend, "recover", None)
-        lost = getattr(self.backend, "lost", False)
-        if not (self.stopped and lost and recover is not None):
-            return
-        if recover():
-            held = self.backend.read_states().position
-            self.executor.reset(held)
-            self.stopped = False
+        if self.loop.try_recover():
             self.node.get_logger().warning("the bus is back: holding the current pose")
 
     def publish_diagnostics(self) -> None:
@@ -162,8 +129,8 @@ class DriverInterface:
                         KeyValue(key="communication_errors", value=str(servo.communication_errors))]))
         tracking = self.executor.tracking
         array.status.append(DiagnosticStatus(
-            level=DiagnosticStatus.ERROR if self.faults else DiagnosticStatus.OK, name=f"{name}: robot",
-            message="; ".join(self.faults[-3:]) or "ok",
+            level=DiagnosticStatus.ERROR if self.loop.messages else DiagnosticStatus.OK, name=f"{name}: robot",
+            message="; ".join(self.loop.messages[-3:]) or "ok",
             values=[KeyValue(key="tracking_error_rms", value=f"{tracking.last_rms:.4f}"),
                     KeyValue(key="safety_interventions", value=str(self.executor.safety.stats.interventions)),
                     KeyValue(key="control_stalls", value=str(self.executor.state.watchdog_trips)),

@@ -18,7 +18,8 @@ from rclpy.lifecycle import State, TransitionCallbackReturn
 
 from dance_description import load_robot
 from servo_driver.backend import BackendError
-from servo_driver.driver_node import DriverInterface, spin, to_rest
+from servo_driver.controller import to_rest
+from servo_driver.driver_node import DriverInterface, spin
 from servo_driver.dynamixel.backend import DynamixelBackend
 from servo_driver.dynamixel.config import load_bus_config
 

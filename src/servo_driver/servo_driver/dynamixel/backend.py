@@ -154,32 +154,30 @@ class DynamixelBackend(Backend):
             self.lost = True
             self.report_fault(Fault("bus", "communication", f"{self.bus.port}: {why}; commanding stopped", fatal=True))
 
-    def set_torque(self, enabled: bool) -> None:
-        self._torque_writer.clearParam()
-        for servo_id in self.ids:
-            if int(servo_id) not in self.disabled:
-                self._torque_writer.addParam(int(servo_id), [1 if enabled else 0])
+    def _sync_write(self, writer: sdk.GroupSyncWrite, values: dict[int, list[int]], what: str) -> int:
+        """One GroupSyncWrite to every servo still in use; a port error loses the bus."""
+        writer.clearParam()
+        for servo_id, data in values.items():
+            if servo_id not in self.disabled:
+                writer.addParam(servo_id, data)
         try:
-            result = self._torque_writer.txPacket()
+            return int(writer.txPacket())
         except PORT_ERRORS as error:
-            self._lose(f"port error ({error})")
-            raise BackendError(f"torque {'on' if enabled else 'off'} failed: {error}") from None
+            self._lose(f"port error during {what} ({error})")
+            raise BackendError(f"{self.bus.port}: {what} failed: {error}") from None
+
+    def set_torque(self, enabled: bool) -> None:
+        what = f"torque {'on' if enabled else 'off'}"
+        result = self._sync_write(self._torque_writer, {int(i): [1 if enabled else 0] for i in self.ids}, what)
         if result != sdk.COMM_SUCCESS:
-            raise BackendError(f"torque {'on' if enabled else 'off'} failed: {self.packet.getTxRxResult(result)}")
+            raise BackendError(f"{self.bus.port}: {what} failed: {self.packet.getTxRxResult(result)}")
 
     def write_goals(self, positions: np.ndarray) -> None:
         if self.lost:
             raise BackendError(f"{self.bus.port}: the bus is lost; not commanding")
         ticks = rad_to_ticks(positions, self.direction, self.offset)
-        self._goal_writer.clearParam()
-        for servo_id, tick in zip(self.ids, ticks):
-            if int(servo_id) not in self.disabled:
-                self._goal_writer.addParam(int(servo_id), list(int(tick).to_bytes(4, "little")))
-        try:
-            result = self._goal_writer.txPacket()
-        except PORT_ERRORS as error:
-            self._lose(f"port error while writing goals ({error})")
-            raise BackendError(f"{self.bus.port}: {error}") from None
+        goals = {int(i): list(int(t).to_bytes(4, "little")) for i, t in zip(self.ids, ticks)}
+        result = self._sync_write(self._goal_writer, goals, "goal write")
         if result != sdk.COMM_SUCCESS:
             self._lose(f"goal write failed: {self.packet.getTxRxResult(result)}")
 
