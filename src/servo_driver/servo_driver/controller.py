@@ -37,15 +37,17 @@ class ControlLoop:
     last_goal: np.ndarray | None = None
 
     def tick(self, now: float) -> tuple[JointStates | None, list[Fault]]:
-        """One control period at ``now``: the states read (None if the read failed) and new faults."""
+        """One control period at ``now``: the states read (None unless the goal was written: then
+        ``last_goal`` is what the servos got) and the new faults."""
         if self.stopped:
             return None, []
         state: JointStates | None = None
         errors = []
         try:
-            state = self.backend.read_states()
-            self.last_goal = self.executor.step(now, state.position)
-            self.backend.write_goals(self.last_goal)
+            read = self.backend.read_states()
+            goal = self.executor.step(now, read.position)
+            self.backend.write_goals(goal)
+            state, self.last_goal = read, goal
         except BackendError as error:  # a backend that cannot be read or written is not commanded
             errors.append(Fault("backend", "communication", str(error), fatal=True))
         faults = errors + [f for f in self.backend.faults() if f.message not in {e.message for e in errors}]

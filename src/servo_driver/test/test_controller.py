@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from dance_description import load_robot
 from servo_driver.backend import Backend, BackendError, JointStates
 from servo_driver.controller import ControlLoop, execute
