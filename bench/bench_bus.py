@@ -25,12 +25,17 @@ from servo_driver.executor import TrajectoryExecutor
 RATE = 100.0
 
 
-def theoretical_bytes(n: int, error_poll: int) -> float:
-    """Bytes on the wire per cycle: sync write, sync read and its n replies, the periodic polls."""
+def sync_read_bytes(n: int, size: int) -> int:
+    return 14 + n + n * (11 + size)
+
+
+def theoretical_bytes(n: int, poll_group: int) -> float:
+    """Bytes on the wire per cycle: sync write, sync read and its n replies, and the mean of the
+    round-robin housekeeping reads (error status, then health, of ``poll_group`` servos)."""
     sync_write = 14 + n * (1 + ct.GOAL_POSITION.size)
-    sync_read = 14 + n + n * (11 + ct.STATE_BLOCK.size)
-    polls = (14 + n + n * (11 + ct.HEALTH_BLOCK.size)) + (14 + n + n * (11 + 1))
-    return sync_write + sync_read + polls / error_poll
+    groups = [min(poll_group, n - first) for first in range(0, n, poll_group)]
+    polls = [sync_read_bytes(g, size) for g in groups for size in (1, ct.HEALTH_BLOCK.size)]
+    return sync_write + sync_read_bytes(n, ct.STATE_BLOCK.size) + sum(polls) / len(polls)
 
 
 def run(baudrate: int, seconds: float) -> dict:
@@ -60,7 +65,7 @@ def run(baudrate: int, seconds: float) -> dict:
             "rate_hz": round((cycles - 1) / (ticks[-1] - ticks[0]), 2),
             "period_error_ms": {"p50": round(float(np.percentile(error, 50)), 3), "p99": round(float(np.percentile(error, 99)), 3)},
             "bus_ms_per_cycle": round(busy / cycles * 1000, 3),
-            "theoretical_bus_ms_per_cycle": round(theoretical_bytes(len(config.servos), backend.error_poll) * 10 / baudrate * 1000, 3)}
+            "theoretical_bus_ms_per_cycle": round(theoretical_bytes(len(config.servos), backend.poll_group) * 10 / baudrate * 1000, 3)}
 
 
 def main() -> None:

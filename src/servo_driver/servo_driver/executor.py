@@ -7,6 +7,7 @@ the last commanded pose. The watchdog counts control ticks that come later than
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from dataclasses import dataclass, field
 
@@ -28,8 +29,8 @@ class Tracking:
     last_max: float = 0.0
 
     def add(self, error: np.ndarray) -> None:
-        self.last_rms = float(np.sqrt(np.mean(error**2)))
-        self.last_max = float(np.max(np.abs(error))) if error.size else 0.0
+        self.last_rms = math.sqrt(float(error @ error) / error.size) if error.size else 0.0
+        self.last_max = float(np.abs(error).max()) if error.size else 0.0
         self.samples += 1
         self.sum_squares += self.last_rms**2
         self.max_error = max(self.max_error, self.last_max)

@@ -8,6 +8,7 @@ It watches for a fall (torso below ``fall_height`` of its standing height, or ti
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -130,8 +131,8 @@ class MujocoBackend(Backend):
         return self.model
 
     def torso_tilt(self) -> float:
-        z_axis = self.data.xmat[self._torso].reshape(3, 3)[:, 2]
-        return float(np.arccos(np.clip(z_axis[2], -1.0, 1.0)))
+        cos_tilt = float(self.data.xmat[self._torso][8])  # z of the torso's z axis
+        return math.acos(min(1.0, max(-1.0, cos_tilt)))
 
     def _watch(self) -> None:
         d, r = self.data, self.report
@@ -143,16 +144,14 @@ class MujocoBackend(Backend):
             r.fell, r.fall_time = True, float(d.time)
             self.report_fault(Fault("robot", "fall", f"the robot fell at t={d.time:.2f} s "
                                       f"(torso {height:.3f} m, tilt {np.degrees(tilt):.0f} deg)", fatal=True))
-        pairs = d.contact.geom[: d.ncon]
-        on_floor = pairs[(pairs == self._floor).any(axis=1)]
-        touching = set(on_floor.ravel().tolist()) & set(self._feet)
+        touching = {a + b - self._floor for a, b in d.contact.geom[: d.ncon].tolist() if self._floor in (a, b)}
         for foot in self._feet:
-            position = d.geom_xpos[foot][:2].copy()
             if foot not in touching:
                 self._contact_anchor.pop(foot, None)
                 continue
-            anchor = self._contact_anchor.setdefault(foot, position)
-            slide = float(np.linalg.norm(position - anchor))
+            x, y = d.geom_xpos[foot][:2].tolist()
+            anchor = self._contact_anchor.setdefault(foot, np.array([x, y]))
+            slide = math.hypot(x - anchor[0], y - anchor[1])
             if slide > r.max_foot_slide:
                 if r.max_foot_slide <= SLIDE_TOLERANCE < slide:
                     name = mujoco.mj_id2name(self._model(), mujoco.mjtObj.mjOBJ_GEOM, foot)

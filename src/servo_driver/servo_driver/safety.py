@@ -18,6 +18,15 @@ from dance_description import JointTable
 MAX_PERIODS = 3.0  # a late tick may move at most this many nominal periods' worth
 
 
+def _clip(x: np.ndarray, low: np.ndarray | float, high: np.ndarray | float) -> np.ndarray:
+    # np.clip's dispatch costs more than the arithmetic on 20 joints; this runs every tick
+    return np.minimum(np.maximum(x, low), high)
+
+
+def _count(changed: np.ndarray) -> int:
+    return int(np.count_nonzero(changed))
+
+
 @dataclass
 class SafetyStats:
     position_clamps: int = 0
@@ -47,24 +56,24 @@ class SafetyFilter:
     def __call__(self, goal: np.ndarray, dt: float | None = None) -> np.ndarray:
         """The safe command for ``goal`` after ``dt`` s (default: the nominal period)."""
         j = self.joints
-        dt = self.dt if dt is None else float(np.clip(dt, 1e-4, MAX_PERIODS * self.dt))
+        dt = self.dt if dt is None else min(max(float(dt), 1e-4), MAX_PERIODS * self.dt)
         goal = np.asarray(goal, dtype=float)
         finite = np.isfinite(goal)
-        self.stats.non_finite += int((~finite).sum())
+        self.stats.non_finite += _count(~finite)
         goal = np.where(finite, goal, self.position)
-        clamped = np.clip(goal, j.lower, j.upper)
-        self.stats.position_clamps += int(np.sum(np.abs(clamped - goal) > 1e-9))
+        clamped = _clip(goal, j.lower, j.upper)
+        self.stats.position_clamps += _count(np.abs(clamped - goal) > 1e-9)
         error = clamped - self.position
         wanted = error / dt
         a_dt = j.acceleration_limit * dt
         stoppable = a_dt * (np.sqrt(0.25 + 2.0 * np.abs(error) / (a_dt * dt)) - 0.5)
-        wanted = np.clip(wanted, -stoppable, stoppable)
-        change = np.clip(wanted - self.velocity, -j.acceleration_limit * dt, j.acceleration_limit * dt)
-        self.stats.acceleration_limits += int(np.sum(np.abs(change - (wanted - self.velocity)) > 1e-9))
+        wanted = _clip(wanted, -stoppable, stoppable)
+        change = _clip(wanted - self.velocity, -j.acceleration_limit * dt, j.acceleration_limit * dt)
+        self.stats.acceleration_limits += _count(np.abs(change - (wanted - self.velocity)) > 1e-9)
         velocity = self.velocity + change
-        limited = np.clip(velocity, -j.velocity_limit, j.velocity_limit)
-        self.stats.velocity_limits += int(np.sum(np.abs(limited - velocity) > 1e-9))
-        position = np.clip(self.position + limited * dt, j.lower, j.upper)
+        limited = _clip(velocity, -j.velocity_limit, j.velocity_limit)
+        self.stats.velocity_limits += _count(np.abs(limited - velocity) > 1e-9)
+        position = _clip(self.position + limited * dt, j.lower, j.upper)
         self.velocity = (position - self.position) / dt
         self.position = position
         return position.copy()

@@ -151,12 +151,17 @@ def test_cable_pulled_is_detected_stops_commanding_and_recovers(bus: BusEmulator
 
 @pytest.mark.parametrize("policy", ["stop_all", "continue_without"])
 def test_servo_hardware_error_is_reported_with_the_policy(bus: BusEmulator, policy: str) -> None:
-    backend = backend_on(bus, error_poll=1)
+    backend = backend_on(bus, poll_group=20)  # one error read and one health read, alternating
     backend.bus = load_bus_config("humanoid20_dynamixel", port=bus.device).__class__(**{**backend.bus.__dict__, "on_servo_error": policy})
     bus.set_hardware_error(13, ct.OVERHEATING_ERROR)
-    backend.read_states()
+
+    def cycle() -> None:  # the housekeeping reads follow the goal write
+        backend.write_goals(backend.read_states().position)
+
+    cycle()
     assert not backend.faults(), "one poll is not enough: two must agree"
-    backend.read_states()
+    cycle()
+    cycle()
     faults = backend.faults()
     assert faults and faults[0].kind == "overheating" and "r_knee (ID 13)" in faults[0].message
     assert faults[0].fatal == (policy == "stop_all")
@@ -174,5 +179,27 @@ def test_corrupted_replies_and_a_silent_servo_count_as_communication_errors(bus:
         backend.read_states()
     status = {s.joint: s for s in backend.status()}
     assert status["r_hip_yaw"].communication_errors == 3
+    assert sum(s.communication_errors for s in status.values()) <= 3 + 3, "each corrupt reply costs one servo one reading"
     assert not backend.lost, "the rest of the bus still answers"
+    backend.close()
+
+
+@pytest.mark.parametrize("policy", ["stop_all", "continue_without"])
+def test_a_servo_that_stops_answering_is_a_servo_fault_not_a_lost_bus(bus: BusEmulator, policy: str) -> None:
+    backend = backend_on(bus)
+    backend.bus = load_bus_config("humanoid20_dynamixel", port=bus.device).__class__(**{**backend.bus.__dict__, "on_servo_error": policy})
+    backend.set_torque(True)
+    before = backend.read_states().position
+    bus.silence(7)
+    faults = []
+    for _ in range(backend.missing_after + 2):
+        backend.write_goals(backend.read_states().position)
+        faults += backend.faults()
+    assert [f.source for f in faults] == ["r_hip_yaw"] and "r_hip_yaw (ID 7): no answer" in faults[0].message
+    assert faults[0].fatal == (policy == "stop_all")
+    assert not backend.lost, "the other nineteen still answer"
+    assert (7 in backend.disabled) == (policy == "continue_without")
+    status = {s.joint: s for s in backend.status()}
+    assert all(s.communication_errors == 0 for j, s in status.items() if j != "r_hip_yaw")
+    assert np.allclose(backend.read_states().position, before, atol=0.01)
     backend.close()

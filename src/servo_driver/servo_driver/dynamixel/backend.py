@@ -3,9 +3,12 @@
 connect: open the port at the configured baud rate (and warn, with the fix, when the USB
 latency timer is above 1 ms); configure: ping every servo and check its model number, then
 with torque off set position-control mode, return delay time and a zero profile (the executor
-shapes the motion); each cycle one GroupSyncWrite of goal positions and one GroupSyncRead of
-present current, velocity and position; every ``error_poll`` cycles GroupSyncReads of input
-voltage and temperature and of the hardware error status. A bus that stops answering for ``lost_after``
+shapes the motion); each cycle one GroupSyncRead of present current, velocity and position and
+one GroupSyncWrite of goal positions, then one small housekeeping GroupSyncRead, round-robin over
+groups of ``poll_group`` servos: their hardware error status, then their input voltage and
+temperature. Reading all of them every cycle would not fit a 10 ms period at 1 Mbps with 20
+servos; one group a cycle does, and still sees every servo's errors every few tens of ms. A bus
+that stops answering for ``lost_after``
 seconds (a streak of failed reads that long), or a port that errors (cable pulled), is a fatal
 fault; ``recover()`` reopens the port.
 """
@@ -25,13 +28,13 @@ import serial
 from dance_description import RobotDescription
 from servo_driver.backend import Backend, BackendError, Fault, JointStates, ServoStatus
 from servo_driver.dynamixel import control_table as ct
+from servo_driver.dynamixel import replies
 from servo_driver.dynamixel.config import BusConfig
 from servo_driver.dynamixel.units import (
     AMPERE_PER_CURRENT_UNIT,
     RAD_S_PER_VELOCITY_UNIT,
     TORQUE_PER_AMPERE,
     rad_to_ticks,
-    signed,
     ticks_to_rad,
 )
 
@@ -54,12 +57,15 @@ class DynamixelBackend(Backend):
     robot: RobotDescription
     bus: BusConfig
     lost_after: float = 0.1  # s without an answer before the bus counts as lost
-    error_poll: int = 10  # cycles between hardware error reads
+    poll_group: int = 5  # servos per housekeeping read (one read per cycle)
+    missing_after: int = 5  # cycles a servo may miss while the others answer before it is a fault
     warnings: list[str] = field(default_factory=list)
 
     def __post_init__(self) -> None:
         self.joint_names = self.robot.joints.names
         self.ids, self.direction, self.offset = self.bus.arrays(self.joint_names)
+        self._ids = [int(servo_id) for servo_id in self.ids]
+        self._index = {servo_id: k for k, servo_id in enumerate(self._ids)}
         self.port: sdk.PortHandler | None = None
         self.packet = sdk.PacketHandler(self.bus.protocol)
         n = len(self.joint_names)
@@ -71,6 +77,8 @@ class DynamixelBackend(Backend):
         self._errors = np.zeros(n, dtype=int)
         self._error_seen = np.zeros(n, dtype=int)  # bits of the last poll, not yet confirmed
         self._comm_errors = np.zeros(n, dtype=int)
+        self._missed = np.zeros(n, dtype=int)  # consecutive cycles without a reply
+        self._latency = 0.001  # s, the USB latency timer (1 ms where there is none to read)
         self._silent_since: float | None = None  # first failed read of the current streak
         self._cycles = 0
         self.lost = False
@@ -89,6 +97,7 @@ class DynamixelBackend(Backend):
         if not opened:
             raise BackendError(f"cannot open serial port {port} at {self.bus.baudrate} baud")
         latency = latency_timer_ms(port)
+        self._latency = (latency or 1) / 1000.0
         if latency is not None and latency > 1:
             name = Path(os.path.realpath(port)).name
             self.warnings.append(f"USB latency timer of {port} is {latency} ms (1 ms wanted for 100 Hz control); fix: "
@@ -133,7 +142,8 @@ class DynamixelBackend(Backend):
             self._write(servo.id, ct.PROFILE_VELOCITY, 0)
         self._make_groups()
         self.read_states()
-        self._poll_errors()
+        for reader, entry, group in self._housekeeping_reads:
+            self._poll(reader, entry, group)
 
     def _make_groups(self) -> None:
         """The SDK's group packets are bound to one port handler: made anew after a reconnection."""
@@ -141,12 +151,17 @@ class DynamixelBackend(Backend):
         self._goal_writer = sdk.GroupSyncWrite(port, self.packet, ct.GOAL_POSITION.address, ct.GOAL_POSITION.size)
         self._torque_writer = sdk.GroupSyncWrite(port, self.packet, ct.TORQUE_ENABLE.address, 1)
         self._state_reader = sdk.GroupSyncRead(port, self.packet, ct.STATE_BLOCK.address, ct.STATE_BLOCK.size)
-        self._error_reader = sdk.GroupSyncRead(port, self.packet, ct.HARDWARE_ERROR_STATUS.address, 1)
-        self._health_reader = sdk.GroupSyncRead(port, self.packet, ct.HEALTH_BLOCK.address, ct.HEALTH_BLOCK.size)
-        for servo_id in self.ids:
-            self._state_reader.addParam(int(servo_id))
-            self._error_reader.addParam(int(servo_id))
-            self._health_reader.addParam(int(servo_id))
+        self._housekeeping_reads: list[tuple[sdk.GroupSyncRead, ct.Entry, list[int]]] = []
+        ids = [int(i) for i in self.ids]
+        for first in range(0, len(ids), max(1, self.poll_group)):
+            group = ids[first: first + max(1, self.poll_group)]
+            for entry in (ct.HARDWARE_ERROR_STATUS, ct.HEALTH_BLOCK):
+                reader = sdk.GroupSyncRead(port, self.packet, entry.address, entry.size)
+                for servo_id in group:
+                    reader.addParam(servo_id)
+                self._housekeeping_reads.append((reader, entry, group))
+        for servo_id in ids:
+            self._state_reader.addParam(servo_id)
 
     # -- the cycle --
     def _lose(self, why: str) -> None:
@@ -180,66 +195,92 @@ class DynamixelBackend(Backend):
         result = self._sync_write(self._goal_writer, goals, "goal write")
         if result != sdk.COMM_SUCCESS:
             self._lose(f"goal write failed: {self.packet.getTxRxResult(result)}")
+            return
+        self._housekeeping()
+
+    def _housekeeping(self) -> None:
+        """The next of the round-robin reads of error status and health."""
+        reader, entry, group = self._housekeeping_reads[self._cycles % len(self._housekeeping_reads)]
+        self._cycles += 1
+        try:
+            self._poll(reader, entry, group)
+        except PORT_ERRORS as error:
+            self._lose(f"port error ({error})")
+
+    def _group_read(self, reader: sdk.GroupSyncRead, ids: list[int], size: int) -> dict[int, tuple[int, bytes]]:
+        """Send one GroupSyncRead; the replies that came, by servo ID (the disabled left out)."""
+        wanted = {i for i in ids if i not in self.disabled}
+        if not wanted or reader.txPacket() != sdk.COMM_SUCCESS:
+            return {}
+        timeout = replies.reply_timeout(len(wanted), size, 10.0 / self.bus.baudrate,
+                                        self.bus.return_delay_time * 2e-6, self._latency)
+        return replies.collect(self.packet, self._port(), wanted, size, timeout)
 
     def read_states(self) -> JointStates:
         now = time.monotonic()
-        answered = 0
+        block = ct.STATE_BLOCK
         try:
-            self._state_reader.txRxPacket()
-            block = ct.STATE_BLOCK
-            for k, servo_id in enumerate(self.ids):
-                sid = int(servo_id)
-                if sid in self.disabled or not self._state_reader.isAvailable(sid, block.address, block.size):
-                    self._comm_errors[k] += sid not in self.disabled
-                    continue
-                answered += 1
-
-                def field_(entry: ct.Entry, sid: int = sid) -> int:
-                    return signed(self._state_reader.getData(sid, entry.address, entry.size), entry.size)
-
-                self._position[k] = ticks_to_rad(field_(ct.PRESENT_POSITION), self.direction[k], self.offset[k])
-                self._velocity[k] = field_(ct.PRESENT_VELOCITY) * RAD_S_PER_VELOCITY_UNIT / self.direction[k]
-                self._effort[k] = field_(ct.PRESENT_CURRENT) * AMPERE_PER_CURRENT_UNIT * TORQUE_PER_AMPERE / self.direction[k]
-            self._cycles += 1
-            if self._cycles % self.error_poll == 0:
-                self._poll_errors()
+            got = self._group_read(self._state_reader, self._ids, block.size)
         except PORT_ERRORS as error:
             self._lose(f"port error ({error})")
-        if answered:
+            got = {}
+        for k, servo_id in enumerate(self._ids):
+            if servo_id in self.disabled:
+                continue
+            if servo_id not in got:
+                self._comm_errors[k] += 1
+                self._missed[k] += 1
+                continue
+            self._missed[k] = 0
+            data = got[servo_id][1]
+
+            def field_(entry: ct.Entry, data: bytes = data) -> int:
+                offset = entry.address - block.address
+                return int.from_bytes(data[offset: offset + entry.size], "little", signed=True)
+
+            self._position[k] = ticks_to_rad(field_(ct.PRESENT_POSITION), self.direction[k], self.offset[k])
+            self._velocity[k] = field_(ct.PRESENT_VELOCITY) * RAD_S_PER_VELOCITY_UNIT / self.direction[k]
+            self._effort[k] = field_(ct.PRESENT_CURRENT) * AMPERE_PER_CURRENT_UNIT * TORQUE_PER_AMPERE / self.direction[k]
+        if got:
             self._silent_since = None
+            self._check_missing()
         elif self._silent_since is None:
             self._silent_since = now
         elif now - self._silent_since > self.lost_after:
             self._lose(f"no servo answered for {1000 * (now - self._silent_since):.0f} ms")
         return JointStates(self._position.copy(), self._velocity.copy(), self._effort.copy(), now)
 
-    def _poll_errors(self) -> None:
-        self._health_reader.txRxPacket()
-        health = ct.HEALTH_BLOCK
-        for k, servo_id in enumerate(self.ids):
-            sid = int(servo_id)
-            if self._health_reader.isAvailable(sid, health.address, health.size):
-                self._voltage[k] = self._health_reader.getData(sid, ct.PRESENT_INPUT_VOLTAGE.address, 2) * 0.1
-                self._temperature[k] = self._health_reader.getData(sid, ct.PRESENT_TEMPERATURE.address, 1)
-        self._error_reader.txRxPacket()
-        for k, servo_id in enumerate(self.ids):
-            sid = int(servo_id)
-            if sid in self.disabled or not self._error_reader.isAvailable(sid, ct.HARDWARE_ERROR_STATUS.address, 1):
-                continue
-            bits = int(self._error_reader.getData(sid, ct.HARDWARE_ERROR_STATUS.address, 1))
-            # two consecutive polls must agree: a late reply to an earlier read can be taken for
-            # this one after a timeout (the SDK checks the ID, not the length)
-            confirmed, self._error_seen[k] = bits if bits == self._error_seen[k] else 0, bits
-            bits = confirmed
-            if bits and not self._errors[k]:
-                names = ct.error_names(bits)
-                stop = self.bus.on_servo_error == "stop_all"
-                self.report_fault(Fault(self.joint_names[k], names[0] if names else "hardware_error",
-                                          f"{self.joint_names[k]} (ID {sid}): hardware error {', '.join(names) or bits}; "
-                                          + ("stopping all servos" if stop else "continuing without it"), fatal=stop))
-                if not stop:
-                    self.disabled.add(sid)
-            self._errors[k] = bits
+    def _check_missing(self) -> None:
+        """A servo silent for ``missing_after`` cycles while the others answer is a servo fault."""
+        for k in np.flatnonzero(self._missed == self.missing_after):
+            self._servo_fault(int(k), "communication", f"no answer for {self.missing_after} cycles")
+
+    def _servo_fault(self, k: int, kind: str, what: str) -> None:
+        servo_id = self._ids[k]
+        self._missed[k] = 0  # reported once
+        stop = self.bus.on_servo_error == "stop_all"
+        self.report_fault(Fault(self.joint_names[k], kind, f"{self.joint_names[k]} (ID {servo_id}): {what}; "
+                                + ("stopping all servos" if stop else "continuing without it"), fatal=stop))
+        if not stop:
+            self.disabled.add(servo_id)
+
+    def _poll(self, reader: sdk.GroupSyncRead, entry: ct.Entry, group: list[int]) -> None:
+        for servo_id, (_, data) in self._group_read(reader, group, entry.size).items():
+            k = self._index[servo_id]
+            if entry is ct.HEALTH_BLOCK:
+                self._voltage[k] = int.from_bytes(data[0:2], "little") * 0.1
+                self._temperature[k] = data[ct.PRESENT_TEMPERATURE.address - entry.address]
+            else:
+                self._check_error_bits(k, data[0])
+
+    def _check_error_bits(self, k: int, bits: int) -> None:
+        # two consecutive polls must agree: a late reply to an earlier read can be taken for
+        # this one after a timeout (the SDK checks the ID, not the length)
+        confirmed, self._error_seen[k] = bits if bits == self._error_seen[k] else 0, bits
+        if confirmed and not self._errors[k]:
+            names = ct.error_names(confirmed)
+            self._servo_fault(k, names[0] if names else "hardware_error", f"hardware error {', '.join(names) or confirmed}")
+        self._errors[k] = confirmed
 
     def now(self) -> float:
         return time.monotonic()

@@ -184,6 +184,7 @@ class _Bus:
         self.instructions: dict[int, int] = {}
         self.corrupt_replies = 0
         self.bus_seconds = 0.0
+        self._bus_clock = 0.0  # perf_counter time at which the bus is next free
         self._master: int | None = None
         self._slave: int | None = None
         self._last_step = time.monotonic()
@@ -247,9 +248,14 @@ class _Bus:
         return count * 10.0 / self.baudrate
 
     def _wait(self, seconds: float) -> None:
+        """Occupy the bus for ``seconds`` after its previous use (or now, if it was idle).
+
+        The bus keeps its own timeline, so this interpreter's work between two replies overlaps
+        the bytes' time, as a servo's processor does, instead of adding to it.
+        """
         self.bus_seconds += seconds
-        end = time.perf_counter() + seconds
-        while time.perf_counter() < end:  # sub-millisecond: spin (this process is the bus)
+        self._bus_clock = max(self._bus_clock, time.perf_counter()) + seconds
+        while time.perf_counter() < self._bus_clock:  # sub-millisecond: spin (this process is the bus)
             pass
 
     def _send(self, servo: EmulatedServo, data: bytes) -> None:
