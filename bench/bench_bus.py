@@ -1,6 +1,7 @@
 """The Dynamixel control loop on the real dynamixel-sdk against the bus emulator: loop rate and
 period jitter (p50, p99) with 20 servos at 1 Mbps and 4 Mbps, and the bus time used per cycle
-against the theoretical byte count of the packets. Prints JSON.
+against the theoretical byte count of the packets; and the Protocol 1.0 profile (MX-28, one read
+per servo) at 50 Hz. Prints JSON.
 
     .venv/bin/python bench/bench_bus.py [--quick]
 """
@@ -17,7 +18,7 @@ import numpy as np
 
 from dance_description import load_robot
 from servo_driver.dynamixel import control_table as ct
-from servo_driver.dynamixel.backend import DynamixelBackend
+from servo_driver.dynamixel.backend_p1 import make_backend
 from servo_driver.dynamixel.config import load_bus_config
 from servo_driver.dynamixel.emulator import BusEmulator
 from servo_driver.executor import TrajectoryExecutor
@@ -38,15 +39,15 @@ def theoretical_bytes(n: int, poll_group: int) -> float:
     return sync_write + sync_read_bytes(n, ct.STATE_BLOCK.size) + sum(polls) / len(polls)
 
 
-def run(baudrate: int, seconds: float) -> dict:
+def run(baudrate: int, seconds: float, config_name: str = "humanoid20_dynamixel", rate: float = RATE) -> dict:
     robot = load_robot()
-    config = load_bus_config("humanoid20_dynamixel", baudrate=baudrate)
+    config = load_bus_config(config_name, baudrate=baudrate)
     with BusEmulator({s.id: s.model for s in config.servos}, baudrate=baudrate) as bus:
-        backend = DynamixelBackend(robot, load_bus_config("humanoid20_dynamixel", port=bus.device, baudrate=baudrate))
+        backend = make_backend(robot, load_bus_config(config_name, port=bus.device, baudrate=baudrate))
         backend.connect()
         backend.configure()
         backend.set_torque(True)
-        executor = TrajectoryExecutor(robot.joints, RATE, initial=backend.read_states().position)
+        executor = TrajectoryExecutor(robot.joints, rate, initial=backend.read_states().position)
         busy_before = float(bus.stats()["bus_seconds"])  # type: ignore[arg-type]
         ticks, tick = [], time.monotonic()
         end = tick + seconds
@@ -54,14 +55,19 @@ def run(baudrate: int, seconds: float) -> dict:
             state = backend.read_states()
             backend.write_goals(executor.step(tick, state.position))
             ticks.append(time.monotonic())
-            tick += 1.0 / RATE
+            tick += 1.0 / rate
             backend.wait_until(tick)
         busy = float(bus.stats()["bus_seconds"]) - busy_before  # type: ignore[arg-type]
         backend.close()
     periods = np.diff(ticks)
-    error = np.abs(periods - 1.0 / RATE) * 1000
+    error = np.abs(periods - 1.0 / rate) * 1000
     cycles = len(ticks)
-    return {"baudrate": baudrate, "servos": len(config.servos), "cycles": cycles,
+    if config.protocol == 1.0:  # per-servo reads: no sync-read byte count to compare with
+        return {"config": config_name, "protocol": 1.0, "baudrate": baudrate, "servos": len(config.servos), "target_rate_hz": rate,
+                "rate_hz": round((cycles - 1) / (ticks[-1] - ticks[0]), 2),
+                "period_error_ms": {"p50": round(float(np.percentile(error, 50)), 3), "p99": round(float(np.percentile(error, 99)), 3)},
+                "bus_ms_per_cycle": round(busy / cycles * 1000, 3)}
+    return {"config": config_name, "protocol": 2.0, "baudrate": baudrate, "servos": len(config.servos), "cycles": cycles,
             "rate_hz": round((cycles - 1) / (ticks[-1] - ticks[0]), 2),
             "period_error_ms": {"p50": round(float(np.percentile(error, 50)), 3), "p99": round(float(np.percentile(error, 99)), 3)},
             "bus_ms_per_cycle": round(busy / cycles * 1000, 3),
@@ -72,7 +78,9 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--quick", action="store_true")
     args = parser.parse_args()
-    rows = [run(b, 1.0 if args.quick else 10.0) for b in (1_000_000, 4_000_000)]
+    seconds = 1.0 if args.quick else 10.0
+    rows = [run(b, seconds) for b in (1_000_000, 4_000_000)]
+    rows.append(run(1_000_000, seconds, "humanoid20_mx28_protocol1", 50.0))
     print(json.dumps({"benchmark": "dynamixel_bus", "rows": rows, "target": {"rate_hz": 100, "p99_period_error_ms_at_1mbps": 2.0},
                       "machine": {"cpus": os.cpu_count(), "platform": platform.platform()}}))
 

@@ -23,7 +23,7 @@ def test_joint_states_follow_the_planned_dance(ros_graph: Any, ros_node: Any) ->
     states: list[tuple[float, np.ndarray]] = []
     beats: list[Beat] = []
     diagnostics: list[DiagnosticArray] = []
-    ros_node.create_subscription(JointTrajectory, "/dance_controller/joint_trajectory", trajectories.append, LATCHED)
+    ros_node.create_subscription(JointTrajectory, "/dance/trajectory", trajectories.append, LATCHED)
     ros_node.create_subscription(DancePlan, "/dance/plan", plans.append, LATCHED)
     ros_node.create_subscription(Beat, "/music/beat", beats.append, 50)
     ros_node.create_subscription(DiagnosticArray, "/diagnostics", diagnostics.append, 10)
@@ -62,7 +62,8 @@ def test_joint_states_follow_the_planned_dance(ros_graph: Any, ros_node: Any) ->
 
 
 def test_the_same_dance_on_dynamixel_servos_through_the_bus_emulator(ros_graph: Any, ros_node: Any) -> None:
-    """sim:=false: dynamixel_driver on the real dynamixel-sdk, the emulator on a pseudo-terminal."""
+    """sim:=false: dynamixel_driver on the real dynamixel-sdk, the emulator on a pseudo-terminal;
+    the plan reaches the driver as an ExecuteTrajectory goal (execution:=action)."""
     from trajectory_msgs.msg import JointTrajectory
 
     from dance_interfaces.msg import DancePlan
@@ -73,11 +74,11 @@ def test_the_same_dance_on_dynamixel_servos_through_the_bus_emulator(ros_graph: 
     config = load_bus_config("humanoid20_dynamixel")
     trajectories: list[JointTrajectory] = []
     plans: list[DancePlan] = []
-    ros_node.create_subscription(JointTrajectory, "/dance_controller/joint_trajectory", trajectories.append, LATCHED)
+    ros_node.create_subscription(JointTrajectory, "/dance/trajectory", trajectories.append, LATCHED)
     ros_node.create_subscription(DancePlan, "/dance/plan", plans.append, LATCHED)
     with BusEmulator({s.id: s.model for s in config.servos}, baudrate=config.baudrate) as bus:
         nodes = select(["music_analyzer", "motion_library", "dance_planner", "dynamixel_driver"], sim=False)
-        ros_graph.start(nodes, {"music": SONG, "port": bus.device, "baudrate": str(config.baudrate)})
+        ros_graph.start(nodes, {"music": SONG, "port": bus.device, "baudrate": str(config.baudrate), "execution": "action"})
         assert wait_for(ros_node, lambda: bool(trajectories and plans), 120.0), {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}
         trajectory = trajectories[0]
         start = Time.from_msg(trajectory.header.stamp).nanoseconds * 1e-9
@@ -98,3 +99,4 @@ def test_the_same_dance_on_dynamixel_servos_through_the_bus_emulator(ros_graph: 
         worst = config.servos[int(np.argmax(errors))].joint
         assert max(errors) < 0.05, f"the servos' goals follow the plan (worst: {worst}, RMSE {max(errors):.3f} rad): {ros_graph.log('dynamixel_driver')[-2000:]}"
         assert ros_graph.alive()["dynamixel_driver"]
+        assert "tracking error" in ros_graph.log("dance_planner"), "the planner hears the goal's feedback"

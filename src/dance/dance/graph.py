@@ -27,7 +27,7 @@ GRAPH = (
              arguments={"audio_file": "music", "n_clusters": "n_clusters"}),
     NodeSpec("music_analyzer", "music_player", "music_player", "music_player.yaml", arguments={"latency_offset": "latency_offset"}),
     NodeSpec("motion_library", "motion_library", "motion_library", "motion_library.yaml", arguments={"robot": "robot"}),
-    NodeSpec("dance_planner", "dance_planner", "dance_planner", "dance_planner.yaml", arguments={"robot": "robot", "solver": "solver"}),
+    NodeSpec("dance_planner", "dance_planner", "dance_planner", "dance_planner.yaml", arguments={"robot": "robot", "solver": "solver", "execution": "execution"}),
     NodeSpec("servo_driver", "mujoco_sim", "mujoco_sim", "mujoco_sim.yaml", only="sim", arguments={"robot": "robot"}),
     NodeSpec("servo_driver", "dynamixel_driver", "dynamixel_driver", "dynamixel_driver.yaml", only="hardware",
              arguments={"robot": "robot", "port": "port", "baudrate": "baudrate"}),
@@ -42,6 +42,7 @@ LAUNCH_ARGUMENTS = {
     "n_clusters": ("0", "structure clusters; 0 chooses automatically"),
     "solver": ("auto", "planner solver: auto, exact, exhaustive or genetic"),
     "latency_offset": ("0.0", "s the audio output lags behind the servos"),
+    "execution": ("topic", "how the plan reaches the driver: topic (latched) or action (ExecuteTrajectory)"),
 }
 
 

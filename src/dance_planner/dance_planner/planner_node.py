@@ -1,4 +1,11 @@
-"""Node dance_planner: analysis in; plan (latched) and trajectory out, a lead time ahead."""
+"""Node dance_planner: analysis in; plan (latched) and trajectory out, a lead time ahead.
+
+The trajectory is always published, latched, on /dance/trajectory for observers (plots, bags).
+It reaches the executor by ``execution``: ``topic`` publishes it, latched, on
+/dance_controller/joint_trajectory (a driver that starts late still gets it); ``action`` sends it
+as an ExecuteTrajectory goal and logs the feedback and the outcome (a driver that is not up
+within the lead time gets the topic instead, with a warning).
+"""
 
 from __future__ import annotations
 
@@ -6,6 +13,7 @@ import threading
 
 import rclpy
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rclpy.action import ActionClient
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
@@ -13,6 +21,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory
 
 from dance_description import load_robot
+from dance_interfaces.action import ExecuteTrajectory
 from dance_interfaces.msg import DancePlan
 from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
 from dance_interfaces.srv import GetClip, ListClips
@@ -22,6 +31,10 @@ from dance_planner.problem import CRITERIA, DEFAULT_WEIGHTS, PlanningError
 from music_analyzer.messages import from_msg
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+EXECUTIONS = ("topic", "action")
+EXECUTE_ACTION = "/dance_controller/execute_trajectory"
+OUTCOMES = {ExecuteTrajectory.Result.SUCCEEDED: "succeeded", ExecuteTrajectory.Result.REJECTED: "rejected",
+            ExecuteTrajectory.Result.ABORTED: "aborted", ExecuteTrajectory.Result.PREEMPTED: "preempted"}
 
 
 class DancePlannerNode(Node):
@@ -38,11 +51,20 @@ class DancePlannerNode(Node):
         self.declare_parameter("trajectory_rate_hz", 50.0, ParameterDescriptor(
             description="points per second of the published trajectory", floating_point_range=[FloatingPointRange(from_value=5.0, to_value=500.0, step=0.0)]))
         self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
+        self.declare_parameter("execution", "topic", ParameterDescriptor(
+            description="how the trajectory reaches the executor: topic (latched) or action (ExecuteTrajectory)"))
+        execution = str(self.get_parameter("execution").value)
+        if execution not in EXECUTIONS:
+            raise SystemExit(f"dance_planner: parameter execution is {execution!r}; expected one of {', '.join(EXECUTIONS)}")
+        self.execution = execution
         self.robot = load_robot(self.get_parameter("robot").value)
         self.list_client = self.create_client(ListClips, "/motion_library/list_clips", callback_group=group)
         self.get_client = self.create_client(GetClip, "/motion_library/get_clip", callback_group=group)
         self.plan_pub = self.create_publisher(DancePlan, "/dance/plan", LATCHED)
         self.trajectory_pub = self.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", LATCHED)
+        self.observed_pub = self.create_publisher(JointTrajectory, "/dance/trajectory", LATCHED)
+        self.action_client = ActionClient(self, ExecuteTrajectory, EXECUTE_ACTION, callback_group=group)
+        self.last_feedback_log = 0.0
         self.create_subscription(MusicAnalysisMsg, "/music/analysis", self.on_analysis, LATCHED, callback_group=group)
         self.lock = threading.Lock()
 
@@ -70,10 +92,43 @@ class DancePlannerNode(Node):
             except PlanningError as error:
                 self.get_logger().error(f"cannot plan {msg.audio}: {error}")
                 return
-            start = self.get_clock().now().nanoseconds * 1e-9 + float(self.get_parameter("lead_time").value)
-            self.trajectory_pub.publish(trajectory_msg(plan, start, float(self.get_parameter("trajectory_rate_hz").value)))
+            lead_time = float(self.get_parameter("lead_time").value)
+            start = self.get_clock().now().nanoseconds * 1e-9 + lead_time
+            trajectory = trajectory_msg(plan, start, float(self.get_parameter("trajectory_rate_hz").value))
+            self.observed_pub.publish(trajectory)
             self.plan_pub.publish(plan_msg(plan, start))
             self.get_logger().info(f"plan {plan.solver} E={plan.score:.3f}: {' '.join(s.clip for s in plan.segments)}")
+            self.execute(trajectory, lead_time)
+
+    def execute(self, trajectory: JointTrajectory, lead_time: float) -> None:
+        if self.execution == "action":
+            if self.action_client.wait_for_server(timeout_sec=0.5 * lead_time):
+                future = self.action_client.send_goal_async(ExecuteTrajectory.Goal(trajectory=trajectory),
+                                                            feedback_callback=self.on_feedback)
+                future.add_done_callback(self.on_goal_response)
+                return
+            self.get_logger().warning(f"no {EXECUTE_ACTION} server within {0.5 * lead_time:.1f} s: "
+                                      "publishing the trajectory on the topic instead")
+        self.trajectory_pub.publish(trajectory)
+
+    def on_goal_response(self, future: rclpy.task.Future) -> None:
+        handle = future.result()
+        if handle is None or not handle.accepted:
+            self.get_logger().error("the executor refused the dance goal")
+            return
+        handle.get_result_async().add_done_callback(self.on_result)
+
+    def on_feedback(self, message: ExecuteTrajectory.Impl.FeedbackMessage) -> None:
+        feedback = message.feedback
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if now - self.last_feedback_log >= 5.0:
+            self.last_feedback_log = now
+            self.get_logger().info(f"dance {100 * feedback.progress:.0f} % done, tracking error {feedback.tracking_error_max:.3f} rad")
+
+    def on_result(self, future: rclpy.task.Future) -> None:
+        result = future.result().result
+        log = self.get_logger().info if result.outcome == ExecuteTrajectory.Result.SUCCEEDED else self.get_logger().error
+        log(f"dance {OUTCOMES.get(result.outcome, str(result.outcome))}: {result.message}")
 
 
 def main(args: list[str] | None = None) -> None:

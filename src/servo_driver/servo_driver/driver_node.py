@@ -1,32 +1,49 @@
 """The ROS interface shared by mujoco_sim and dynamixel_driver: one DriverInterface over any Backend.
 
-It subscribes dance_controller/joint_trajectory (header stamp = start time), runs the executor
-at ``control_rate`` Hz, publishes /joint_states and /diagnostics, and serves
+It subscribes dance_controller/joint_trajectory (header stamp = start time), serves the
+dance_controller/execute_trajectory action (the same, with feedback and an outcome), runs the
+executor at ``control_rate`` Hz, publishes /joint_states and /diagnostics, and serves
 dance_controller/set_torque (std_srvs/SetBool: torque off only after moving to the rest pose)
 and dance_controller/stop (std_srvs/Trigger: brake and hold). The per-tick rules are the core's
-(controller.ControlLoop); a lost bus is retried every ``RECOVER_PERIOD`` s.
+(controller.ControlLoop), the action's outcome rules too (goals.Goal); a lost bus is retried
+every ``RECOVER_PERIOD`` s. The timers run in the node's default (mutually exclusive) callback
+group, the services in one of their own, goals in threads of their own; all take ``lock`` to
+touch the executor or the backend.
 """
 
 from __future__ import annotations
 
+import threading
+import time
+
 import numpy as np
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.action import ActionServer, CancelResponse
+from rclpy.action.server import ServerGoalHandle
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
+from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 from std_srvs.srv import SetBool, Trigger
 from trajectory_msgs.msg import JointTrajectory
 
 from dance_description import RobotDescription
+from dance_interfaces.action import ExecuteTrajectory
 from servo_driver.backend import Backend, BackendError
 from servo_driver.controller import ControlLoop
 from servo_driver.executor import TrajectoryExecutor
+from servo_driver.goals import Goal, Outcome
 from servo_driver.trajectory import Trajectory, TrajectoryRejected
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 RECOVER_PERIOD = 0.5  # s between reconnection attempts
+FEEDBACK_PERIOD = 0.1  # s between action feedback messages
+
+
 def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
     times = np.array([p.time_from_start.sec + p.time_from_start.nanosec * 1e-9 for p in msg.points])
     positions = np.array([list(p.positions) for p in msg.points], dtype=float).reshape(len(msg.points), -1)
@@ -36,29 +53,41 @@ def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
 
 
 class DriverInterface:
-    def __init__(self, node: Node, backend: Backend, robot: RobotDescription, rate: float) -> None:
+    def __init__(self, node: Node, backend: Backend, robot: RobotDescription, rate: float, publish_clock: bool = False) -> None:
         self.node, self.backend, self.robot = node, backend, robot
         state = backend.read_states()
         self.executor = TrajectoryExecutor(robot.joints, rate, initial=state.position)
         self.loop = ControlLoop(backend, self.executor)
+        self.lock = threading.Lock()
+        self.goals: list[Goal] = []
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
+        # the simulator's time for nodes run with use_sim_time:=true
+        self.clock_pub = node.create_publisher(Clock, "/clock", 10) if publish_clock and backend.simulated else None
+        services = MutuallyExclusiveCallbackGroup()
         self.handles = [
             node.create_subscription(JointTrajectory, "dance_controller/joint_trajectory", self.on_trajectory, LATCHED),
-            node.create_service(SetBool, "dance_controller/set_torque", self.on_torque),
-            node.create_service(Trigger, "dance_controller/stop", self.on_stop),
+            # services in their own group: a control timer that overruns under load must not starve them
+            node.create_service(SetBool, "dance_controller/set_torque", self.on_torque, callback_group=services),
+            node.create_service(Trigger, "dance_controller/stop", self.on_stop, callback_group=services),
             node.create_timer(1.0 / rate, self.tick),
             node.create_timer(1.0, self.publish_diagnostics),
             node.create_timer(RECOVER_PERIOD, self.try_recover),
         ]
+        self.action_server = ActionServer(node, ExecuteTrajectory, "dance_controller/execute_trajectory",
+                                          execute_callback=self.execute_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
+                                          callback_group=ReentrantCallbackGroup())
 
     def destroy(self) -> None:
+        self.action_server.destroy()
         for handle in self.handles:
             kind = type(handle).__name__
             {"Subscription": self.node.destroy_subscription, "Service": self.node.destroy_service,
              "Timer": self.node.destroy_timer}[kind](handle)
         self.node.destroy_publisher(self.joint_pub)
         self.node.destroy_publisher(self.diagnostics_pub)
+        if self.clock_pub is not None:
+            self.node.destroy_publisher(self.clock_pub)
 
     @property
     def stopped(self) -> bool:
@@ -68,17 +97,63 @@ class DriverInterface:
         return self.node.get_clock().now().nanoseconds * 1e-9
 
     def on_trajectory(self, msg: JointTrajectory) -> None:
-        if self.stopped:
-            self.node.get_logger().error("trajectory refused: commanding is stopped after a fault")
-            return
-        try:
-            active = self.executor.submit(trajectory_from_msg(msg), self.now())
-        except TrajectoryRejected as error:
-            self.node.get_logger().error(f"trajectory rejected, holding the pose: {error}")
-            return
+        with self.lock:
+            if self.stopped:
+                self.node.get_logger().error("trajectory refused: commanding is stopped after a fault")
+                return
+            try:
+                active = self.executor.submit(trajectory_from_msg(msg), self.now())
+            except TrajectoryRejected as error:
+                self.node.get_logger().error(f"trajectory rejected, holding the pose: {error}")
+                return
         self.node.get_logger().info(f"trajectory of {active.duration:.1f} s starts in {active.start_time - self.now():.2f} s")
 
+    def execute_goal(self, handle: ServerGoalHandle) -> ExecuteTrajectory.Result:
+        result = ExecuteTrajectory.Result()
+        with self.lock:
+            try:
+                if self.stopped:
+                    raise TrajectoryRejected("commanding is stopped after a fault")
+                goal = Goal.submitted(self.loop, trajectory_from_msg(handle.request.trajectory), self.now())
+            except TrajectoryRejected as error:
+                result.outcome, result.message = Outcome.REJECTED, f"trajectory rejected, holding the pose: {error}"
+                handle.abort()
+                return result
+            self.goals.append(goal)
+        try:
+            while True:
+                with self.lock:
+                    now = self.now()
+                    if handle.is_cancel_requested:
+                        self.executor.stop()
+                        verdict: tuple[Outcome, str] | None = (Outcome.PREEMPTED, "canceled: braking and holding the pose")
+                    else:
+                        verdict = goal.outcome(self.loop, now)
+                    tracking = self.executor.tracking
+                if verdict is not None:
+                    break
+                handle.publish_feedback(ExecuteTrajectory.Feedback(
+                    progress=goal.progress(now), time_from_start=max(0.0, now - goal.trajectory.start_time),
+                    tracking_error_rms=tracking.last_rms, tracking_error_max=tracking.last_max))
+                time.sleep(FEEDBACK_PERIOD)
+        finally:
+            with self.lock:
+                self.goals.remove(goal)
+        result.outcome, result.message = verdict
+        result.tracking_error_max = goal.tracking_error_max
+        if verdict[0] == Outcome.SUCCEEDED:
+            handle.succeed()
+        elif handle.is_cancel_requested:
+            handle.canceled()
+        else:
+            handle.abort()
+        return result
+
     def on_torque(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
+        with self.lock:
+            return self._torque(request, response)
+
+    def _torque(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
         try:
             if request.data:
                 self.executor.reset(self.backend.read_states().position)
@@ -93,26 +168,40 @@ class DriverInterface:
         return response
 
     def on_stop(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
-        self.executor.stop()
+        with self.lock:
+            self.executor.stop()
         response.success, response.message = True, "braking and holding the current pose"
         return response
 
     def tick(self) -> None:
-        state, faults = self.loop.tick(self.now())
+        with self.lock:
+            state, faults = self.loop.tick(self.now())
+            for goal in self.goals:
+                goal.observe(self.loop)
         for fault in faults:
             self.node.get_logger().error(fault.message)
         if state is None:
             return
         if self.backend.simulated:  # hardware time passes by itself; the simulator's is stepped
             self.backend.wait_until(self.backend.now() + self.executor.dt)
+            if self.clock_pub is not None:
+                self.clock_pub.publish(Clock(clock=Time(seconds=self.backend.now()).to_msg()))
         msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),
                          velocity=state.velocity.tolist(), effort=state.effort.tolist())
         msg.header.stamp = self.node.get_clock().now().to_msg()
         self.joint_pub.publish(msg)
 
     def try_recover(self) -> None:
-        if self.loop.try_recover():
+        with self.lock:
+            recovered = self.loop.try_recover()
+        if recovered:
             self.node.get_logger().warning("the bus is back: holding the current pose")
+
+    def _robot_level(self) -> bytes:
+        """ERROR while a fault stops commanding; WARN once faults were seen; else OK."""
+        if self.stopped:
+            return DiagnosticStatus.ERROR
+        return DiagnosticStatus.WARN if self.loop.messages else DiagnosticStatus.OK
 
     def publish_diagnostics(self) -> None:
         array = DiagnosticArray()
@@ -129,7 +218,7 @@ class DriverInterface:
                         KeyValue(key="communication_errors", value=str(servo.communication_errors))]))
         tracking = self.executor.tracking
         array.status.append(DiagnosticStatus(
-            level=DiagnosticStatus.ERROR if self.loop.messages else DiagnosticStatus.OK, name=f"{name}: robot",
+            level=self._robot_level(), name=f"{name}: robot",
             message="; ".join(self.loop.messages[-3:]) or "ok",
             values=[KeyValue(key="tracking_error_rms", value=f"{tracking.last_rms:.4f}"),
                     KeyValue(key="safety_interventions", value=str(self.executor.safety.stats.interventions)),
@@ -139,8 +228,10 @@ class DriverInterface:
 
 
 def spin(node: Node) -> None:
+    executor = MultiThreadedExecutor(num_threads=3)  # the control timer keeps a thread while goals run
+    executor.add_node(node)
     try:
-        rclpy.spin(node)
+        executor.spin()
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:

@@ -21,6 +21,7 @@ from servo_driver.backend import BackendError
 from servo_driver.controller import to_rest
 from servo_driver.driver_node import DriverInterface, spin
 from servo_driver.dynamixel.backend import DynamixelBackend
+from servo_driver.dynamixel.backend_p1 import make_backend
 from servo_driver.dynamixel.config import load_bus_config
 
 AUTOSTART_RETRY = 2.0  # s between configure attempts
@@ -32,7 +33,7 @@ class DynamixelDriverNode(LifecycleNode):
         super().__init__("dynamixel_driver")
         self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
         self.declare_parameter("config", "humanoid20_dynamixel", ParameterDescriptor(
-            description="driver config: a file, or a shipped name (humanoid20_dynamixel, robotis_op3)"))
+            description="driver config: a file, or a shipped name (humanoid20_dynamixel, robotis_op3, humanoid20_mx28_protocol1)"))
         self.declare_parameter("port", "", ParameterDescriptor(description="serial port; empty: the config's"))
         self.declare_parameter("baudrate", 0, ParameterDescriptor(
             description="baud rate; 0: the config's", integer_range=[IntegerRange(from_value=0, to_value=4_500_000, step=1)]))
@@ -62,7 +63,7 @@ class DynamixelDriverNode(LifecycleNode):
             robot = load_robot(self.get_parameter("robot").value)
             bus = load_bus_config(self.get_parameter("config").value, port=self.get_parameter("port").value or None,
                                   baudrate=int(self.get_parameter("baudrate").value) or None)
-            backend = DynamixelBackend(robot, bus)
+            backend = make_backend(robot, bus)
             backend.connect()
             backend.configure()
         except (BackendError, ValueError) as error:
@@ -90,20 +91,25 @@ class DynamixelDriverNode(LifecycleNode):
         interface, backend = self.interface, self.backend
         if interface is None or backend is None:
             return
-        if not interface.stopped:
-            interface.executor.submit(to_rest(self.robot, interface.executor.command), interface.now())
-            while interface.executor.busy:
-                try:
-                    state = backend.read_states()
-                    backend.write_goals(interface.executor.step(interface.now(), state.position))
-                except BackendError as error:
-                    self.get_logger().error(f"cannot reach the rest pose: {error}; torque stays on")
-                    return
-                time.sleep(interface.executor.dt)
-        try:
-            backend.set_torque(False)
-        except BackendError as error:
-            self.get_logger().error(f"torque off failed: {error}")
+        with interface.lock:  # the control timer must not command meanwhile
+            if not interface.stopped and not self._move_to_rest(interface, backend):
+                return
+            try:
+                backend.set_torque(False)
+            except BackendError as error:
+                self.get_logger().error(f"torque off failed: {error}")
+
+    def _move_to_rest(self, interface: DriverInterface, backend: DynamixelBackend) -> bool:
+        interface.executor.submit(to_rest(self.robot, interface.executor.command), interface.now())
+        while interface.executor.busy:
+            try:
+                state = backend.read_states()
+                backend.write_goals(interface.executor.step(interface.now(), state.position))
+            except BackendError as error:
+                self.get_logger().error(f"cannot reach the rest pose: {error}; torque stays on")
+                return False
+            time.sleep(interface.executor.dt)
+        return True
 
     def on_deactivate(self, state: State) -> TransitionCallbackReturn:
         self._rest_then_torque_off()

@@ -46,6 +46,8 @@ class ExecutorState:
     hold: np.ndarray | None = None
     last_step: float | None = None
     watchdog_trips: int = 0
+    generation: int = 0  # counts submit, reset and stop: a goal knows whether it is still the one running
+    ended_by: str = ""  # why the last trajectory ended before its time ("stop", "reset")
     events: deque[str] = field(default_factory=lambda: deque(maxlen=100))  # the latest, for diagnostics
 
 
@@ -86,6 +88,8 @@ class TrajectoryExecutor:
             velocities = np.zeros_like(full)
             velocities[:, index] = checked.velocities
         self.state.active = Trajectory(self.joints.names, checked.times, full, velocities, start)
+        self.state.generation += 1
+        self.state.ended_by = ""
         if self.state.active.end_time < now:
             self.state.events.append("trajectory ends before now: holding its last point")
         return self.state.active
@@ -94,11 +98,15 @@ class TrajectoryExecutor:
         """Forget any trajectory and hold ``position`` (e.g. the measured pose after a reconnection)."""
         self.safety.reset(position)
         self.state.active = None
+        self.state.generation += 1
+        self.state.ended_by = "reset"
         self.state.hold = self.safety.position.copy()
 
     def stop(self) -> None:
         """Drop the trajectory, brake at the acceleration limit and hold where each joint stops."""
         self.state.active = None
+        self.state.generation += 1
+        self.state.ended_by = "stop"
         velocity = self.safety.velocity
         braking = velocity * (np.abs(velocity) / (2.0 * self.joints.acceleration_limit) + self.dt / 2)
         self.state.hold = np.clip(self.command + braking, self.joints.lower, self.joints.upper)

@@ -17,12 +17,15 @@ class MujocoSimNode(Node):
         self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
         self.declare_parameter("control_rate", 100.0, ParameterDescriptor(
             description="executor rate in Hz", floating_point_range=[FloatingPointRange(from_value=10.0, to_value=1000.0, step=0.0)]))
+        self.declare_parameter("publish_clock", False, ParameterDescriptor(
+            description="publish the simulated time on /clock (for nodes run with use_sim_time:=true)"))
         robot = load_robot(self.get_parameter("robot").value)
         # the control timer paces the loop, so physics steps as fast as it can inside each tick
         backend = MujocoBackend(robot=robot, realtime=False)
         backend.connect()
         backend.set_torque(True)
-        self.interface = DriverInterface(self, backend, robot, float(self.get_parameter("control_rate").value))
+        self.interface = DriverInterface(self, backend, robot, float(self.get_parameter("control_rate").value),
+                                         publish_clock=bool(self.get_parameter("publish_clock").value))
 
 
 def main(args: list[str] | None = None) -> None:

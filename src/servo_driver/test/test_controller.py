@@ -1,13 +1,14 @@
-"""The shared control-loop rules (a stand-in backend is enough at this level)."""
+"""The shared control-loop rules and the action's outcome rules (a stand-in backend is enough at this level)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from dance_description import load_robot
-from servo_driver.backend import Backend, BackendError, JointStates
+from servo_driver.backend import Backend, BackendError, Fault, JointStates
 from servo_driver.controller import ControlLoop, execute
 from servo_driver.executor import TrajectoryExecutor
+from servo_driver.goals import Goal, Outcome
 from servo_driver.trajectory import Trajectory
 
 ROBOT = load_robot()
@@ -67,3 +68,52 @@ def test_torque_goes_off_only_once_the_rest_pose_is_reached() -> None:
         assert tick < 1000
     assert np.allclose(backend.position, JOINTS.rest, atol=1e-6)
     assert tick * 0.01 >= (1.5 - JOINTS.rest[JOINTS.index("l_elbow")]) / 0.4 - 1e-9, "the move was slow"
+
+
+# -- the ExecuteTrajectory outcome rules --
+def wave(seconds: float = 1.0) -> Trajectory:
+    target = JOINTS.rest.copy()
+    target[JOINTS.index("r_shoulder_pitch")] += 0.3
+    return Trajectory(JOINTS.names, np.array([0.0, seconds]), np.array([JOINTS.rest, target]))
+
+
+def run(loop: ControlLoop, goal: Goal, until: float, t: float = 0.0) -> tuple[tuple[Outcome, str] | None, float]:
+    verdict = None
+    while t < until and verdict is None:
+        loop.tick(t)
+        goal.observe(loop)
+        t += loop.executor.dt
+        verdict = goal.outcome(loop, t)
+    return verdict, t
+
+
+def loop_on(backend: StandIn) -> ControlLoop:
+    return ControlLoop(backend, TrajectoryExecutor(JOINTS, 100.0, initial=JOINTS.rest))
+
+
+def test_a_goal_that_runs_to_its_end_succeeds_with_its_tracking_error() -> None:
+    loop = loop_on(StandIn())
+    goal = Goal.submitted(loop, wave(), 0.0)
+    verdict, t = run(loop, goal, 5.0)
+    assert verdict is not None and verdict[0] == Outcome.SUCCEEDED and t >= 1.0
+    assert goal.progress(t) == 1.0 and goal.tracking_error_max < 0.05
+
+
+def test_a_newer_trajectory_preempts_and_stop_or_a_fault_aborts() -> None:
+    loop = loop_on(StandIn())
+    first = Goal.submitted(loop, wave(), 0.0)
+    run(loop, first, 0.2)
+    loop.executor.submit(wave(2.0), 0.2)
+    assert first.outcome(loop, 0.3) == (Outcome.PREEMPTED, "replaced by a newer trajectory")
+
+    second = Goal.submitted(loop, wave(), 0.3)
+    loop.executor.stop()
+    verdict = second.outcome(loop, 0.4)
+    assert verdict is not None and verdict[0] == Outcome.ABORTED and "dance_controller/stop" in verdict[1]
+
+    backend = StandIn()
+    loop = loop_on(backend)
+    third = Goal.submitted(loop, wave(), 0.0)
+    backend.report_fault(Fault("bus", "communication", "/dev/ttyUSB0: cable pulled", fatal=True))
+    verdict, _ = run(loop, third, 1.0)
+    assert verdict is not None and verdict[0] == Outcome.ABORTED and "cable pulled" in verdict[1]

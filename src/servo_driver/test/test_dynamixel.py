@@ -12,10 +12,13 @@ from dance_description import load_robot
 from servo_driver.backend import BackendError
 from servo_driver.controller import execute
 from servo_driver.dynamixel import control_table as ct
+from servo_driver.dynamixel import protocol1 as p1
 from servo_driver.dynamixel import protocol2 as p2
 from servo_driver.dynamixel.backend import DynamixelBackend
+from servo_driver.dynamixel.backend_p1 import Protocol1Backend, make_backend
 from servo_driver.dynamixel.config import load_bus_config
 from servo_driver.dynamixel.emulator import BusEmulator
+from servo_driver.dynamixel.models import MODELS
 from servo_driver.dynamixel.units import RAD_PER_TICK, rad_to_ticks, ticks_to_rad
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory
@@ -31,9 +34,8 @@ def bus() -> Iterator[BusEmulator]:
         yield emulator
 
 
-def backend_on(bus: BusEmulator, **kwargs: object) -> DynamixelBackend:
-    config = load_bus_config("humanoid20_dynamixel", port=bus.device)
-    backend = DynamixelBackend(ROBOT, config, **kwargs)  # type: ignore[arg-type]
+def backend_on(bus: BusEmulator, config_name: str = "humanoid20_dynamixel", **kwargs: object) -> DynamixelBackend:
+    backend = make_backend(ROBOT, load_bus_config(config_name, port=bus.device), **kwargs)
     backend.connect()
     backend.configure()
     return backend
@@ -83,28 +85,79 @@ def test_a_port_that_does_not_exist() -> None:
         DynamixelBackend(ROBOT, config).connect()
 
 
-def test_twenty_servo_dance_reaches_the_bus(bus: BusEmulator) -> None:
-    backend = backend_on(bus)
+def dance_on_the_bus(bus: BusEmulator, config_name: str, rate: float) -> None:
+    config = load_bus_config(config_name)
+    backend = backend_on(bus, config_name)
     backend.set_torque(True)
     t = np.arange(0.0, 2.0, 0.02)
     q = np.tile(JOINTS.rest, (t.size, 1))
     q += 0.25 * np.sin(2 * np.pi * t)[:, None] * (JOINTS.upper - JOINTS.lower) / 4
     q = np.clip(q, JOINTS.lower, JOINTS.upper)
     trajectory = Trajectory(JOINTS.names, t, q)
-    executor = TrajectoryExecutor(JOINTS, 100.0, initial=backend.read_states().position)
+    executor = TrajectoryExecutor(JOINTS, rate, initial=backend.read_states().position)
     start = backend.now()
     log = execute(backend, executor, trajectory, settle=0.3)
     times, commanded, measured = log.arrays()
     assert not log.faults
-    for servo in CONFIG.servos:
+    for servo in config.servos:
         j = JOINTS.index(servo.joint)
+        model = MODELS[servo.model]
         goals = bus.goals(servo.id)
-        assert len(goals) >= 150, "one goal a control period"
-        goal_rad = ticks_to_rad(np.array([g for _, g in goals[-len(times):]]), 1.0, 0.0)
-        assert np.max(np.abs(goal_rad - commanded[-len(goal_rad):, j])) < 2 * RAD_PER_TICK
-    assert np.sqrt(np.mean((measured[50:] - commanded[50:]) ** 2)) < 0.08, "the emulated servos follow"
+        assert len(goals) >= 1.5 * rate, "one goal a control period"
+        goal_rad = ticks_to_rad(np.array([g for _, g in goals[-len(times):]]), 1.0, 0.0, model.rad_per_tick, model.center_tick)
+        assert np.max(np.abs(goal_rad - commanded[-len(goal_rad):, j])) < 2 * model.rad_per_tick
+    settled = int(0.5 * rate)
+    assert np.sqrt(np.mean((measured[settled:] - commanded[settled:]) ** 2)) < 0.08, "the emulated servos follow"
     assert times[-1] - start > 2.0
     backend.close()
+
+
+def test_twenty_servo_dance_reaches_the_bus(bus: BusEmulator) -> None:
+    dance_on_the_bus(bus, "humanoid20_dynamixel", 100.0)
+
+
+P1_CONFIG = load_bus_config("humanoid20_mx28_protocol1")
+
+
+@pytest.fixture
+def bus_p1() -> Iterator[BusEmulator]:
+    with BusEmulator({s.id: s.model for s in P1_CONFIG.servos}, baudrate=P1_CONFIG.baudrate) as emulator:
+        assert emulator.protocol == 1.0
+        yield emulator
+
+
+def test_protocol1_dance_reaches_mx28_servos(bus_p1: BusEmulator) -> None:
+    """The second profile: Protocol 1.0 framing (checksum, no sync read) through the real SDK."""
+    dance_on_the_bus(bus_p1, "humanoid20_mx28_protocol1", 50.0)
+    instructions = bus_p1.stats()["instructions"]
+    assert instructions[p1.SYNC_WRITE] >= 75 and instructions[p1.READ] >= 20 * 75  # type: ignore[index]
+
+
+def test_protocol1_hardware_error_comes_with_the_status_packets(bus_p1: BusEmulator) -> None:
+    backend = backend_on(bus_p1, "humanoid20_mx28_protocol1")
+    assert isinstance(backend, Protocol1Backend)
+    assert bus_p1.register(13, p1.RETURN_DELAY_TIME) == 0 and bus_p1.register(13, p1.MOVING_SPEED) == 0
+    bus_p1.set_hardware_error(13, p1.OVERLOAD_ERROR)
+    backend.read_states()
+    assert not backend.faults(), "two readings must agree"
+    backend.read_states()
+    faults = backend.faults()
+    assert faults and faults[0].kind == "overload" and "r_knee (ID 13)" in faults[0].message and faults[0].fatal
+    assert {s.joint: s for s in backend.status()}["r_knee"].voltage == pytest.approx(12.0)
+    backend.close()
+
+
+def test_a_servo_whose_range_cannot_hold_the_joint_limits_is_refused(tmp_path: object) -> None:
+    from pathlib import Path
+
+    text = Path(P1_CONFIG.source).read_text().replace("MX-28", "AX-12A")
+    path = Path(str(tmp_path)) / "ax12.yaml"
+    path.write_text(text)
+    with pytest.raises(BackendError, match=r"joints.l_shoulder_pitch: its limits \[-166, 166\] deg do not fit the AX-12A's 300 deg range at offset 0.00 rad; choose a servo with a wider range"):
+        make_backend(ROBOT, load_bus_config(path))
+    path.write_text(text.replace("protocol: 1.0", "protocol: 2.0"))
+    with pytest.raises(BackendError, match="AX-12A speaks Protocol 1.0, the bus is configured for 2.0"):
+        load_bus_config(path)
 
 
 def test_cable_pulled_is_detected_stops_commanding_and_recovers(bus: BusEmulator) -> None:

@@ -20,6 +20,7 @@ import termios
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 import dynamixel_sdk as sdk
 import numpy as np
@@ -32,7 +33,6 @@ from servo_driver.dynamixel import replies
 from servo_driver.dynamixel.config import BusConfig
 from servo_driver.dynamixel.units import (
     AMPERE_PER_CURRENT_UNIT,
-    RAD_S_PER_VELOCITY_UNIT,
     TORQUE_PER_AMPERE,
     rad_to_ticks,
     ticks_to_rad,
@@ -60,12 +60,21 @@ class DynamixelBackend(Backend):
     poll_group: int = 5  # servos per housekeeping read (one read per cycle)
     missing_after: int = 5  # cycles a servo may miss while the others answer before it is a fault
     warnings: list[str] = field(default_factory=list)
+    TORQUE_ENABLE: ClassVar[ct.Entry] = ct.TORQUE_ENABLE
+    GOAL_POSITION: ClassVar[ct.Entry] = ct.GOAL_POSITION
 
     def __post_init__(self) -> None:
         self.joint_names = self.robot.joints.names
         self.ids, self.direction, self.offset = self.bus.arrays(self.joint_names)
         self._ids = [int(servo_id) for servo_id in self.ids]
         self._index = {servo_id: k for k, servo_id in enumerate(self._ids)}
+        models = self.bus.models(self.joint_names)
+        self._rad_per_tick = np.array([m.rad_per_tick for m in models])
+        self._center = np.array([m.center_tick for m in models])
+        self._max_tick = np.array([m.max_tick for m in models])
+        self._velocity_unit = np.array([m.rad_s_per_velocity_unit for m in models])
+        self._stall_torque = np.array([m.stall_torque for m in models])
+        self._check_ranges(models)
         self.port: sdk.PortHandler | None = None
         self.packet = sdk.PacketHandler(self.bus.protocol)
         n = len(self.joint_names)
@@ -77,12 +86,28 @@ class DynamixelBackend(Backend):
         self._errors = np.zeros(n, dtype=int)
         self._error_seen = np.zeros(n, dtype=int)  # bits of the last poll, not yet confirmed
         self._comm_errors = np.zeros(n, dtype=int)
+        self._port_errors = 0
         self._missed = np.zeros(n, dtype=int)  # consecutive cycles without a reply
-        self._latency = 0.001  # s, the USB latency timer (1 ms where there is none to read)
+        self._latency = 0.016  # s, the USB latency timer (set at connect)
         self._silent_since: float | None = None  # first failed read of the current streak
         self._cycles = 0
         self.lost = False
         self.disabled: set[int] = set()  # servo IDs left out after a hardware error (continue_without)
+
+    def _check_ranges(self, models: list) -> None:
+        """Every joint's limits must map inside its servo's ticks: else goals would be clipped silently."""
+        joints = self.robot.joints
+        for bound in (joints.lower, joints.upper):
+            ticks = self.direction * (bound - self.offset) / self._rad_per_tick + self._center
+            for k in np.flatnonzero((ticks < 0) | (ticks > self._max_tick)):
+                span = np.degrees((self._max_tick[k] + 1) * self._rad_per_tick[k])
+                width = np.degrees(joints.upper[k] - joints.lower[k])
+                fix = ("choose a servo with a wider range" if width > span else
+                       f"set offset to {(joints.lower[k] + joints.upper[k]) / 2:.2f} rad to centre it")
+                raise BackendError(
+                    f"{self.bus.source}: joints.{self.joint_names[k]}: its limits [{np.degrees(joints.lower[k]):.0f}, "
+                    f"{np.degrees(joints.upper[k]):.0f}] deg do not fit the {models[k].name}'s {span:.0f} deg range "
+                    f"at offset {self.offset[k]:.2f} rad; {fix}")
 
     # -- set-up --
     def connect(self) -> None:
@@ -97,7 +122,8 @@ class DynamixelBackend(Backend):
         if not opened:
             raise BackendError(f"cannot open serial port {port} at {self.bus.baudrate} baud")
         latency = latency_timer_ms(port)
-        self._latency = (latency or 1) / 1000.0
+        # where there is no latency timer to read (a pty, a non-FTDI adapter) assume the SDK's 16 ms
+        self._latency = (latency if latency is not None else sdk.port_handler.LATENCY_TIMER) / 1000.0
         if latency is not None and latency > 1:
             name = Path(os.path.realpath(port)).name
             self.warnings.append(f"USB latency timer of {port} is {latency} ms (1 ms wanted for 100 Hz control); fix: "
@@ -124,7 +150,10 @@ class DynamixelBackend(Backend):
         missing, wrong = [], []
         for servo in self.bus.servos:
             for _ in range(SETUP_TRIES):
-                model, result, _ = self.packet.ping(port, servo.id)
+                try:
+                    model, result, _ = self.packet.ping(port, servo.id)
+                except IndexError:  # the SDK's Protocol 1.0 ping took a late, shorter reply for its model read
+                    model, result = 0, sdk.COMM_RX_CORRUPT
                 if result == sdk.COMM_SUCCESS:
                     break
             if result != sdk.COMM_SUCCESS:
@@ -134,22 +163,26 @@ class DynamixelBackend(Backend):
         if missing or wrong:
             parts = ([f"no answer from {', '.join(missing)}"] if missing else []) + wrong
             raise BackendError(f"{self.bus.port}: {'; '.join(parts)}")
+        self._set_up_servos()
+        self._make_groups()
+        self.read_states()
+        for reader, entry, group in self._housekeeping_reads:
+            self._poll(reader, entry, group)
+
+    def _set_up_servos(self) -> None:
+        """With torque off: position control, no return delay, no profile (the executor shapes the motion)."""
         for servo in self.bus.servos:
             self._write(servo.id, ct.TORQUE_ENABLE, 0)
             self._write(servo.id, ct.RETURN_DELAY_TIME, self.bus.return_delay_time)
             self._write(servo.id, ct.OPERATING_MODE, ct.POSITION_CONTROL_MODE)
             self._write(servo.id, ct.PROFILE_ACCELERATION, 0)
             self._write(servo.id, ct.PROFILE_VELOCITY, 0)
-        self._make_groups()
-        self.read_states()
-        for reader, entry, group in self._housekeeping_reads:
-            self._poll(reader, entry, group)
 
     def _make_groups(self) -> None:
         """The SDK's group packets are bound to one port handler: made anew after a reconnection."""
         port = self._port()
-        self._goal_writer = sdk.GroupSyncWrite(port, self.packet, ct.GOAL_POSITION.address, ct.GOAL_POSITION.size)
-        self._torque_writer = sdk.GroupSyncWrite(port, self.packet, ct.TORQUE_ENABLE.address, 1)
+        self._goal_writer = sdk.GroupSyncWrite(port, self.packet, self.GOAL_POSITION.address, self.GOAL_POSITION.size)
+        self._torque_writer = sdk.GroupSyncWrite(port, self.packet, self.TORQUE_ENABLE.address, 1)
         self._state_reader = sdk.GroupSyncRead(port, self.packet, ct.STATE_BLOCK.address, ct.STATE_BLOCK.size)
         self._housekeeping_reads: list[tuple[sdk.GroupSyncRead, ct.Entry, list[int]]] = []
         ids = [int(i) for i in self.ids]
@@ -169,8 +202,16 @@ class DynamixelBackend(Backend):
             self.lost = True
             self.report_fault(Fault("bus", "communication", f"{self.bus.port}: {why}; commanding stopped", fatal=True))
 
+    def _port_error(self, error: Exception, what: str) -> None:
+        """A vanished device loses the bus at once. A port error while the device is still there
+        (pyserial's "readiness to read but no data" under load) is one failed exchange: the bus
+        is lost only if they go on for ``lost_after`` (the streak of failed reads)."""
+        self._port_errors += 1
+        if not os.path.exists(self.bus.port):
+            self._lose(f"port error during {what} ({error}); the device is gone")
+
     def _sync_write(self, writer: sdk.GroupSyncWrite, values: dict[int, list[int]], what: str) -> int:
-        """One GroupSyncWrite to every servo still in use; a port error loses the bus."""
+        """One GroupSyncWrite to every servo still in use."""
         writer.clearParam()
         for servo_id, data in values.items():
             if servo_id not in self.disabled:
@@ -178,8 +219,10 @@ class DynamixelBackend(Backend):
         try:
             return int(writer.txPacket())
         except PORT_ERRORS as error:
-            self._lose(f"port error during {what} ({error})")
-            raise BackendError(f"{self.bus.port}: {what} failed: {error}") from None
+            self._port_error(error, what)
+            if self.lost:
+                raise BackendError(f"{self.bus.port}: {what} failed: {error}") from None
+            return int(sdk.COMM_TX_FAIL)
 
     def set_torque(self, enabled: bool) -> None:
         what = f"torque {'on' if enabled else 'off'}"
@@ -190,12 +233,12 @@ class DynamixelBackend(Backend):
     def write_goals(self, positions: np.ndarray) -> None:
         if self.lost:
             raise BackendError(f"{self.bus.port}: the bus is lost; not commanding")
-        ticks = rad_to_ticks(positions, self.direction, self.offset)
-        goals = {int(i): list(int(t).to_bytes(4, "little")) for i, t in zip(self.ids, ticks)}
+        ticks = rad_to_ticks(positions, self.direction, self.offset, self._rad_per_tick, self._center, self._max_tick)
+        size = self.GOAL_POSITION.size
+        goals = {int(i): list(int(t).to_bytes(size, "little")) for i, t in zip(self.ids, ticks)}
         result = self._sync_write(self._goal_writer, goals, "goal write")
         if result != sdk.COMM_SUCCESS:
-            self._lose(f"goal write failed: {self.packet.getTxRxResult(result)}")
-            return
+            return  # the next reads tell a dead bus from a dropped packet
         self._housekeeping()
 
     def _housekeeping(self) -> None:
@@ -205,7 +248,7 @@ class DynamixelBackend(Backend):
         try:
             self._poll(reader, entry, group)
         except PORT_ERRORS as error:
-            self._lose(f"port error ({error})")
+            self._port_error(error, "housekeeping read")
 
     def _group_read(self, reader: sdk.GroupSyncRead, ids: list[int], size: int) -> dict[int, tuple[int, bytes]]:
         """Send one GroupSyncRead; the replies that came, by servo ID (the disabled left out)."""
@@ -216,13 +259,25 @@ class DynamixelBackend(Backend):
                                         self.bus.return_delay_time * 2e-6, self._latency)
         return replies.collect(self.packet, self._port(), wanted, size, timeout)
 
+    def _read_replies(self) -> dict[int, tuple[int, bytes]]:
+        """(status error byte, state block) of every servo that answered this cycle."""
+        return self._group_read(self._state_reader, self._ids, ct.STATE_BLOCK.size)
+
+    def _decode(self, k: int, error: int, data: bytes) -> None:
+        def field_(entry: ct.Entry) -> int:
+            offset = entry.address - ct.STATE_BLOCK.address
+            return int.from_bytes(data[offset: offset + entry.size], "little", signed=True)
+
+        self._position[k] = ticks_to_rad(field_(ct.PRESENT_POSITION), self.direction[k], self.offset[k], self._rad_per_tick[k], self._center[k])
+        self._velocity[k] = field_(ct.PRESENT_VELOCITY) * self._velocity_unit[k] / self.direction[k]
+        self._effort[k] = field_(ct.PRESENT_CURRENT) * AMPERE_PER_CURRENT_UNIT * TORQUE_PER_AMPERE / self.direction[k]
+
     def read_states(self) -> JointStates:
         now = time.monotonic()
-        block = ct.STATE_BLOCK
         try:
-            got = self._group_read(self._state_reader, self._ids, block.size)
+            got = self._read_replies()
         except PORT_ERRORS as error:
-            self._lose(f"port error ({error})")
+            self._port_error(error, "state read")
             got = {}
         for k, servo_id in enumerate(self._ids):
             if servo_id in self.disabled:
@@ -232,15 +287,7 @@ class DynamixelBackend(Backend):
                 self._missed[k] += 1
                 continue
             self._missed[k] = 0
-            data = got[servo_id][1]
-
-            def field_(entry: ct.Entry, data: bytes = data) -> int:
-                offset = entry.address - block.address
-                return int.from_bytes(data[offset: offset + entry.size], "little", signed=True)
-
-            self._position[k] = ticks_to_rad(field_(ct.PRESENT_POSITION), self.direction[k], self.offset[k])
-            self._velocity[k] = field_(ct.PRESENT_VELOCITY) * RAD_S_PER_VELOCITY_UNIT / self.direction[k]
-            self._effort[k] = field_(ct.PRESENT_CURRENT) * AMPERE_PER_CURRENT_UNIT * TORQUE_PER_AMPERE / self.direction[k]
+            self._decode(k, *got[servo_id])
         if got:
             self._silent_since = None
             self._check_missing()
@@ -278,9 +325,13 @@ class DynamixelBackend(Backend):
         # this one after a timeout (the SDK checks the ID, not the length)
         confirmed, self._error_seen[k] = bits if bits == self._error_seen[k] else 0, bits
         if confirmed and not self._errors[k]:
-            names = ct.error_names(confirmed)
+            names = self._error_names(confirmed)
             self._servo_fault(k, names[0] if names else "hardware_error", f"hardware error {', '.join(names) or confirmed}")
         self._errors[k] = confirmed
+
+    @staticmethod
+    def _error_names(bits: int) -> list[str]:
+        return ct.error_names(bits)
 
     def now(self) -> float:
         return time.monotonic()

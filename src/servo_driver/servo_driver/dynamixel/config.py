@@ -9,7 +9,9 @@ import numpy as np
 import yaml
 
 from servo_driver.backend import BackendError
-from servo_driver.dynamixel.control_table import BAUD_RATES, MODEL_NUMBERS
+from servo_driver.dynamixel import protocol1 as p1
+from servo_driver.dynamixel.control_table import BAUD_RATES
+from servo_driver.dynamixel.models import MODELS, Model
 
 CONFIG_DIR = Path(__file__).resolve().parents[2] / "config"
 
@@ -37,6 +39,10 @@ class BusConfig:
     def ids(self) -> list[int]:
         return [s.id for s in self.servos]
 
+    def models(self, joints: tuple[str, ...]) -> list[Model]:
+        by_joint = {s.joint: s for s in self.servos}
+        return [MODELS[by_joint[j].model] for j in joints]
+
     def arrays(self, joints: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         by_joint = {s.joint: s for s in self.servos}
         missing = [j for j in joints if j not in by_joint]
@@ -63,19 +69,24 @@ def load_bus_config(path: str | Path, port: str | None = None, baudrate: int | N
         return mapping[key]
 
     protocol = float(raw.get("protocol", 2.0))
-    if protocol != 2.0:
-        raise BackendError(f"{path}: protocol: only 2.0 (X series) is supported so far, got {protocol}")
+    if protocol not in (1.0, 2.0):
+        raise BackendError(f"{path}: protocol: expected 2.0 (X series) or 1.0 (AX, MX), got {protocol}")
     rate = int(baudrate or need(raw, "baudrate", "top level"))  # type: ignore[call-overload]
-    if rate not in BAUD_RATES:
-        raise BackendError(f"{path}: baudrate {rate} is not a Dynamixel rate ({', '.join(map(str, BAUD_RATES))})")
+    rates = BAUD_RATES if protocol == 2.0 else p1.BAUD_RATES
+    if rate not in rates:
+        raise BackendError(f"{path}: baudrate {rate} is not a Protocol {protocol} rate ({', '.join(map(str, rates))})")
     servos = []
     joints = need(raw, "joints", "top level")
     if not isinstance(joints, dict):
         raise BackendError(f"{path}: joints: expected a mapping joint: {{id, model, direction, offset}}")
     for joint, entry in joints.items():
         model = str(need(entry, "model", f"joints.{joint}"))
-        if model not in MODEL_NUMBERS:
-            raise BackendError(f"{path}: joints.{joint}.model: unknown model {model!r}; known: {', '.join(MODEL_NUMBERS)}")
+        if model not in MODELS:
+            raise BackendError(f"{path}: joints.{joint}.model: unknown model {model!r}; known: {', '.join(MODELS)}")
+        if MODELS[model].protocol != protocol:
+            same = ", ".join(n for n, m in MODELS.items() if m.protocol == protocol)
+            raise BackendError(f"{path}: joints.{joint}.model: {model} speaks Protocol {MODELS[model].protocol}, "
+                               f"the bus is configured for {protocol} ({same})")
         direction = int(entry.get("direction", 1))
         if direction not in (-1, 1):
             raise BackendError(f"{path}: joints.{joint}.direction: expected 1 or -1, got {direction}")

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from servo_driver.dynamixel.models import MODELS
+
 
 @dataclass(frozen=True)
 class Entry:
@@ -48,7 +50,7 @@ STATE_BLOCK = Entry(PRESENT_CURRENT.address, PRESENT_POSITION.address + PRESENT_
 HEALTH_BLOCK = Entry(PRESENT_INPUT_VOLTAGE.address, PRESENT_TEMPERATURE.address + 1 - PRESENT_INPUT_VOLTAGE.address)
 
 POSITION_CONTROL_MODE = 3
-MODEL_NUMBERS = {"XM430-W350": 1020, "XM430-W210": 1030, "XH430-W350": 1010, "XM540-W270": 1120}
+MODEL_NUMBERS = {name: m.number for name, m in MODELS.items()}
 BAUD_RATES = {9600: 0, 57600: 1, 115200: 2, 1000000: 3, 2000000: 4, 3000000: 5, 4000000: 6, 4500000: 7}
 
 # hardware error status bits

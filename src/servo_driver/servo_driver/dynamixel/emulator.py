@@ -1,7 +1,8 @@
-"""A Dynamixel Protocol 2.0 bus on a pseudo-terminal, for tests and for trying a config without
-hardware (``dance emulate-bus --config CONFIG``).
+"""A Dynamixel bus on a pseudo-terminal, for tests and for trying a config without hardware
+(``dance emulate-bus --config CONFIG``).
 
-Servos are XM430-W350 control tables that move toward their goal at a bounded speed. Each
+Protocol 2.0 servos are XM430-W350 control tables, Protocol 1.0 servos AX/MX ones
+(emulator_p1.py); both move toward their goal at a bounded speed. Each
 instruction costs its bytes' time on the bus at the configured baud rate (10 bits a byte), each
 reply the servo's return delay plus its bytes' time. Faults can be injected: a servo missing or
 silent, corrupted replies, hardware error bits, and the cable pulled (the device disappears) and
@@ -24,7 +25,11 @@ from multiprocessing.connection import Connection
 from pathlib import Path
 
 from servo_driver.dynamixel import control_table as ct
+from servo_driver.dynamixel import emulator_p1
+from servo_driver.dynamixel import protocol1 as p1
 from servo_driver.dynamixel import protocol2 as p2
+from servo_driver.dynamixel.emulator_p1 import EmulatedServo1
+from servo_driver.dynamixel.models import MODELS
 from servo_driver.dynamixel.units import RAD_PER_TICK, RAD_S_PER_VELOCITY_UNIT
 
 FIRMWARE = 48
@@ -38,6 +43,7 @@ class EmulatedServo:
     table: bytearray = field(default_factory=lambda: bytearray(ct.TABLE_SIZE))
     position: float = 2048.0  # ticks, continuous
     silent: bool = False
+    GOAL: ct.Entry = ct.GOAL_POSITION
 
     def __post_init__(self) -> None:
         self.set(ct.MODEL_NUMBER, self.model_number)
@@ -90,6 +96,18 @@ class EmulatedServo:
     def error_byte(self) -> int:
         return p2.ALERT if self.get(ct.HARDWARE_ERROR_STATUS) else 0
 
+    @property
+    def return_delay(self) -> float:
+        return self.get(ct.RETURN_DELAY_TIME) * 2e-6
+
+    def inject_error(self, bits: int) -> None:
+        self.set(ct.HARDWARE_ERROR_STATUS, bits)
+        self.set(ct.TORQUE_ENABLE, 0)
+        if bits & ct.OVERHEATING_ERROR:
+            self.set(ct.PRESENT_TEMPERATURE, 81)
+        if bits & ct.INPUT_VOLTAGE_ERROR:
+            self.set(ct.PRESENT_INPUT_VOLTAGE, 90)
+
 
 class BusEmulator:
     """``with BusEmulator({1: "XM430-W350", ...}, baudrate=1_000_000) as bus: bus.device``.
@@ -98,10 +116,14 @@ class BusEmulator:
     the driver's interpreter (and its GIL). The methods below reach it over a pipe.
     """
 
-    def __init__(self, servos: dict[int, str], baudrate: int = 1_000_000, folder: str | None = None) -> None:
+    def __init__(self, servos: dict[int, str], baudrate: int = 1_000_000, folder: str | None = None,
+                 protocol: float | None = None) -> None:
         self.device = str(Path(folder or tempfile.mkdtemp(prefix="dxl-bus-")) / "ttyDXL")
         self._servos = dict(servos)
         self.baudrate = baudrate
+        # the models' protocol (a bus speaks one)
+        protocols = {MODELS[m].protocol for m in servos.values()}
+        self.protocol = protocol if protocol is not None else (protocols.pop() if len(protocols) == 1 else 2.0)
         self._process: multiprocessing.process.BaseProcess | None = None
         self._conn: Connection | None = None
 
@@ -115,7 +137,7 @@ class BusEmulator:
     def start(self) -> None:
         context = multiprocessing.get_context("fork")
         parent, child = context.Pipe()
-        self._process = context.Process(target=_run_bus, args=(self._servos, self.baudrate, self.device, child), daemon=True)
+        self._process = context.Process(target=_run_bus, args=(self._servos, self.baudrate, self.device, child, self.protocol), daemon=True)
         self._process.start()
         self._conn = parent
         if not self._conn.poll(5.0) or self._conn.recv() != "ready":
@@ -170,14 +192,16 @@ class BusEmulator:
         return dict(self._call("stats"))  # type: ignore[call-overload]
 
 
-def _run_bus(servos: dict[int, str], baudrate: int, device: str, conn: Connection) -> None:
-    bus = _Bus(servos, baudrate, device)
+def _run_bus(servos: dict[int, str], baudrate: int, device: str, conn: Connection, protocol: float) -> None:
+    bus = _Bus(servos, baudrate, device, protocol)
     bus.serve(conn)
 
 
 class _Bus:
-    def __init__(self, servos: dict[int, str], baudrate: int, device: str) -> None:
-        self.servos = {i: EmulatedServo(i, ct.MODEL_NUMBERS[m]) for i, m in servos.items()}
+    def __init__(self, servos: dict[int, str], baudrate: int, device: str, protocol: float = 2.0) -> None:
+        self.protocol = protocol
+        self.servos: dict[int, EmulatedServo | EmulatedServo1] = {
+            i: EmulatedServo(i, ct.MODEL_NUMBERS[m]) if protocol == 2.0 else EmulatedServo1(i, MODELS[m]) for i, m in servos.items()}
         self.baudrate = baudrate
         self.device = device
         self.goal_log: list[tuple[float, int, int]] = []
@@ -195,7 +219,7 @@ class _Bus:
         tty.setraw(slave)
         tty.setraw(master)
         self._master, self._slave = master, slave
-        self.parser = p2.Parser()  # a new cable: nothing half-received survives
+        self.parser: p2.Parser | p1.Parser = p2.Parser() if self.protocol == 2.0 else p1.Parser()  # a new cable: nothing half-received survives
         link = Path(self.device)
         if link.is_symlink() or link.exists():
             link.unlink()
@@ -229,13 +253,7 @@ class _Bus:
         return {"instructions": dict(self.instructions), "bus_seconds": self.bus_seconds}
 
     def set_hardware_error(self, servo_id: int, bits: int) -> None:
-        servo = self.servos[servo_id]
-        servo.set(ct.HARDWARE_ERROR_STATUS, bits)
-        servo.set(ct.TORQUE_ENABLE, 0)
-        if bits & ct.OVERHEATING_ERROR:
-            servo.set(ct.PRESENT_TEMPERATURE, 81)
-        if bits & ct.INPUT_VOLTAGE_ERROR:
-            servo.set(ct.PRESENT_INPUT_VOLTAGE, 90)
+        self.servos[servo_id].inject_error(bits)
 
     def corrupt(self, replies: int) -> None:
         self.corrupt_replies = replies
@@ -258,13 +276,13 @@ class _Bus:
         while time.perf_counter() < self._bus_clock:  # sub-millisecond: spin (this process is the bus)
             pass
 
-    def _send(self, servo: EmulatedServo, data: bytes) -> None:
+    def _send(self, servo: EmulatedServo | EmulatedServo1, data: bytes) -> None:
         if self._master is None:
             return
         if self.corrupt_replies > 0:
             self.corrupt_replies -= 1
             data = data[:-3] + bytes([data[-3] ^ 0x5A]) + data[-2:]
-        self._wait(servo.get(ct.RETURN_DELAY_TIME) * 2e-6 + self._byte_time(len(data)))
+        self._wait(servo.return_delay + self._byte_time(len(data)))
         try:
             os.write(self._master, data)
         except OSError:
@@ -301,11 +319,14 @@ class _Bus:
                     if frame[0] == "crc":
                         continue  # a servo ignores a packet whose CRC fails
                     servo_id, instruction, params = frame
-                    self._wait(self._byte_time(len(params) + 10))
+                    self._wait(self._byte_time(len(params) + (10 if self.protocol == 2.0 else 6)))
                     self.instructions[instruction] = self.instructions.get(instruction, 0) + 1
-                    self._handle(servo_id, instruction, params)
+                    if self.protocol == 2.0:
+                        self._handle(servo_id, instruction, params)
+                    else:
+                        emulator_p1.handle(self._targets, self._send, self._log_goal_now, servo_id, instruction, params)
 
-    def _targets(self, servo_id: int) -> list[EmulatedServo]:
+    def _targets(self, servo_id: int) -> list:
         if servo_id == p2.BROADCAST:
             return [s for s in self.servos.values() if not s.silent]
         servo = self.servos.get(servo_id)
@@ -364,7 +385,10 @@ class _Bus:
             for servo in self._targets(servo_id):
                 self._send(servo, p2.status(servo.id, p2.ERR_INSTRUCTION))
 
-    def _log_goal(self, now: float, servo: EmulatedServo, address: int, data: bytes) -> None:
-        start, end = ct.GOAL_POSITION.address, ct.GOAL_POSITION.address + ct.GOAL_POSITION.size
+    def _log_goal_now(self, servo: EmulatedServo1, address: int, data: bytes) -> None:
+        self._log_goal(time.monotonic(), servo, address, data)
+
+    def _log_goal(self, now: float, servo: EmulatedServo | EmulatedServo1, address: int, data: bytes) -> None:
+        start, end = servo.GOAL.address, servo.GOAL.address + servo.GOAL.size
         if address <= start and address + len(data) >= end:
-            self.goal_log.append((now, servo.id, servo.get(ct.GOAL_POSITION)))
+            self.goal_log.append((now, servo.id, servo.get(servo.GOAL)))

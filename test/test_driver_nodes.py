@@ -1,0 +1,170 @@
+"""mujoco_sim and dynamixel_driver (on the bus emulator) through their ROS interface, on real rclpy:
+the same client code drives either. The ExecuteTrajectory action (feedback, outcomes), the
+torque and stop services, and /diagnostics during faults."""
+
+from __future__ import annotations
+
+import contextlib
+import time
+from collections.abc import Iterator
+from typing import Any
+
+import numpy as np
+import pytest
+from ros_graph import select
+from test_graph import wait_for
+
+from dance_description import load_robot
+
+JOINTS = load_robot().joints
+ARM = JOINTS.index("r_shoulder_pitch")
+
+
+@contextlib.contextmanager
+def driver(ros_graph: Any, name: str) -> Iterator[Any]:
+    """Start one driver node; yields the bus emulator for dynamixel_driver, None for mujoco_sim."""
+    if name == "mujoco_sim":
+        ros_graph.start(select(["mujoco_sim"]), {})
+        yield None
+        return
+    from servo_driver.dynamixel.config import load_bus_config
+    from servo_driver.dynamixel.emulator import BusEmulator
+
+    config = load_bus_config("humanoid20_dynamixel")
+    with BusEmulator({s.id: s.model for s in config.servos}, baudrate=config.baudrate) as bus:
+        ros_graph.start(select(["dynamixel_driver"], sim=False), {"port": bus.device, "baudrate": str(config.baudrate)})
+        yield bus
+
+
+class Client:
+    """What any user of the driver interface writes: the action, the services, the topics."""
+
+    def __init__(self, node: Any) -> None:
+        from diagnostic_msgs.msg import DiagnosticArray
+        from rclpy.action import ActionClient
+        from sensor_msgs.msg import JointState
+        from std_srvs.srv import SetBool, Trigger
+
+        from dance_interfaces.action import ExecuteTrajectory
+
+        self.node = node
+        self.action = ActionClient(node, ExecuteTrajectory, "/dance_controller/execute_trajectory")
+        self.torque = node.create_client(SetBool, "/dance_controller/set_torque")
+        self.stop = node.create_client(Trigger, "/dance_controller/stop")
+        self.states: list[np.ndarray] = []
+        self.diagnostics: list[DiagnosticArray] = []
+        self.feedback: list[Any] = []
+        node.create_subscription(JointState, "/joint_states", lambda m: self.states.append(np.array(m.position)), 50)
+        node.create_subscription(DiagnosticArray, "/diagnostics", self.diagnostics.append, 10)
+
+    def wait(self, future: Any, timeout: float = 30.0) -> Any:
+        assert wait_for(self.node, future.done, timeout), "no answer in time"
+        return future.result()
+
+    def trajectory(self, offset: float, seconds: float = 1.5, delay: float = 0.3, nan: bool = False) -> Any:
+        """Raise the right arm by ``offset`` rad from the rest pose over ``seconds``, ``delay`` s from now."""
+        from builtin_interfaces.msg import Duration
+        from rclpy.duration import Duration as RosDuration
+        from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+        msg = JointTrajectory(joint_names=list(JOINTS.names))
+        msg.header.stamp = (self.node.get_clock().now() + RosDuration(seconds=delay)).to_msg()
+        target = JOINTS.rest.copy()
+        target[ARM] += offset
+        if nan:
+            target[ARM] = float("nan")
+        for t, q in ((0.0, JOINTS.rest), (seconds, target)):
+            msg.points.append(JointTrajectoryPoint(positions=q.tolist(), time_from_start=Duration(sec=int(t), nanosec=int(t % 1 * 1e9))))
+        return msg
+
+    def send(self, trajectory: Any) -> Any:
+        from dance_interfaces.action import ExecuteTrajectory
+
+        handle = self.wait(self.action.send_goal_async(ExecuteTrajectory.Goal(trajectory=trajectory), feedback_callback=self.feedback.append))
+        assert handle.accepted
+        return handle
+
+    def result(self, handle: Any, timeout: float = 30.0) -> Any:
+        return self.wait(handle.get_result_async(), timeout).result
+
+    def robot_status(self) -> list[Any]:
+        return [s for d in self.diagnostics for s in d.status if s.name.endswith(": robot")]
+
+
+@pytest.mark.parametrize("name", ["mujoco_sim", "dynamixel_driver"])
+def test_the_same_client_drives_either_driver(ros_graph: Any, ros_node: Any, name: str) -> None:
+    from diagnostic_msgs.msg import DiagnosticStatus
+    from std_srvs.srv import SetBool, Trigger
+
+    from dance_interfaces.action import ExecuteTrajectory
+
+    Result = ExecuteTrajectory.Result
+    client = Client(ros_node)
+    with driver(ros_graph, name):
+        assert client.action.wait_for_server(timeout_sec=60.0), ros_graph.log(name)[-2000:]
+        assert wait_for(ros_node, lambda: len(client.states) > 20, 30.0)
+        assert wait_for(ros_node, lambda: abs(client.states[-1][ARM] - JOINTS.rest[ARM]) < 0.03, 15.0), "at rest first"
+
+        rejected = client.result(client.send(client.trajectory(0.4, nan=True)))
+        assert rejected.outcome == Result.REJECTED and "NaN" in rejected.message, rejected.message
+
+        done = client.result(client.send(client.trajectory(0.4)))
+        assert done.outcome == Result.SUCCEEDED, done.message
+        assert client.feedback and max(f.feedback.progress for f in client.feedback) > 0.5
+        assert wait_for(ros_node, lambda: abs(client.states[-1][ARM] - (JOINTS.rest[ARM] + 0.4)) < 0.05, 5.0), "the arm is up"
+        assert done.tracking_error_max < 0.3
+
+        first = client.send(client.trajectory(0.0, seconds=3.0))
+        second = client.send(client.trajectory(0.2, seconds=3.0))
+        assert client.result(first).outcome == Result.PREEMPTED
+        assert client.wait(second.cancel_goal_async()) is not None
+        canceled = client.result(second)
+        assert canceled.outcome == Result.PREEMPTED and "canceled" in canceled.message
+
+        third = client.send(client.trajectory(0.3, seconds=3.0, delay=0.0))
+        time.sleep(0.5)
+        stopped = client.wait(client.stop.call_async(Trigger.Request()))
+        assert stopped.success
+        aborted = client.result(third)
+        assert aborted.outcome == Result.ABORTED and "dance_controller/stop" in aborted.message
+        held = client.states[-1][ARM]
+        wait_for(ros_node, lambda: False, 1.0)
+        assert abs(client.states[-1][ARM] - held) < 0.05, "after stop the pose is held"
+
+        off = client.wait(client.torque.call_async(SetBool.Request(data=False)))
+        assert off.success and "rest pose" in off.message
+        assert wait_for(ros_node, lambda: abs(client.states[-1][ARM] - JOINTS.rest[ARM]) < 0.03, 15.0), "back at rest"
+        assert all(s.level == DiagnosticStatus.OK for s in client.robot_status()[-3:]), [s.message for s in client.robot_status()[-3:]]
+        assert all(ros_graph.alive().values())
+
+
+def test_diagnostics_report_faults_and_recovery_on_the_bus(ros_graph: Any, ros_node: Any) -> None:
+    from diagnostic_msgs.msg import DiagnosticStatus
+
+    from dance_interfaces.action import ExecuteTrajectory
+    from servo_driver.dynamixel import control_table as ct
+
+    client = Client(ros_node)
+    with driver(ros_graph, "dynamixel_driver") as bus:
+        assert client.action.wait_for_server(timeout_sec=60.0), ros_graph.log("dynamixel_driver")[-2000:]
+        handle = client.send(client.trajectory(0.3, seconds=4.0, delay=0.0))
+        time.sleep(0.5)
+        bus.unplug()
+        aborted = client.result(handle)
+        assert aborted.outcome == ExecuteTrajectory.Result.ABORTED and "commanding stopped" in aborted.message, aborted.message
+        assert wait_for(ros_node, lambda: any(s.level == DiagnosticStatus.ERROR for s in client.robot_status()), 5.0)
+        assert "ttyDXL" in client.robot_status()[-1].message
+        bus.replug()
+        assert wait_for(ros_node, lambda: client.robot_status()[-1].level == DiagnosticStatus.WARN, 10.0), "back, with the fault on record"
+        assert "the bus is back" in ros_graph.log("dynamixel_driver")
+
+        bus.set_hardware_error(13, ct.OVERHEATING_ERROR)
+
+        def knee_reported() -> bool:
+            return any(s.hardware_id == "r_knee" and s.level == DiagnosticStatus.ERROR
+                       and {v.key: v.value for v in s.values}["error_bits"] == str(ct.OVERHEATING_ERROR)
+                       for d in client.diagnostics[-2:] for s in d.status)
+
+        assert wait_for(ros_node, knee_reported, 10.0), "the overheating servo is on /diagnostics"
+        assert client.robot_status()[-1].level == DiagnosticStatus.ERROR, "stop_all: commanding stops"
+        assert all(ros_graph.alive().values())
