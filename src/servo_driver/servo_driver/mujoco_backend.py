@@ -9,6 +9,7 @@ It watches for a fall (torso below ``fall_height`` of its standing height, or ti
 from __future__ import annotations
 
 import math
+import os
 import time
 from dataclasses import dataclass, field
 
@@ -37,6 +38,7 @@ class MujocoBackend(Backend):
     realtime: bool = False
     fall_height: float = 0.6  # fraction of the standing torso height
     fall_tilt: float = 0.8  # rad
+    viewer: bool = False  # MuJoCo's interactive viewer, synced every control period (needs a display)
 
     def __post_init__(self) -> None:
         self.joint_names = self.robot.joints.names
@@ -45,6 +47,7 @@ class MujocoBackend(Backend):
         self.report = BalanceReport()
         self._wall_start = 0.0
         self._torque = True
+        self._viewer: object | None = None
 
     # -- Backend interface --
     def connect(self) -> None:
@@ -62,6 +65,17 @@ class MujocoBackend(Backend):
         self._floor = m.geom("floor").id
         self._kp = m.actuator_gainprm[self._actuator, 0].copy()
         self.reset(self.robot.joints.rest)
+        self._viewer = self._open_viewer() if self.viewer else None
+
+    def _open_viewer(self) -> object:
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise BackendError("the MuJoCo viewer needs a display (DISPLAY is not set); run headless without viewer")
+        import mujoco.viewer
+
+        try:
+            return mujoco.viewer.launch_passive(self.model, self.data)
+        except Exception as error:  # GLFW reports a missing display or GL driver in many ways
+            raise BackendError(f"the MuJoCo viewer cannot open: {error}") from None
 
     def reset(self, pose: np.ndarray) -> None:
         """Stand the robot in ``pose`` with its lowest sole on the floor, and let it settle."""
@@ -116,10 +130,17 @@ class MujocoBackend(Backend):
         if steps > 0:
             mujoco.mj_step(m, d, nstep=steps)
             self._watch()  # once a control period is fast enough to catch a fall or a slide
+            if self._viewer is not None:
+                self._viewer.sync()  # type: ignore[attr-defined]
         if self.realtime:
             delay = self._wall_start + t - time.monotonic()
             if delay > 0:
                 time.sleep(delay)
+
+    def close(self) -> None:
+        if self._viewer is not None:
+            self._viewer.close()  # type: ignore[attr-defined]
+            self._viewer = None
 
     def status(self) -> list[ServoStatus]:
         return [ServoStatus(joint=n, temperature=40.0, voltage=12.0) for n in self.joint_names]

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from dance_description import load_robot
+from servo_driver.backend import BackendError
 from servo_driver.controller import execute
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.mujoco_backend import MujocoBackend
@@ -49,3 +51,10 @@ def test_a_toppling_trajectory_is_reported_as_a_fall() -> None:
     log = execute(sim, TrajectoryExecutor(JOINTS, 100.0), trajectory)
     assert sim.report.fell
     assert any(f.kind == "fall" and f.fatal for f in log.faults)
+
+
+def test_the_viewer_without_a_display_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    with pytest.raises(BackendError, match="the MuJoCo viewer needs a display"):
+        MujocoBackend(viewer=True).connect()

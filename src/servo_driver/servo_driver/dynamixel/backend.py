@@ -39,6 +39,7 @@ from servo_driver.dynamixel.units import (
 )
 
 PORT_ERRORS = (serial.SerialException, OSError, termios.error)  # what a vanished device raises
+WAKE_EARLY = 0.001  # s before a control tick that the loop stops sleeping and spins
 SETUP_TRIES = 3  # a dropped packet at start-up is retried before a servo counts as missing
 
 
@@ -337,9 +338,13 @@ class DynamixelBackend(Backend):
         return time.monotonic()
 
     def wait_until(self, t: float) -> None:
-        delay = t - time.monotonic()
+        """Sleep to within WAKE_EARLY of ``t``, then spin: the OS wakes a sleeper up to a
+        millisecond late, which would be a millisecond of period error on the bus."""
+        delay = t - time.monotonic() - WAKE_EARLY
         if delay > 0:
             time.sleep(delay)
+        while time.monotonic() < t:
+            pass
 
     def status(self) -> list[ServoStatus]:
         return [ServoStatus(joint=j, temperature=float(self._temperature[k]), voltage=float(self._voltage[k]),
