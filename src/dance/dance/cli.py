@@ -164,25 +164,69 @@ def cmd_plan(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _backend(args: argparse.Namespace, library: Any) -> Any:
+    """MuJoCo, or with --port the Dynamixel servos (connected and set up; the port's errors are CliErrors)."""
+    if not args.port:
+        from servo_driver.mujoco_backend import MujocoBackend
+
+        sim = MujocoBackend(robot=library.robot)
+        sim.connect()
+        return sim
+    from servo_driver.backend import BackendError
+    from servo_driver.dynamixel.backend_p1 import make_backend
+    from servo_driver.dynamixel.config import load_bus_config
+
+    try:
+        backend = make_backend(library.robot, load_bus_config(args.config, port=args.port, baudrate=args.baudrate))
+        backend.connect()
+        backend.configure()
+    except BackendError as error:
+        raise CliError(str(error)) from None
+    for warning in backend.warnings:
+        _say(f"warning: {warning}")
+    return backend
+
+
+def _latency_offset(args: argparse.Namespace) -> float:
+    if args.latency_offset is not None:
+        return float(args.latency_offset)
+    from dance.calibration import read_latency_offset
+
+    return read_latency_offset()
+
+
 def cmd_perform(args: argparse.Namespace) -> int:
-    if args.port:
-        raise CliError("performing on Dynamixel hardware (--port) is not available yet; use --sim")
-    from dance.perform import perform_in_sim, write_report
+    from dance.perform import perform, write_report
 
     started = time.perf_counter()
     analysis = _analysis(args)
     library = _library(args)
     plan = _plan(args, analysis, library)
-    _say(f"plan: {plan.solver}, E = {plan.score:.3f}; performing {analysis.duration:.0f} s in MuJoCo")
-    performance = perform_in_sim(analysis, plan, library, Path(args.video) if args.video else None, _progress("dancing"))
+    backend = _backend(args, library)
+    where = f"on the servos at {args.port}" if args.port else "in MuJoCo"
+    seconds = min(analysis.duration, args.duration) if args.duration else analysis.duration
+    _say(f"plan: {plan.solver}, E = {plan.score:.3f}; performing {seconds:.0f} s {where}")
+    try:
+        performance = perform(analysis, plan, library, backend, Path(args.video) if args.video else None,
+                              _progress("dancing"), _latency_offset(args), args.duration)
+    finally:
+        backend.close()
     report = performance.report
+    offsets = report["beat_offset_ms"]
     print(f"{Path(analysis.audio).name}: fell {report['fell']}, bas {report['bas']:.3f}, beat offset median "
-          f"{report['beat_offset_ms']['median']:.0f} ms p95 {report['beat_offset_ms']['p95']:.0f} ms, "
+          f"{offsets['median']:.0f} ms p95 {offsets['p95']:.0f} ms, "
           f"limit violations {report['limit_violations']}, peak speed {report['peak_speed_ratio']:.0%} of no-load, "
           f"tracking RMSE {report['tracking_rmse_rad']:.3f} rad ({time.perf_counter() - started:.1f} s)")
+    for fault in report["faults"]:
+        print(f"fault: {fault}", file=sys.stderr)
     if args.report:
         write_report(report, Path(args.report))
         print(f"report: {args.report}")
+    if args.bag:
+        from dance.bag import write_bag
+
+        write_bag(Path(args.bag), analysis, plan, performance)
+        print(f"bag: {args.bag}")
     if args.video:
         print(f"video: {args.video}")
     if args.plot:
@@ -190,7 +234,33 @@ def cmd_perform(args: argparse.Namespace) -> int:
 
         plot_plan(analysis, plan, Path(args.plot))
         print(f"timeline: {args.plot}")
-    return EXIT_ERROR if report["fell"] else EXIT_OK
+    return EXIT_ERROR if report["fell"] or any("commanding stopped" in f for f in report["faults"]) else EXIT_OK
+
+
+def cmd_calibrate(args: argparse.Namespace) -> int:
+    from dance.calibration import CONFIG_FILE, write_latency_offset
+    from dance.perform import perform
+
+    analysis = _analysis(args)
+    library = _library(args)
+    plan = _plan(args, analysis, library)
+    backend = _backend(args, library)
+    where = f"the servos at {args.port}" if args.port else "MuJoCo"
+    _say(f"calibrating {where}: dancing the first {args.duration:.0f} s of {Path(analysis.audio).name} and "
+         "comparing commanded with measured motion beats")
+    try:
+        report = perform(analysis, plan, library, backend, progress=_progress("calibrating"), duration=args.duration).report
+    finally:
+        backend.close()
+    if report["lag_ms"] is None:
+        raise CliError(f"no motion beats to compare in the first {args.duration:.0f} s of {analysis.audio}; "
+                       "calibrate on a longer stretch (--duration) or another song")
+    offset = -report["lag_ms"] / 1000.0
+    path = Path(args.write) if args.write else CONFIG_FILE
+    write_latency_offset(path, offset)
+    print(f"{where}: motion lags the command by {report['lag_ms']:.1f} ms (median over "
+          f"{report['beat_offset_ms']['accented_beats']:.0%} of the beats); wrote latency_offset: {offset:.4f} to {path}")
+    return EXIT_OK
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -271,18 +341,35 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="OUT.png", help="timeline of labels, clips and criteria")
     p.set_defaults(func=cmd_plan)
 
-    def perform_args(p: argparse.ArgumentParser) -> None:
-        plan_args(p)
+    def backend_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("--sim", action="store_true", default=True, help="perform in MuJoCo (default)")
         p.add_argument("--port", metavar="DEV", help="perform on Dynamixel servos at this serial port")
-        p.add_argument("--report", metavar="OUT.json")
-        p.add_argument("--plot", metavar="OUT.png", help="the plan timeline")
+        p.add_argument("--config", default="humanoid20_dynamixel", help="driver config with --port: a file or a shipped name")
+        p.add_argument("--baudrate", type=int, help="with --port: override the config's baud rate")
 
-    p = sub.add_parser("perform", help="analyse, plan and dance a song in MuJoCo")
+    def perform_args(p: argparse.ArgumentParser) -> None:
+        plan_args(p)
+        backend_args(p)
+        p.add_argument("--report", metavar="OUT.json")
+        p.add_argument("--bag", metavar="OUT", help="a rosbag2 (MCAP) folder: analysis, plan, trajectory, joint states")
+        p.add_argument("--plot", metavar="OUT.png", help="the plan timeline")
+        p.add_argument("--duration", type=float, metavar="S", help="dance only the first S seconds of the song")
+        p.add_argument("--latency-offset", type=float, metavar="S",
+                       help="s the audio lags behind the servos (default: music_player.yaml's, written by dance calibrate)")
+
+    p = sub.add_parser("perform", help="analyse, plan and dance a song in MuJoCo or on Dynamixel servos")
     song_args(p)
     perform_args(p)
     p.add_argument("--video", metavar="OUT.mp4", help="render the simulated robot with the song as audio")
     p.set_defaults(func=cmd_perform)
+
+    p = sub.add_parser("calibrate", help="measure the backend's motion lag and write latency_offset into the config")
+    song_args(p)
+    plan_args(p)
+    backend_args(p)
+    p.add_argument("--duration", type=float, default=20.0, metavar="S", help="seconds of the song to dance (default 20)")
+    p.add_argument("--write", metavar="FILE", help="the music_player parameter file to write (default: the dance package's)")
+    p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser("emulate-bus", help="a Dynamixel bus emulator on a pseudo-terminal; prints its device path")
     p.add_argument("--config", default="humanoid20_dynamixel", help="driver config: a file or a shipped name")
@@ -306,6 +393,8 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser().print_help()
         return EXIT_USAGE
+    from dance.calibration import CalibrationError
+    from dance.video import VideoError
     from dance_description import RobotError
     from dance_planner.problem import PlanningError
     from motion_library.clip import ClipError
@@ -313,7 +402,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         return int(args.func(args))
-    except (AnalysisError, ClipError, PlanningError, RobotError, CliError) as error:
+    except (AnalysisError, ClipError, PlanningError, RobotError, CliError, CalibrationError, VideoError) as error:
         print(f"dance {args.command}: error: {error}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:

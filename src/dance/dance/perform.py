@@ -1,10 +1,16 @@
-"""``dance perform``: analysis, plan and execution without ROS, in MuJoCo or on Dynamixel servos."""
+"""``dance perform``: analysis, plan and execution without ROS, in MuJoCo or on Dynamixel servos.
+
+Timing: the trajectory starts ``preroll`` before the music; the first audio sample sounds at
+trajectory start + preroll - ``latency_offset`` ("s the audio output lags behind the servos",
+the music_player's parameter: `dance calibrate` sets it to minus the measured servo lag, so the
+audio waits for the servos). Music time, by which the report measures the beats, counts from
+that sample. On hardware the robot first moves slowly from where it stands to the dance's first
+pose, and after the dance back to rest, where torque goes off.
+"""
 
 from __future__ import annotations
 
 import json
-import shutil
-import subprocess
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -12,87 +18,66 @@ from typing import Any
 
 import numpy as np
 
-from dance.report import beat_alignment, motion_beats
+from dance.report import beat_alignment, motion_beats, sync_offsets
+from dance.video import VideoWriter
 from dance_planner.planner import Plan
 from motion_library.kinematics import Kinematics
 from motion_library.library import MotionLibrary
 from music_analyzer.analysis import MusicAnalysis
-from servo_driver.controller import execute
+from servo_driver.backend import Backend
+from servo_driver.controller import ControlLoop, execute, slow_move
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.mujoco_backend import MujocoBackend
 from servo_driver.trajectory import Trajectory
 
-VIDEO_FPS = 30
-VIDEO_SIZE = (640, 360)
+SETTLE = 0.5  # s recorded after the dance
 
 
-class PerformError(RuntimeError):
-    pass
-
-
-def plan_trajectory(plan: Plan, start_time: float = 0.0) -> Trajectory:
-    """The plan's trajectory; its start (the first point) is ``preroll`` before the music starts."""
+def plan_trajectory(plan: Plan, start_time: float = 0.0, duration: float | None = None) -> Trajectory:
+    """The plan's trajectory; its start (the first point) is ``preroll`` before the music starts.
+    ``duration``: only the first seconds of music (a short try on hardware, a calibration)."""
     s = plan.synthesis
-    return Trajectory(plan.joint_names, s.times - s.times[0], s.positions, s.velocities, start_time)
+    times = s.times - s.times[0]
+    keep = times <= s.preroll + duration if duration is not None else np.ones(times.size, dtype=bool)
+    velocities = s.velocities[keep] if s.velocities is not None else None
+    if duration is not None and velocities is not None:
+        velocities[-1] = 0.0  # a cut trajectory ends at rest, not mid-swing
+    return Trajectory(plan.joint_names, times[keep], s.positions[keep], velocities, start_time)
 
 
 @dataclass
 class Performance:
     report: dict[str, Any]
-    times: np.ndarray
+    times: np.ndarray  # s, music time
     commanded: np.ndarray
     measured: np.ndarray
 
 
-class _VideoWriter:
-    def __init__(self, path: Path, backend: MujocoBackend, audio: str, audio_offset: float) -> None:
-        import mujoco
-
-        ffmpeg = shutil.which("ffmpeg")
-        if ffmpeg is None:
-            raise PerformError("--video needs ffmpeg (Debian package ffmpeg)")
-        width, height = VIDEO_SIZE
-        self.renderer = mujoco.Renderer(backend.model, height=height, width=width)
-        self.backend = backend
-        self.next_frame = 0.0
-        command = [ffmpeg, "-v", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{width}x{height}",
-                   "-r", str(VIDEO_FPS), "-i", "-", "-itsoffset", f"{audio_offset:.3f}", "-i", audio,
-                   "-map", "0:v", "-map", "1:a", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-preset", "veryfast",
-                   "-c:a", "aac", "-shortest", str(path)]
-        self.process = subprocess.Popen(command, stdin=subprocess.PIPE)
-
-    def __call__(self, t: float) -> None:
-        import mujoco
-
-        while t >= self.next_frame:
-            self.renderer.update_scene(self.backend.data, camera="front")
-            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION, mujoco.mjtRndFlag.mjRND_SKYBOX):
-                self.renderer.scene.flags[flag] = False  # 3.5x faster in software (OSMesa) rendering
-            assert self.process.stdin is not None
-            self.process.stdin.write(self.renderer.render().tobytes())
-            self.next_frame += 1.0 / VIDEO_FPS
-
-    def close(self) -> None:
-        assert self.process.stdin is not None
-        self.process.stdin.close()
-        if self.process.wait() != 0:
-            raise PerformError("ffmpeg could not write the video")
-
-
-def perform_in_sim(
+def perform(
     analysis: MusicAnalysis,
     plan: Plan,
     library: MotionLibrary,
+    backend: Backend,
     video: Path | None = None,
     progress: Callable[[float], None] | None = None,
     latency_offset: float = 0.0,
+    duration: float | None = None,
 ) -> Performance:
-    backend = MujocoBackend(robot=library.robot)
-    backend.connect()
+    """Dance ``plan`` on a connected, configured ``backend`` and measure it."""
+    robot = library.robot
+    hardware = not backend.simulated
+    executor = TrajectoryExecutor(robot.joints, plan.rate_hz, initial=backend.read_states().position)
+    if hardware:
+        backend.set_torque(True)
+        execute(backend, executor, slow_move(robot.joints.names, executor.command, plan.synthesis.positions[0]), settle=0.2)
+    trajectory = plan_trajectory(plan, start_time=backend.now() + 0.05, duration=duration)
     preroll = plan.synthesis.preroll
-    trajectory = plan_trajectory(plan, start_time=backend.now())
-    executor = TrajectoryExecutor(library.robot.joints, plan.rate_hz, initial=library.robot.joints.rest)
-    writer = _VideoWriter(video, backend, analysis.audio, preroll + latency_offset) if video else None
+    audio_start = trajectory.start_time + preroll - latency_offset
+    writer = None
+    if video is not None:
+        if not isinstance(backend, MujocoBackend):
+            raise ValueError("--video renders the simulated robot: it needs the MuJoCo backend")
+        writer = VideoWriter(video, backend, analysis.audio, audio_start - backend.now())
 
     def tick(t: float, goal: np.ndarray, measured: np.ndarray) -> None:
         if writer is not None:
@@ -100,35 +85,64 @@ def perform_in_sim(
         if progress is not None:
             progress(min(1.0, (t - trajectory.start_time) / max(trajectory.duration, 1e-9)))
 
-    log = execute(backend, executor, trajectory, settle=0.5, on_tick=tick)
+    log = execute(backend, executor, trajectory, settle=SETTLE, on_tick=tick)
     if writer is not None:
         writer.close()
+    if hardware and not any(f.fatal for f in log.faults):
+        loop = ControlLoop(backend, executor)
+        loop.torque_off_at_rest(robot, backend.now())
+        while loop.torque_off_when_idle and not loop.stopped:
+            loop.tick(backend.now())
+            backend.wait_until(backend.now() + executor.dt)
     times, commanded, measured = log.arrays()
-    music_time = times - trajectory.start_time - preroll  # s since the first audio sample
+    music_time = times - audio_start
+    return Performance(measure(analysis, plan, library, backend, music_time, commanded, measured, executor, log.faults, duration),
+                       music_time, commanded, measured)
+
+
+def measure(analysis: MusicAnalysis, plan: Plan, library: MotionLibrary, backend: Backend, music_time: np.ndarray,
+            commanded: np.ndarray, measured: np.ndarray, executor: TrajectoryExecutor, faults: list,
+            duration: float | None) -> dict[str, Any]:
+    """The report (JSON contract of issue 6) of one performance."""
     kinematics = Kinematics(library.robot)
     beats = np.array(analysis.beats)
-    danced = beats[(beats >= plan.segments[0].start) & (beats < plan.segments[-1].end)]
-    bas, offsets = beat_alignment(danced, motion_beats(music_time, measured, kinematics))
+    end = plan.segments[-1].end if duration is None else min(plan.segments[-1].end, duration)
+    danced = beats[(beats >= plan.segments[0].start) & (beats < end)]
+    measured_beats = motion_beats(music_time, measured, kinematics)
+    bas, _ = beat_alignment(danced, measured_beats)
+    offsets, lags = sync_offsets(danced, motion_beats(music_time, commanded, kinematics), measured_beats)
     abs_ms = np.abs(offsets) * 1000.0
     joints = library.robot.joints
-    speed = np.abs(np.diff(commanded, axis=0)) * plan.rate_hz
-    report = {
+    speed = np.abs(np.diff(commanded, axis=0)) / np.maximum(np.diff(music_time)[:, None], 1e-9)
+    balance = backend.report if isinstance(backend, MujocoBackend) else None
+    return {
         "song": analysis.audio,
         "duration": analysis.duration,
-        "backend": "mujoco",
-        "fell": backend.report.fell,
-        "min_torso_height": float(backend.report.min_torso_height),
-        "max_foot_slide": float(backend.report.max_foot_slide),
+        "backend": "mujoco" if balance else "dynamixel",
+        "fell": bool(balance.fell) if balance else False,
+        "fall_detection": "mujoco" if balance else "none",
+        "min_torso_height": float(balance.min_torso_height) if balance else None,
+        "max_foot_slide": float(balance.max_foot_slide) if balance else None,
         "bas": bas,
-        "beat_offset_ms": {"median": float(np.median(abs_ms)), "p95": float(np.percentile(abs_ms, 95))},
+        "beat_offset_ms": {"median": float(np.median(abs_ms)) if abs_ms.size else None,
+                           "p95": float(np.percentile(abs_ms, 95)) if abs_ms.size else None,
+                           "accented_beats": float(offsets.size / max(danced.size, 1))},
+        "lag_ms": float(np.median(lags) * 1000.0) if lags.size else None,
         "limit_violations": int(np.sum(~joints.within_limits(commanded))),
         "peak_speed_ratio": float(speed.max() / library.robot.no_load_speed),
         "tracking_rmse_rad": float(np.sqrt(np.mean((measured - commanded) ** 2))),
         "safety_interventions": executor.safety.stats.interventions,
-        "faults": [f.message for f in log.faults],
+        "faults": [f.message for f in faults],
         "plan": {"score": plan.score, "criteria": plan.criteria, "solver": plan.solver},
     }
-    return Performance(report, times, commanded, measured)
+
+
+def perform_in_sim(analysis: MusicAnalysis, plan: Plan, library: MotionLibrary, video: Path | None = None,
+                   progress: Callable[[float], None] | None = None, latency_offset: float = 0.0,
+                   duration: float | None = None) -> Performance:
+    backend = MujocoBackend(robot=library.robot)
+    backend.connect()
+    return perform(analysis, plan, library, backend, video, progress, latency_offset, duration)
 
 
 def write_report(report: dict[str, Any], path: Path) -> None:

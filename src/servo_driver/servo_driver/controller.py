@@ -20,11 +20,15 @@ from servo_driver.trajectory import Trajectory
 REST_SPEED = 0.4  # rad/s of the slow moves to and from the rest pose
 
 
+def slow_move(names: tuple[str, ...], start: np.ndarray, goal: np.ndarray) -> Trajectory:
+    """A move from ``start`` to ``goal`` at REST_SPEED, at least a second long."""
+    seconds = max(1.0, float(np.max(np.abs(goal - start))) / REST_SPEED)
+    return Trajectory(names, np.array([0.0, seconds]), np.array([start, goal]))
+
+
 def to_rest(robot: RobotDescription, start: np.ndarray) -> Trajectory:
     """A slow move from ``start`` to the rest pose."""
-    rest = robot.joints.rest
-    seconds = max(1.0, float(np.max(np.abs(rest - start))) / REST_SPEED)
-    return Trajectory(robot.joints.names, np.array([0.0, seconds]), np.array([start, rest]))
+    return slow_move(robot.joints.names, start, robot.joints.rest)
 
 
 @dataclass
