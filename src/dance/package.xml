@@ -16,6 +16,7 @@
   <exec_depend>dance_description</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>python3-rosbags-pip</exec_depend>
   <exec_depend>ffmpeg</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

@@ -393,6 +393,7 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser().print_help()
         return EXIT_USAGE
+    from dance.bag import BagError
     from dance.calibration import CalibrationError
     from dance.video import VideoError
     from dance_description import RobotError
@@ -402,7 +403,7 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         return int(args.func(args))
-    except (AnalysisError, ClipError, PlanningError, RobotError, CliError, CalibrationError, VideoError) as error:
+    except (AnalysisError, ClipError, PlanningError, RobotError, CliError, CalibrationError, VideoError, BagError) as error:
         print(f"dance {args.command}: error: {error}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:

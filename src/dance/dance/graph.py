@@ -33,6 +33,14 @@ GRAPH = (
              arguments={"robot": "robot", "port": "port", "baudrate": "baudrate"}),
 )
 
+def _configured(config: str, node: str, parameter: str) -> str:
+    """A parameter's value in its config file, as a launch argument's default (so the default does
+    not override what `dance calibrate` wrote)."""
+    import yaml
+
+    return str(yaml.safe_load((CONFIG / config).read_text())[node]["ros__parameters"][parameter])
+
+
 LAUNCH_ARGUMENTS = {
     "music": ("", "the song to dance to (empty: the bundled default song)"),
     "sim": ("true", "true: MuJoCo twin (mujoco_sim); false: Dynamixel hardware (dynamixel_driver)"),
@@ -41,7 +49,8 @@ LAUNCH_ARGUMENTS = {
     "baudrate": ("1000000", "Dynamixel bus baud rate (sim:=false)"),
     "n_clusters": ("0", "structure clusters; 0 chooses automatically"),
     "solver": ("auto", "planner solver: auto, exact, exhaustive or genetic"),
-    "latency_offset": ("0.0", "s the audio output lags behind the servos"),
+    "latency_offset": (_configured("music_player.yaml", "music_player", "latency_offset"),
+                       "s the audio output lags behind the servos (default: config/music_player.yaml's, written by dance calibrate)"),
     "execution": ("topic", "how the plan reaches the driver: topic (latched) or action (ExecuteTrajectory)"),
 }
 
