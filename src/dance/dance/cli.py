@@ -60,6 +60,13 @@ def _plan(args: argparse.Namespace, analysis: Any, library: Any) -> Any:
     from dance_planner.planner import parse_weights, plan_dance
 
     weights = parse_weights(args.weights) if args.weights else {}
+    if args.motion_graph:
+        from motion_library.motion_graph import with_compositions
+
+        if args.motion_graph < 0:
+            raise CliError(f"--motion-graph: expected a count of composed clips >= 0, got {args.motion_graph}")
+        library = with_compositions(library.entries, library.robot, args.motion_graph, seed=args.seed)
+        _say(f"motion graph: {len(library.graph.pieces)} pieces, {library.graph.edge_count} edges, {library.composed} composed clips")
     return plan_dance(analysis, library, weights, solver=args.solver, baseline=args.baseline, seed=args.seed)
 
 
@@ -212,9 +219,9 @@ def cmd_perform(args: argparse.Namespace) -> int:
     finally:
         backend.close()
     report = performance.report
-    offsets = report["beat_offset_ms"]
+    offsets = {k: "n/a" if v is None else f"{v:.0f}" for k, v in report["beat_offset_ms"].items()}
     print(f"{Path(analysis.audio).name}: fell {report['fell']}, bas {report['bas']:.3f}, beat offset median "
-          f"{offsets['median']:.0f} ms p95 {offsets['p95']:.0f} ms, "
+          f"{offsets['median']} ms p95 {offsets['p95']} ms, "
           f"limit violations {report['limit_violations']}, peak speed {report['peak_speed_ratio']:.0%} of no-load, "
           f"tracking RMSE {report['tracking_rmse_rad']:.3f} rad ({time.perf_counter() - started:.1f} s)")
     for fault in report["faults"]:
@@ -273,6 +280,22 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return cmd_perform(args)
 
 
+def cmd_experiment(args: argparse.Namespace) -> int:
+    from dance.experiment import evaluation_songs, markdown, run, write
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    songs = [Path(s) for s in args.songs] if args.songs else [DEFAULT_SONG, *evaluation_songs(out / "songs")]
+    for song in songs:
+        if not song.is_file():
+            raise CliError(f"{song}: no such song")
+    library = _library(args)
+    result = write(run(songs, library, _latency_offset(args), cache=out / "rows", progress=_say), out)
+    print(markdown(result["summary"]), end="")
+    print(f"results: {out / 'experiment.json'}, table: {out / 'experiment.md'}, plot: {out / 'experiment.png'}")
+    return EXIT_OK
+
+
 def cmd_emulate_bus(args: argparse.Namespace) -> int:
     from dance_description import load_robot
     from servo_driver.dynamixel.config import load_bus_config
@@ -309,6 +332,8 @@ def parser() -> argparse.ArgumentParser:
         p.add_argument("--seed", type=int, default=0, help="seed of the random baseline and the genetic solver")
         p.add_argument("--robot", default="humanoid20", help="robot description name or folder")
         p.add_argument("--clips", action="append", metavar="DIR", help="clip library folder (repeatable; default: the bundled library)")
+        p.add_argument("--motion-graph", type=int, default=0, metavar="N",
+                       help="also offer N clips composed on the motion graph (bar-long pieces joined where poses and velocities meet)")
 
     p = sub.add_parser("analyze", help="beats, segments, features and structure of a song")
     song_args(p)
@@ -370,6 +395,14 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, default=20.0, metavar="S", help="seconds of the song to dance (default 20)")
     p.add_argument("--write", metavar="FILE", help="the music_player parameter file to write (default: the dance package's)")
     p.set_defaults(func=cmd_calibrate)
+
+    p = sub.add_parser("experiment", help="the paper's experiment: our plans against the baselines over a song set, danced in MuJoCo")
+    p.add_argument("songs", nargs="*", help="songs (default: the bundled song and the ten rendered MIDI evaluation songs)")
+    p.add_argument("--out", default="experiment-output", help="output folder (default: experiment-output)")
+    p.add_argument("--latency-offset", type=float, metavar="S", help="default: music_player.yaml's, written by dance calibrate")
+    p.add_argument("--robot", default="humanoid20")
+    p.add_argument("--clips", action="append", metavar="DIR")
+    p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("emulate-bus", help="a Dynamixel bus emulator on a pseudo-terminal; prints its device path")
     p.add_argument("--config", default="humanoid20_dynamixel", help="driver config: a file or a shipped name")

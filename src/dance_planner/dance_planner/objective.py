@@ -56,6 +56,16 @@ class Objective:
         transition = 1.0 - np.abs(self.music_change[boundary] - self.motion_distance)
         return self.transition_weight * transition + self.connectivity_weight * self.connectivity
 
+    def pairwise_from(self, boundary: int, a: int) -> np.ndarray:
+        """Row ``a`` of pairwise(boundary): K values, without the K x K matrix."""
+        transition = 1.0 - np.abs(self.music_change[boundary] - self.motion_distance[a])
+        return self.transition_weight * transition + self.connectivity_weight * self.connectivity[a]
+
+    def pairwise_to(self, boundary: int, b: int) -> np.ndarray:
+        """Column ``b`` of pairwise(boundary)."""
+        transition = 1.0 - np.abs(self.music_change[boundary] - self.motion_distance[:, b])
+        return self.transition_weight * transition + self.connectivity_weight * self.connectivity[:, b]
+
     def value(self, x: np.ndarray) -> float:
         return float(self.values(np.asarray(x)[None, :])[0])
 
@@ -85,16 +95,16 @@ class Objective:
         x = np.zeros(self.n, dtype=int)
         x[0] = int(np.argmax(v[0]))
         for i in range(1, self.n):
-            x[i] = int(np.argmax(self.pairwise(i - 1)[x[i - 1]] + v[i]))
+            x[i] = int(np.argmax(self.pairwise_from(i - 1, x[i - 1]) + v[i]))
         return x
 
     def local_gain(self, x: np.ndarray, i: int) -> np.ndarray:
         """f's terms that involve segment i, for every candidate at i (others fixed)."""
         gain = self.unary[i].copy()
         if i > 0:
-            gain += self.pairwise(i - 1)[x[i - 1]]
+            gain += self.pairwise_from(i - 1, x[i - 1])
         if i + 1 < self.n:
-            gain += self.pairwise(i)[:, x[i + 1]]
+            gain += self.pairwise_to(i, x[i + 1])
         if self.repetition:
             partners = np.flatnonzero((self.labels == self.labels[i]) & (np.arange(self.n) != i))
             if partners.size:

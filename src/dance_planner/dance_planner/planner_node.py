@@ -12,7 +12,7 @@ from __future__ import annotations
 import threading
 
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.action import ActionClient
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
@@ -26,8 +26,9 @@ from dance_interfaces.msg import DancePlan
 from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
 from dance_interfaces.srv import GetClip, ListClips
 from dance_planner.messages import SAMPLES_PER_BEAT, FetchedClips, entry_from_service, plan_msg, trajectory_msg
-from dance_planner.planner import SOLVERS, plan_dance
+from dance_planner.planner import SOLVERS, ClipSource, plan_dance
 from dance_planner.problem import CRITERIA, DEFAULT_WEIGHTS, PlanningError
+from motion_library.motion_graph import with_compositions
 from music_analyzer.messages import from_msg
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -51,6 +52,9 @@ class DancePlannerNode(Node):
         self.declare_parameter("trajectory_rate_hz", 50.0, ParameterDescriptor(
             description="points per second of the published trajectory", floating_point_range=[FloatingPointRange(from_value=5.0, to_value=500.0, step=0.0)]))
         self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
+        self.declare_parameter("motion_graph_clips", 0, ParameterDescriptor(
+            description="also offer this many clips composed on the motion graph (0: only the library's clips)",
+            integer_range=[IntegerRange(from_value=0, to_value=2000, step=1)]))
         self.declare_parameter("execution", "topic", ParameterDescriptor(
             description="how the trajectory reaches the executor: topic (latched) or action (ExecuteTrajectory)"))
         execution = str(self.get_parameter("execution").value)
@@ -88,7 +92,11 @@ class DancePlannerNode(Node):
             try:
                 analysis = from_msg(msg)
                 weights = {c: float(self.get_parameter(f"weights.{c}").value) for c in CRITERIA}
-                plan = plan_dance(analysis, self.fetch_clips(), weights, solver=str(self.get_parameter("solver").value))
+                clips: ClipSource = self.fetch_clips()
+                composed = int(self.get_parameter("motion_graph_clips").value)
+                if composed:
+                    clips = with_compositions(clips.entries, clips.robot, composed)
+                plan = plan_dance(analysis, clips, weights, solver=str(self.get_parameter("solver").value))
             except PlanningError as error:
                 self.get_logger().error(f"cannot plan {msg.audio}: {error}")
                 return

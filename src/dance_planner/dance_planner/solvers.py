@@ -103,8 +103,9 @@ def local_search(objective: Objective, x: np.ndarray, max_rounds: int = 50) -> n
 
 
 def genetic(objective: Objective, seed: int = 0, population: int = 64, generations: int = 300,
-            patience: int = 60, seconds: float = 5.0) -> SolverResult:
-    """The paper's proposal: a genetic algorithm, with label-aware crossover and mutation."""
+            patience: int = 60, seconds: float = 5.0, incumbent: np.ndarray | None = None) -> SolverResult:
+    """The paper's proposal: a genetic algorithm, with label-aware crossover and mutation. The
+    population starts from ``incumbent`` (default: the Viterbi assignment) and random ones."""
     start = time.perf_counter()
     rng = np.random.default_rng(seed)
     lists = _feasible_lists(objective)
@@ -115,7 +116,8 @@ def genetic(objective: Objective, seed: int = 0, population: int = 64, generatio
     def random_assignment() -> np.ndarray:
         return np.array([rng.choice(c) for c in lists])
 
-    pop = np.array([objective.viterbi()] + [random_assignment() for _ in range(population - 1)])
+    first = objective.viterbi() if incumbent is None else np.asarray(incumbent)
+    pop = np.array([first] + [random_assignment() for _ in range(population - 1)])
     fitness = objective.values(pop)
     best_i = int(np.argmax(fitness))
     best_x, best = pop[best_i].copy(), float(fitness[best_i])
@@ -153,13 +155,24 @@ def genetic(objective: Objective, seed: int = 0, population: int = 64, generatio
     return SolverResult(best_x, best, "genetic", False, root_bound(objective), time.perf_counter() - start)
 
 
+POLISH_SECONDS = 0.3  # the genetic algorithm's final local search, past its own budget
+
+
 def auto(objective: Objective, seconds: float = 1.5) -> SolverResult:
-    """Exact when it proves the optimum within the time budget; else the best point found by the
-    Lagrangian search and local search, with the gap to the Lagrangian bound."""
+    """Exact when it proves the optimum within 60 % of the time budget; else the better of that
+    search's point and the genetic algorithm's in the time left, with the gap to the best bound.
+    (Seeded with the exact search's polished point the genetic algorithm stays in its basin; from
+    the Viterbi point it finds better ones.)"""
     from dance_planner.exact import exact
 
     start = time.perf_counter()
-    result = exact(objective, node_limit=EXACT_NODE_LIMIT, seconds=seconds)
+    result = exact(objective, node_limit=EXACT_NODE_LIMIT, seconds=0.6 * seconds)
+    left = seconds - (time.perf_counter() - start) - POLISH_SECONDS
+    if not result.proven_optimal and left > 0.05:
+        searched = genetic(objective, seconds=left, population=32, patience=200)
+        if searched.value > result.value + EPS:
+            result = SolverResult(searched.assignment, searched.value, "auto", False,
+                                  min(result.upper_bound, searched.upper_bound), 0.0, result.nodes)
     result.solver = "auto"
     result.seconds = time.perf_counter() - start
     return result

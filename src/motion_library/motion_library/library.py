@@ -29,6 +29,19 @@ class ClipEntry:
         return self.clip.key
 
 
+def analyse(clip: Clip, kinematics: Kinematics) -> ClipEntry:
+    """A clip's entry: its motion features and motion beats, from the joint positions it makes."""
+    beats = np.arange(clip.beats * FRAMES_PER_BEAT + 1) / FRAMES_PER_BEAT
+    points = kinematics.points(clip.pose_at(beats))
+    motion_beats = kinematic_beats(points, rate_hz=FRAMES_PER_BEAT, smoothing_frames=0.0) / FRAMES_PER_BEAT
+    return ClipEntry(
+        clip=clip,
+        features=motion_features(points),
+        motion_beats=motion_beats,
+        beat_agreement=beat_agreement(motion_beats, np.arange(clip.beats + 1.0), tolerance=1.0 / FRAMES_PER_BEAT),
+    )
+
+
 class MotionLibrary:
     """Clips of one robot from one or more folders; ``entries`` lists every playable variant."""
 
@@ -72,15 +85,7 @@ class MotionLibrary:
         return [self._analyse(c) for c in variants]
 
     def _analyse(self, clip: Clip) -> ClipEntry:
-        beats = np.arange(clip.beats * FRAMES_PER_BEAT + 1) / FRAMES_PER_BEAT
-        points = self.kinematics.points(clip.pose_at(beats))
-        motion_beats = kinematic_beats(points, rate_hz=FRAMES_PER_BEAT, smoothing_frames=0.0) / FRAMES_PER_BEAT
-        return ClipEntry(
-            clip=clip,
-            features=motion_features(points),
-            motion_beats=motion_beats,
-            beat_agreement=beat_agreement(motion_beats, np.arange(clip.beats + 1.0), tolerance=1.0 / FRAMES_PER_BEAT),
-        )
+        return analyse(clip, self.kinematics)
 
     def get(self, key: str) -> ClipEntry:
         for entry in self.entries:

@@ -1,0 +1,154 @@
+"""The paper's experiment, reproducible by one command (``dance experiment``).
+
+Over a set of songs (default: the bundled song and the ten MIDI songs of the beat-tracking
+evaluation, rendered with fluidsynth), our plan against the paper's baselines (``lowest``,
+``random``, ``beat-intensity``): the five criteria of each plan and what MuJoCo measures when
+the robot dances it: bas, beat offsets (calibrated latency), falls, limit violations, and how
+often repeated music got repeated motion (of the pairs of segments with the same label, the
+fraction danced to the same clip).
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from dance.perform import perform_in_sim
+from dance_planner.planner import Plan, plan_dance
+from dance_planner.problem import CRITERIA
+from motion_library.library import MotionLibrary
+from music_analyzer.analysis import analyze
+
+METHODS = ("ours", "beat-intensity", "random", "lowest")
+MEASURED = ("bas", "beat_offset_median_ms", "beat_offset_p95_ms", "fell", "limit_violations", "repeated_motion")
+
+
+def repeated_motion(plan: Plan) -> float:
+    """Of the pairs of same-label segments, the fraction danced to the same clip (1.0 with no pairs)."""
+    pairs = [(a, b) for a, b in itertools.combinations(plan.segments, 2) if a.label == b.label]
+    return float(np.mean([a.clip == b.clip for a, b in pairs])) if pairs else 1.0
+
+
+@dataclass
+class Row:
+    song: str
+    method: str
+    score: float
+    criteria: dict[str, float]
+    measured: dict[str, float]
+
+
+def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: int = 0) -> list[Row]:
+    analysis = analyze(song)
+    rows = []
+    for method in METHODS:
+        plan = plan_dance(analysis, library, None, baseline=None if method == "ours" else method, seed=seed)
+        report = perform_in_sim(analysis, plan, library, latency_offset=latency_offset).report
+        offsets = report["beat_offset_ms"]
+
+        def value(x: float | None) -> float:  # None: no accented beat to measure at
+            return float("nan") if x is None else float(x)
+
+        rows.append(Row(song.name, method, plan.score, dict(plan.criteria), {
+            "bas": report["bas"], "beat_offset_median_ms": value(offsets["median"]), "beat_offset_p95_ms": value(offsets["p95"]),
+            "fell": float(report["fell"]), "limit_violations": float(report["limit_violations"]),
+            "repeated_motion": repeated_motion(plan)}))
+    return rows
+
+
+def evaluation_songs(folder: Path) -> list[Path]:
+    """The MIDI songs of music_analyzer.evaluation, rendered with fluidsynth into ``folder``."""
+    from music_analyzer.evaluation import SONGS, build, render
+
+    folder.mkdir(parents=True, exist_ok=True)
+    return [render(build(spec)[0], folder / f"{spec.name}.wav") for spec in SONGS]
+
+
+def run(songs: list[Path], library: MotionLibrary, latency_offset: float, cache: Path | None = None,
+        progress: Callable[[str], None] | None = None) -> list[Row]:
+    """Every song's rows; with ``cache`` (a folder), a song whose file has not changed since its rows
+    were written there is not danced again (a long run that stops can resume)."""
+    rows: list[Row] = []
+    for k, song in enumerate(songs):
+        if progress is not None:
+            progress(f"song {k + 1}/{len(songs)}: {song.name}")
+        saved = cache / f"{song.name}.json" if cache is not None else None
+        stamp = [song.stat().st_mtime, song.stat().st_size, latency_offset]
+        if saved is not None and saved.is_file():
+            data = json.loads(saved.read_text())
+            if data["stamp"] == stamp:
+                rows += [Row(**r) for r in data["rows"]]
+                continue
+        mine = run_song(song, library, latency_offset)
+        if saved is not None:
+            saved.parent.mkdir(parents=True, exist_ok=True)
+            saved.write_text(json.dumps({"stamp": stamp, "rows": [r.__dict__ for r in mine]}))
+        rows += mine
+    return rows
+
+
+def summary(rows: list[Row]) -> dict[str, dict[str, float]]:
+    """Per method, the mean over songs of the score, each criterion and each measurement; and the
+    number of songs where ours scores above the method."""
+    table: dict[str, dict[str, float]] = {}
+    ours = {r.song: r.score for r in rows if r.method == "ours"}
+    for method in METHODS:
+        mine = [r for r in rows if r.method == method]
+        entry = {"score": float(np.mean([r.score for r in mine]))}
+        entry.update({c: float(np.mean([r.criteria[c] for r in mine])) for c in CRITERIA})
+        entry.update({m: float(np.nanmean([r.measured[m] for r in mine])) for m in MEASURED})
+        entry["songs"] = float(len(mine))
+        entry["ours_above"] = float(sum(ours[r.song] > r.score + 1e-9 for r in mine))
+        table[method] = entry
+    return table
+
+
+def markdown(table: dict[str, dict[str, float]]) -> str:
+    columns = ["score", *CRITERIA, *MEASURED]
+    lines = ["| method | " + " | ".join(columns) + " | ours above (songs) |", "|---" * (len(columns) + 2) + "|"]
+    for method, entry in table.items():
+        cells = ["–" if np.isnan(entry[c]) else f"{entry[c]:.1f}" if c.endswith("_ms") else f"{entry[c]:.2f}" for c in columns]
+        ours_above = "–" if method == "ours" else f"{entry['ours_above']:.0f}/{entry['songs']:.0f}"
+        lines.append(f"| {method} | " + " | ".join(cells) + f" | {ours_above} |")
+    return "\n".join(lines) + "\n"
+
+
+def write(rows: list[Row], folder: Path) -> dict[str, Any]:
+    table = summary(rows)
+    result = {"methods": list(METHODS), "criteria": list(CRITERIA), "measured": list(MEASURED),
+              "summary": table, "rows": [r.__dict__ for r in rows]}
+    (folder / "experiment.json").write_text(json.dumps(result, indent=1).replace("NaN", "null") + "\n")
+    (folder / "experiment.md").write_text(markdown(table))
+    plot(table, folder / "experiment.png")
+    return result
+
+
+def plot(table: dict[str, dict[str, float]], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 3.6))
+    x = np.arange(len(CRITERIA) + 1)
+    width = 0.8 / len(table)
+    for k, (method, entry) in enumerate(table.items()):
+        axes[0].bar(x + k * width, [entry[c] for c in CRITERIA] + [entry["score"] / len(CRITERIA)], width, label=method)
+    axes[0].set_xticks(x + 0.4 - width / 2, [*CRITERIA, "E / 5"])
+    axes[0].set_ylabel("mean over songs")
+    axes[0].set_title("planned: criteria")
+    axes[0].legend(fontsize=8)
+    measured = ["bas", "repeated_motion"]
+    for k, (method, entry) in enumerate(table.items()):
+        axes[1].bar(np.arange(len(measured)) + k * width, [entry[m] for m in measured], width, label=method)
+    axes[1].set_xticks(np.arange(len(measured)) + 0.4 - width / 2, measured)
+    axes[1].set_title("danced in MuJoCo")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
