@@ -290,7 +290,12 @@ def cmd_experiment(args: argparse.Namespace) -> int:
         if not song.is_file():
             raise CliError(f"{song}: no such song")
     library = _library(args)
-    result = write(run(songs, library, _latency_offset(args), cache=out / "rows", progress=_say), out)
+    cache = out / "rows"
+    if args.fresh and cache.is_dir():
+        import shutil
+
+        shutil.rmtree(cache)
+    result = write(run(songs, library, _latency_offset(args), cache=cache, progress=_say), out)
     print(markdown(result["summary"]), end="")
     print(f"results: {out / 'experiment.json'}, table: {out / 'experiment.md'}, plot: {out / 'experiment.png'}")
     return EXIT_OK
@@ -399,6 +404,7 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("experiment", help="the paper's experiment: our plans against the baselines over a song set, danced in MuJoCo")
     p.add_argument("songs", nargs="*", help="songs (default: the bundled song and the ten rendered MIDI evaluation songs)")
     p.add_argument("--out", default="experiment-output", help="output folder (default: experiment-output)")
+    p.add_argument("--fresh", action="store_true", help="dance every song again (default: reuse OUT/rows of unchanged songs)")
     p.add_argument("--latency-offset", type=float, metavar="S", help="default: music_player.yaml's, written by dance calibrate")
     p.add_argument("--robot", default="humanoid20")
     p.add_argument("--clips", action="append", metavar="DIR")

@@ -5,7 +5,7 @@ k lands exactly on music beat k of its segment and the warp is smooth (C1) even 
 tempo drifts. At level 1/2 a clip beat spans two music beats, at level 2 half a beat (the clip
 loops). At each segment boundary the pose jump from one clip's end to the next one's start is
 blended out after the boundary (the offset decays by a quintic smoothstep over BLEND_BEATS), so
-position is continuous; a large jump gets a longer blend, so that the blend alone uses at
+position is continuous (beats left between two segments hold the last pose); a large jump gets a longer blend, so that the blend alone uses at
 most half the speed limit. Before the first segment the robot eases from its rest pose (the
 trajectory may start before the music: ``preroll``); after the last it eases back. Any sample that would leave the joint limits is clamped and any speed
 over the limit is reported: the plan's notes say what synthesis had to change.
@@ -88,6 +88,7 @@ def synthesize(beats: np.ndarray, placements: list[Placement], joints: JointTabl
     notes: list[str] = []
     motion_beats = []
     previous_end: np.ndarray | None = None
+    previous_last = 0
     for n, place in enumerate(placements):
         a, z = place.first_beat, place.first_beat + place.n_beats
         local = song_beat - a
@@ -97,12 +98,17 @@ def synthesize(beats: np.ndarray, placements: list[Placement], joints: JointTabl
         c = _clip_beat(place.level, local[inside], place.clip.beats)
         pose = place.clip.pose_at(c)
         if previous_end is not None:
+            # beats between two segments (segments start on bar lines: in 3/4 or 5/4 sixteen
+            # beats leave a remainder) hold the last clip's end pose; the blend below leaves it
+            gap = (song_beat >= previous_last) & (song_beat < a)
+            positions[gap] = previous_end
             offset = previous_end - place.clip.pose_at(0.0)
             blend = _blend_seconds(offset, joints, BLEND_BEATS * period) / period
             if blend > BLEND_BEATS + 1e-9:
                 notes.append(f"segment {n}: the jump from the previous clip is blended over {blend:.1f} beats")
             pose = pose + (1.0 - _smoothstep(local[inside] / blend))[:, None] * offset[None, :]
         positions[inside] = pose
+        previous_last = z
         previous_end = place.clip.pose_at(_clip_beat(place.level, np.array([float(place.n_beats)]), place.clip.beats))[0]
         whole = np.arange(place.n_beats)
         clip_whole = _clip_beat(place.level, whole.astype(float), place.clip.beats)

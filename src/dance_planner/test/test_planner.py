@@ -74,3 +74,17 @@ def test_bad_plans(analysis: MusicAnalysis, library: MotionLibrary) -> None:
         plan_dance(slow, library)
     with pytest.raises(PlanningError, match="unknown solver"):
         plan_dance(analysis, library, solver="psychic")
+
+
+def test_beats_between_segments_hold_the_pose_rather_than_jump(library: MotionLibrary) -> None:
+    """In 3/4 sixteen beats leave two beats before the next bar line: no jump to rest in the gap."""
+    from dance_planner.synthesis import Placement, synthesize
+
+    joints = library.robot.joints
+    beats = np.arange(0.0, 24.0, 0.5)  # 120 BPM
+    clip = library.get("walk_arms").clip
+    placements = [Placement(clip, 1.0, 0, 16), Placement(clip, 1.0, 18, 16)]
+    synthesis = synthesize(beats, placements, joints, 100.0, 24.0)
+    assert synthesis.peak_speed_ratio <= 1.0, synthesis.notes
+    gap = (synthesis.times > beats[16] + 0.01) & (synthesis.times < beats[18] - 0.01)
+    assert np.allclose(synthesis.positions[gap], clip.pose_at(16.0), atol=1e-6)
