@@ -41,8 +41,20 @@ class BeatTrack:
     beat_strength: float  # periodicity of the onset envelope at the tempo, 0..1
 
 
-def onset_envelope(y: np.ndarray, sr: int, hop_length: int) -> np.ndarray:
-    return librosa.onset.onset_strength(y=y, sr=sr, hop_length=hop_length, aggregate=np.median)
+BEAT_FFT = 2048
+
+
+def power_spectrogram(y: np.ndarray, hop_length: int) -> np.ndarray:
+    """The one STFT (2048 samples, ``hop_length``) that onsets, bass onsets and chroma share."""
+    return np.abs(librosa.stft(y, n_fft=BEAT_FFT, hop_length=hop_length)) ** 2
+
+
+def onset_envelope(y: np.ndarray, sr: int, hop_length: int, power: np.ndarray | None = None) -> np.ndarray:
+    """librosa's onset strength (median over mel bands); from ``power`` when given."""
+    if power is None:
+        return librosa.onset.onset_strength(y=y, sr=sr, hop_length=hop_length, aggregate=np.median)
+    mel = librosa.power_to_db(librosa.feature.melspectrogram(S=power, sr=sr))
+    return librosa.onset.onset_strength(S=mel, sr=sr, aggregate=np.median)
 
 
 LEVELS = (1 / 3, 1 / 2, 2 / 3, 3 / 4, 1.0, 4 / 3, 3 / 2, 2.0, 3.0)
@@ -105,15 +117,15 @@ def _fix_offbeat(beats: np.ndarray, oenv: np.ndarray, bass: np.ndarray) -> np.nd
     return mids if off_onsets or off_bass else beats
 
 
-def _bass_onsets(y: np.ndarray, sr: int, hop_length: int) -> np.ndarray:
-    mel = librosa.feature.melspectrogram(y=y, sr=sr, hop_length=hop_length, n_fft=2048, n_mels=64, fmax=8000)
+def _bass_onsets(power: np.ndarray, sr: int) -> np.ndarray:
+    mel = librosa.feature.melspectrogram(S=power, sr=sr, n_mels=64, fmax=8000)
     return librosa.onset.onset_strength(S=librosa.power_to_db(mel[:6]), sr=sr)
 
 
-def _downbeat_phase(beat_frames: np.ndarray, y: np.ndarray, sr: int, hop_length: int) -> tuple[int, int]:
-    mel = librosa.feature.melspectrogram(y=y, sr=sr, hop_length=hop_length, n_fft=2048, n_mels=64, fmax=8000)
-    bass = librosa.onset.onset_strength(S=librosa.power_to_db(mel[:6]), sr=sr)
-    chroma = librosa.feature.chroma_stft(S=np.abs(librosa.stft(y, n_fft=2048, hop_length=hop_length)) ** 2, sr=sr)
+def _downbeat_phase(beat_frames: np.ndarray, power: np.ndarray, bass: np.ndarray, sr: int) -> tuple[int, int]:
+    # tuning from every 8th frame: the same estimate for a steady song, at an eighth of the cost
+    tuning = librosa.estimate_tuning(S=power[:, ::8], sr=sr, n_fft=BEAT_FFT) if power.shape[1] >= 8 else 0.0
+    chroma = librosa.feature.chroma_stft(S=power, sr=sr, tuning=tuning)
     n = min(bass.size, chroma.shape[1])
     sync_bass = librosa.util.sync(bass[None, :n], beat_frames[beat_frames < n], aggregate=np.max)[0]
     sync_chroma = librosa.util.sync(chroma[:, :n], beat_frames[beat_frames < n], aggregate=np.mean)
@@ -133,21 +145,24 @@ def _downbeat_phase(beat_frames: np.ndarray, y: np.ndarray, sr: int, hop_length:
     return best[0], best[1]
 
 
-def track_beats(y: np.ndarray, sr: int, hop_length: int = 512, oenv: np.ndarray | None = None) -> BeatTrack:
-    """Beats, downbeats and tempo of mono audio ``y`` at ``sr``."""
-    oenv = onset_envelope(y, sr, hop_length) if oenv is None else oenv
+def track_beats(y: np.ndarray, sr: int, hop_length: int = 512, oenv: np.ndarray | None = None,
+                power: np.ndarray | None = None) -> BeatTrack:
+    """Beats, downbeats and tempo of mono audio ``y`` at ``sr`` (``power``: its
+    power_spectrogram, when the caller has it already)."""
+    power = power_spectrogram(y, hop_length) if power is None else power
+    oenv = onset_envelope(y, sr, hop_length, power) if oenv is None else oenv
     if oenv.size < 8 or not np.any(oenv > 0):
         raise AnalysisError("no onsets found: the audio has no rhythm to track")
     tempo, strength = _global_tempo(oenv, sr, hop_length)
     curve = _local_tempo(oenv, sr, hop_length, tempo)
     # trim=False: librosa trims trailing beats with weak onsets, which drops a sustained last chorus
     _, frames = librosa.beat.beat_track(onset_envelope=oenv, sr=sr, hop_length=hop_length, bpm=curve, tightness=200, trim=False)
-    bass = _bass_onsets(y, sr, hop_length)
+    bass = _bass_onsets(power, sr)
     frames = _fix_offbeat(np.asarray(frames, dtype=int), oenv, bass)
     frames = frames[_audible(y, frames, hop_length)]
     if frames.size < 2:
         raise AnalysisError("fewer than two beats found")
-    meter, phase = _downbeat_phase(frames, y, sr, hop_length)
+    meter, phase = _downbeat_phase(frames, power, bass, sr)
     times = librosa.frames_to_time(frames, sr=sr, hop_length=hop_length)
     periods = np.diff(times)
     return BeatTrack(
