@@ -143,12 +143,12 @@ def plot(table: dict[str, dict[str, float]], path: Path) -> None:
     axes[0].set_xticks(x + 0.4 - width / 2, [*CRITERIA, "E / 5"])
     axes[0].set_ylabel("mean over songs")
     axes[0].set_title("planned: criteria")
-    axes[0].legend(fontsize=8)
     measured = ["bas", "repeated_motion"]
     for k, (method, entry) in enumerate(table.items()):
         axes[1].bar(np.arange(len(measured)) + k * width, [entry[m] for m in measured], width, label=method)
     axes[1].set_xticks(np.arange(len(measured)) + 0.4 - width / 2, measured)
     axes[1].set_title("danced in MuJoCo")
+    axes[1].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
