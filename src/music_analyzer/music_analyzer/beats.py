@@ -6,8 +6,11 @@ librosa's ``beat_track`` with its defaults is the baseline. This tracker changes
    (log-normal, 0.6 octave), so 176 BPM is danced at 88 and a 3/4 bar is not taken for a beat;
 2. the tempo may vary: a local tempo curve (narrow prior around the global tempo, smoothed over
    ~8 s) drives librosa's dynamic-programming tracker, so gradual tempo changes do not drift;
-3. off-beat locking is checked: when the onset energy, or the bass onset energy (the kick, where a
-   dancer steps), between the beats is clearly stronger than on them, the beats move half a period;
+3. off-beat locking is checked: the kick (energy rising below 90 Hz, where a dancer steps) decides
+   when it is clearly on or between the beats; else, when the onset energy, or the bass onset
+   energy, between the beats is clearly stronger than on them, the beats move half a period;
+   and a level whose 3/2-longer period is better supported is the duple reading of compound
+   time (6/8) and is not taken;
 4. downbeats: for 4, 3, 5 and 2 beats per bar and every phase, the bar-start score is the
    contrast of bass onsets and harmonic (chroma) change on that phase against the others; the
    best (meter, phase) wins, biased 4 > 3 > 5 > 2 on near ties;
@@ -59,6 +62,10 @@ def onset_envelope(y: np.ndarray, sr: int, hop_length: int, power: np.ndarray | 
 
 LEVELS = (1 / 3, 1 / 2, 2 / 3, 3 / 4, 1.0, 4 / 3, 3 / 2, 2.0, 3.0)
 LEVEL_OCTAVES = 0.6  # width of the dance-tempo preference, in octaves
+KICK_HZ = 90.0
+BEAT_WINDOW = 2  # frames either side of a beat where its bass onset may be
+OFFBEAT_RATIO = 1.25  # how much stronger between the beats than on them means off-beat
+COMPOUND_MARGIN = 1.2  # a level whose 3/2-longer period has this much more support is not a beat
 
 
 def _global_tempo(oenv: np.ndarray, sr: int, hop_length: int) -> tuple[float, float]:
@@ -79,6 +86,8 @@ def _global_tempo(oenv: np.ndarray, sr: int, hop_length: int) -> tuple[float, fl
         bpm = estimate * level
         if not 60.0 <= bpm <= 200.0:
             continue
+        if support(bpm * 2 / 3) > COMPOUND_MARGIN * support(bpm):
+            continue  # the duple reading of compound time (6/8): its 3/2-longer period is the beat
         preference = np.exp(-0.5 * (np.log2(bpm / DANCE_TEMPO) / LEVEL_OCTAVES) ** 2)
         score = max(support(bpm), 0.0) * preference
         if score > best_score:
@@ -104,16 +113,31 @@ def _audible(y: np.ndarray, frames: np.ndarray, hop_length: int) -> np.ndarray:
     return (frames >= loud[0]) & (frames <= loud[-1])
 
 
-def _fix_offbeat(beats: np.ndarray, oenv: np.ndarray, bass: np.ndarray) -> np.ndarray:
-    """Move the beats half a period when the onsets, or the bass (where a dancer steps), are
-    clearly stronger between them than on them."""
+def _kick(power: np.ndarray, sr: int) -> np.ndarray:
+    """Where the kick drum hits: the rise of the log energy below KICK_HZ (the snare's body and
+    most bass lines are above it), over two frames."""
+    freqs = librosa.fft_frequencies(sr=sr, n_fft=BEAT_FFT)
+    low = librosa.power_to_db(power[(freqs > 20.0) & (freqs < KICK_HZ)].sum(axis=0))
+    rise = np.r_[0.0, np.maximum(np.diff(low), 0.0)]
+    return np.maximum(rise, np.r_[rise[1:], 0.0])
+
+
+def _fix_offbeat(beats: np.ndarray, oenv: np.ndarray, bass: np.ndarray, kick: np.ndarray) -> np.ndarray:
+    """Move the beats half a period when the kick (where a dancer steps) is clearly between them;
+    keep them when it is clearly on them (at half time the snare of 2 and 4 falls between the
+    beats); otherwise move them when the onsets, or the bass onsets, are clearly stronger between
+    them than on them."""
     if beats.size < 4:
         return beats
     mids = ((beats[:-1] + beats[1:]) / 2).round().astype(int)
-    n = min(oenv.size, bass.size)
+    n = min(oenv.size, bass.size, kick.size)
     beats, mids = beats[beats < n], mids[mids < n]
-    off_onsets = oenv[mids].mean() > 1.25 * oenv[beats].mean()
-    off_bass = bass[mids].mean() > 1.25 * bass[beats].mean() and oenv[mids].mean() > 0.8 * oenv[beats].mean()
+    if kick[mids].mean() > OFFBEAT_RATIO * kick[beats].mean():
+        return mids
+    if kick[beats].mean() > OFFBEAT_RATIO * kick[mids].mean():
+        return beats
+    off_onsets = oenv[mids].mean() > OFFBEAT_RATIO * oenv[beats].mean()
+    off_bass = bass[mids].mean() > OFFBEAT_RATIO * bass[beats].mean() and oenv[mids].mean() > 0.8 * oenv[beats].mean()
     return mids if off_onsets or off_bass else beats
 
 
@@ -127,10 +151,14 @@ def _downbeat_phase(beat_frames: np.ndarray, power: np.ndarray, bass: np.ndarray
     tuning = librosa.estimate_tuning(S=power[:, ::8], sr=sr, n_fft=BEAT_FFT) if power.shape[1] >= 8 else 0.0
     chroma = librosa.feature.chroma_stft(S=power, sr=sr, tuning=tuning)
     n = min(bass.size, chroma.shape[1])
-    sync_bass = librosa.util.sync(bass[None, :n], beat_frames[beat_frames < n], aggregate=np.max)[0]
-    sync_chroma = librosa.util.sync(chroma[:, :n], beat_frames[beat_frames < n], aggregate=np.mean)
+    frames = beat_frames[beat_frames < n]
+    # the bass at each beat, within a few frames of it: a max over the beat's interval would give
+    # a kick tracked a frame early to the beat before
+    window = np.clip(frames[:, None] + np.arange(-BEAT_WINDOW, BEAT_WINDOW + 1)[None, :], 0, n - 1)
+    bass_at = bass[window].max(axis=1)
+    sync_chroma = librosa.util.sync(chroma[:, :n], frames, aggregate=np.mean)
     change = np.r_[0.0, np.linalg.norm(np.diff(sync_chroma, axis=1), axis=0)]
-    score = scipy.stats.zscore(sync_bass[1:], nan_policy="omit") + scipy.stats.zscore(change[1:], nan_policy="omit")
+    score = scipy.stats.zscore(bass_at, nan_policy="omit") + scipy.stats.zscore(change[1:], nan_policy="omit")
     score = np.nan_to_num(score)
     best = (4, 0, -np.inf)
     for meter, bias in METERS:
@@ -158,7 +186,7 @@ def track_beats(y: np.ndarray, sr: int, hop_length: int = 512, oenv: np.ndarray 
     # trim=False: librosa trims trailing beats with weak onsets, which drops a sustained last chorus
     _, frames = librosa.beat.beat_track(onset_envelope=oenv, sr=sr, hop_length=hop_length, bpm=curve, tightness=200, trim=False)
     bass = _bass_onsets(power, sr)
-    frames = _fix_offbeat(np.asarray(frames, dtype=int), oenv, bass)
+    frames = _fix_offbeat(np.asarray(frames, dtype=int), oenv, bass, _kick(power, sr))
     frames = frames[_audible(y, frames, hop_length)]
     if frames.size < 2:
         raise AnalysisError("fewer than two beats found")

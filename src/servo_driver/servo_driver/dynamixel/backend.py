@@ -40,7 +40,8 @@ from servo_driver.dynamixel.units import (
 
 PORT_ERRORS = (serial.SerialException, OSError, termios.error)  # what a vanished device raises
 WAKE_EARLY = 0.001  # s before a control tick that the loop stops sleeping and spins
-SETUP_TRIES = 3  # a dropped packet at start-up is retried before a servo counts as missing
+SETUP_TRIES = 3
+MISSING_SHARE = 0.25  # of the servos missing in one cycle beyond which it is the bus, not the servos  # a dropped packet at start-up is retried before a servo counts as missing
 
 
 def latency_timer_ms(port: str) -> int | None:
@@ -291,15 +292,21 @@ class DynamixelBackend(Backend):
             self._decode(k, *got[servo_id])
         if got:
             self._silent_since = None
-            self._check_missing()
+            self._check_missing(len(got))
         elif self._silent_since is None:
             self._silent_since = now
         elif now - self._silent_since > self.lost_after:
             self._lose(f"no servo answered for {1000 * (now - self._silent_since):.0f} ms")
         return JointStates(self._position.copy(), self._velocity.copy(), self._effort.copy(), now)
 
-    def _check_missing(self) -> None:
-        """A servo silent for ``missing_after`` cycles while the others answer is a servo fault."""
+    def _check_missing(self, answered: int) -> None:
+        """A servo silent for ``missing_after`` cycles while the others answer is a servo fault.
+        A cycle where more than a quarter of the servos miss is the bus's (late replies on a
+        loaded machine, noise), not theirs: it does not count against any of them."""
+        active = len(self._ids) - len(self.disabled)
+        if active - answered > MISSING_SHARE * active:
+            self._missed[self._missed > 0] -= 1
+            return
         for k in np.flatnonzero(self._missed == self.missing_after):
             self._servo_fault(int(k), "communication", f"no answer for {self.missing_after} cycles")
 

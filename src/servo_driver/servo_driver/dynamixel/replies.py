@@ -8,6 +8,7 @@ servo costs only its own reading (and one timeout) and the others still count.
 
 from __future__ import annotations
 
+import select
 import time
 
 import dynamixel_sdk as sdk
@@ -21,6 +22,16 @@ def reply_timeout(servos: int, size: int, byte_seconds: float, return_delay: flo
     return servos * ((11 + size) * byte_seconds + return_delay) + 2.0 * latency + 0.002
 
 
+def _wait_readable(port: sdk.PortHandler, deadline: float) -> None:
+    """Sleep until the port has bytes (or the deadline): the SDK polls a zero-timeout port in a
+    busy loop, which takes a core from the servos' other users (on a loaded machine, the bus
+    emulator) for the whole wait."""
+    serial_port = getattr(port, "ser", None)
+    if serial_port is None or serial_port.in_waiting:
+        return
+    select.select([serial_port.fileno()], [], [], max(0.0, deadline - time.monotonic()))
+
+
 def collect(packet: sdk.PacketHandler, port: sdk.PortHandler, ids: set[int], size: int,
             timeout: float) -> dict[int, tuple[int, bytes]]:
     """(error byte, data) per answering servo of ``ids``, after a sync read was sent."""
@@ -28,6 +39,7 @@ def collect(packet: sdk.PacketHandler, port: sdk.PortHandler, ids: set[int], siz
     deadline = time.monotonic() + timeout
     port.setPacketTimeoutMillis(timeout * 1000.0)
     while len(replies) < len(ids) and time.monotonic() < deadline:
+        _wait_readable(port, deadline)
         raw, result = packet.rxPacket(port, False)
         if result == sdk.COMM_RX_TIMEOUT:
             break
