@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio
-from music_analyzer.beats import onset_envelope, power_spectrogram, track_beats
+from music_analyzer.beats import beat_spectra, onset_envelope, track_beats
 from music_analyzer.errors import AnalysisError
 from music_analyzer.features import FEATURE_NAMES, WINDOW, frame_features, segment_features, segment_intensity
 from music_analyzer.segments import cut_segments
@@ -106,10 +106,10 @@ def analyze(
     y = load_audio(path, ANALYSIS_SR)
     sr = ANALYSIS_SR
     step("tracking beats")
-    power = power_spectrogram(y, HOP_LENGTH)
-    oenv = onset_envelope(y, sr, HOP_LENGTH, power)
-    track = track_beats(y, sr, HOP_LENGTH, oenv, power)
-    del power
+    spectra = beat_spectra(y, sr, HOP_LENGTH)
+    oenv = onset_envelope(y, sr, HOP_LENGTH, spectra)
+    track = track_beats(y, sr, HOP_LENGTH, oenv, spectra)
+    del spectra
     if track.beat_strength < MIN_BEAT_STRENGTH:
         raise AnalysisError(
             f"{path}: no steady beat found (periodicity {track.beat_strength:.2f} < {MIN_BEAT_STRENGTH}); "

@@ -39,9 +39,15 @@ def load_audio(path: str | Path, sr: int = ANALYSIS_SR) -> np.ndarray:
         raise AnalysisError(f"{path}: decoded to {audio.size / sr:.3f} s of audio; is the file truncated?")
     if not np.all(np.isfinite(audio)):
         raise AnalysisError(f"{path}: decoded samples are not finite")
-    if float(np.sqrt(np.mean(audio.astype(np.float64) ** 2))) < SILENCE_RMS:
+    if _rms(audio) < SILENCE_RMS:
         raise AnalysisError(f"{path}: the audio is silent (RMS below {SILENCE_RMS:g}); nothing to dance to")
     return audio
+
+
+def _rms(audio: np.ndarray) -> float:
+    """RMS with a float64 sum, a block at a time (no float64 copy of an hour of samples)."""
+    total = sum(float(np.dot(block.astype(np.float64), block)) for block in np.array_split(audio, max(1, audio.size // BLOCK_FRAMES)))
+    return float(np.sqrt(total / max(audio.size, 1)))
 
 
 def _load_soundfile(path: Path, sr: int) -> np.ndarray:
@@ -49,15 +55,22 @@ def _load_soundfile(path: Path, sr: int) -> np.ndarray:
         if handle.frames > 0 and handle.frames / handle.samplerate > MAX_DURATION:
             raise AnalysisError(f"{path}: {handle.frames / handle.samplerate:.0f} s is longer than {MAX_DURATION:.0f} s")
         stream = soxr.ResampleStream(handle.samplerate, sr, 1, dtype="float32") if handle.samplerate != sr else None
-        parts: list[np.ndarray] = []
+        # written into one array sized from the header (a list of blocks joined at the end would
+        # hold the song twice); grown only if the header under-counts
+        out = np.empty(int(np.ceil(max(handle.frames, 0) * sr / handle.samplerate)) + 64, dtype=np.float32)
+        filled = 0
         while True:
             block = handle.read(BLOCK_FRAMES, dtype="float32", always_2d=True)
             last = block.shape[0] < BLOCK_FRAMES
             mono = block.mean(axis=1)
-            parts.append(stream.resample_chunk(mono, last=last) if stream is not None else mono)
+            samples = stream.resample_chunk(mono, last=last) if stream is not None else mono
+            if filled + samples.size > out.size:
+                out = np.resize(out, max(2 * out.size, filled + samples.size))
+            out[filled: filled + samples.size] = samples
+            filled += samples.size
             if last:
                 break
-    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.float32)
+    return out[:filled].copy() if filled < 0.9 * out.size else out[:filled]
 
 
 def _load_ffmpeg(path: Path, sr: int, why: str) -> np.ndarray:

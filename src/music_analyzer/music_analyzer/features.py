@@ -1,7 +1,9 @@
 """The thirty GTZAN features (Tzanetakis and Cook 2002) of every segment of a song.
 
 Frame-level features are computed once over the whole song and then aggregated per segment,
-so the cost does not grow with the number of segments. Definitions: the package README.
+so the cost does not grow with the number of segments; the spectra behind them are taken a
+chunk at a time (spectra.py), so memory stays bounded for long files. Definitions: the package
+README.
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ import librosa
 import numpy as np
 import scipy.ndimage
 import scipy.signal
+
+from music_analyzer.spectra import frame_zero_crossings, framewise
 
 TIMBRAL = ["centroid", "rolloff", "flux", "zero_crossings"] + [f"mfcc{i}" for i in range(1, 6)]
 FEATURE_NAMES: tuple[str, ...] = tuple(
@@ -41,18 +45,30 @@ class FrameFeatures:
 
 
 def frame_features(y: np.ndarray, sr: int, onset: np.ndarray) -> FrameFeatures:
-    spectrum = np.abs(librosa.stft(y, n_fft=WINDOW, hop_length=WINDOW, center=True))
-    centroid = librosa.feature.spectral_centroid(S=spectrum, sr=sr)[0]
-    rolloff = librosa.feature.spectral_rolloff(S=spectrum, sr=sr, roll_percent=0.85)[0]
-    normalised = spectrum / (spectrum.sum(axis=0, keepdims=True) + 1e-12)
-    flux = np.r_[0.0, np.sqrt((np.diff(normalised, axis=1) ** 2).sum(axis=0))]
-    zcr = librosa.feature.zero_crossing_rate(y, frame_length=WINDOW, hop_length=WINDOW)[0]
-    mel = librosa.feature.melspectrogram(S=spectrum**2, sr=sr, n_mels=40)
-    mfcc = librosa.feature.mfcc(S=librosa.power_to_db(mel), n_mfcc=6)[1:6]
+    """The frame features of the whole song, its spectra taken a chunk at a time (spectra.py)."""
+    mel_bank = librosa.filters.mel(sr=sr, n_fft=WINDOW, n_mels=40)
+    previous: list[np.ndarray] = []
+
+    def timbre(power: np.ndarray) -> np.ndarray:
+        spectrum = np.sqrt(power)
+        centroid = librosa.feature.spectral_centroid(S=spectrum, sr=sr, n_fft=WINDOW)
+        rolloff = librosa.feature.spectral_rolloff(S=spectrum, sr=sr, n_fft=WINDOW, roll_percent=0.85)
+        normalised = spectrum / (spectrum.sum(axis=0, keepdims=True) + 1e-12)
+        before = previous[0] if previous else normalised[:, :1]  # the song's first frame has no flux
+        flux = np.sqrt((np.diff(np.hstack([before, normalised]), axis=1) ** 2).sum(axis=0, keepdims=True))
+        previous[:] = [normalised[:, -1:]]
+        rms = librosa.feature.rms(S=spectrum, frame_length=WINDOW)
+        return np.vstack([centroid, rolloff, flux, rms, mel_bank @ power])
+
+    rows = framewise(y, WINDOW, WINDOW, timbre)
+    centroid, rolloff, flux, rms_all, mel = rows[0], rows[1], rows[2], rows[3], rows[4:]
+    zcr = frame_zero_crossings(y, WINDOW, WINDOW)
+    mel_db = librosa.power_to_db(mel)
+    mfcc = librosa.feature.mfcc(S=mel_db, n_mfcc=6)[1:6]
     n = min(centroid.size, zcr.size, mfcc.shape[1])
     timbral = np.vstack([centroid[:n], rolloff[:n], flux[:n], zcr[:n], mfcc[:, :n]])
-    rms = librosa.feature.rms(S=spectrum, frame_length=WINDOW)[0][:n]
-    flux_envelope = librosa.onset.onset_strength(S=librosa.power_to_db(mel), sr=sr)
+    rms = rms_all[:n]
+    flux_envelope = librosa.onset.onset_strength(S=mel_db, sr=sr)
     onset_times = librosa.onset.onset_detect(
         onset_envelope=flux_envelope, sr=sr, hop_length=WINDOW, units="time", backtrack=False
     )
@@ -63,23 +79,26 @@ def frame_features(y: np.ndarray, sr: int, onset: np.ndarray) -> FrameFeatures:
 
 def _pitch_salience(y: np.ndarray, sr: int) -> np.ndarray:
     """Per frame, the three strongest spectral peaks between 60 Hz and 2 kHz, binned by MIDI note."""
-    spectrum = np.abs(librosa.stft(y, n_fft=PITCH_FFT, hop_length=PITCH_FFT // 2))
     freqs = librosa.fft_frequencies(sr=sr, n_fft=PITCH_FFT)
     band = (freqs >= 60.0) & (freqs <= 2000.0)
-    sub = spectrum[band]
     notes = np.clip(np.round(librosa.hz_to_midi(freqs[band])).astype(int), 0, 127)
-    peaks = (sub[1:-1] > sub[:-2]) & (sub[1:-1] >= sub[2:])
-    peak_mag = np.zeros_like(sub)
-    peak_mag[1:-1][peaks] = sub[1:-1][peaks]
-    top = np.argsort(peak_mag, axis=0)[-3:]
-    salience = np.zeros((128, sub.shape[1]))
-    cols = np.arange(sub.shape[1])
-    floor = 0.05 * (peak_mag.max(axis=0) + 1e-12)
-    for row in top:
-        mag = peak_mag[row, cols]
-        keep = mag > floor
-        np.add.at(salience, (notes[row[keep]], cols[keep]), mag[keep])
-    return salience
+
+    def salience_of(power: np.ndarray) -> np.ndarray:
+        sub = np.sqrt(power[band])
+        peaks = (sub[1:-1] > sub[:-2]) & (sub[1:-1] >= sub[2:])
+        peak_mag = np.zeros_like(sub)
+        peak_mag[1:-1][peaks] = sub[1:-1][peaks]
+        top = np.argsort(peak_mag, axis=0)[-3:]
+        salience = np.zeros((128, sub.shape[1]))
+        cols = np.arange(sub.shape[1])
+        floor = 0.05 * (peak_mag.max(axis=0) + 1e-12)
+        for row in top:
+            mag = peak_mag[row, cols]
+            keep = mag > floor
+            np.add.at(salience, (notes[row[keep]], cols[keep]), mag[keep])
+        return salience
+
+    return framewise(y, PITCH_FFT, PITCH_FFT // 2, salience_of, chunk_frames=1024)
 
 
 def _running_stats(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -67,3 +67,28 @@ def test_bad_parameters(default_song: Path) -> None:
         analyze(default_song, n_clusters=-1)
     with pytest.raises(AnalysisError, match="beats_per_segment must be >= 4"):
         analyze(default_song, beats_per_segment=2)
+
+
+def test_a_one_hour_file_finishes_in_bounded_memory(tmp_path: Path) -> None:
+    """The bundled song looped to an hour: analysed, in a fresh process, under 1.5 GB at peak
+    (the decoded signal alone is 0.32 GB; a whole-song spectrogram would be several)."""
+    import resource
+    import subprocess
+    import sys
+
+    import soundfile as sf
+
+    song = Path(__file__).resolve().parents[2] / "dance" / "dance" / "songs" / "default.ogg"
+    audio, sr = sf.read(song, dtype="float32")
+    hour = tmp_path / "hour.wav"
+    sf.write(hour, np.tile(audio, int(np.ceil(3600 * sr / audio.size)))[: 3600 * sr], sr, subtype="PCM_16")
+    del audio
+    script = ("import sys; from music_analyzer.analysis import analyze; a = analyze(sys.argv[1]); "
+              "print(len(a.segments), a.labels, round(a.duration))")
+    result = subprocess.run([sys.executable, "-c", script, str(hour)], capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr[-2000:]
+    segments, labels, duration = result.stdout.split()
+    assert int(duration) == 3600 and int(segments) > 300, "sixteen-beat segments of 112 BPM over the hour"
+    assert len(labels) == int(segments) and len(set(labels)) >= 3, labels
+    peak_mb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    assert peak_mb < 1500, f"peak memory {peak_mb:.0f} MB"

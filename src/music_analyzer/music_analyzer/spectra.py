@@ -1,0 +1,85 @@
+"""Spectrogram-derived frame quantities computed chunk by chunk, so that memory stays bounded.
+
+A one-hour song at 22 050 Hz is 80 M samples; its 2048-point power spectrogram alone would be
+0.6 GB (and its complex STFT twice that). ``framewise`` computes the same frames as
+``librosa.stft(y, n_fft, hop_length, center=True)`` (zero padding at the ends) a chunk of
+CHUNK_FRAMES at a time and keeps only what ``reduce`` makes of each chunk's power spectrogram:
+a few rows per frame (mel bands, chroma, sums). Memory then grows with the frames kept, not
+with the spectrogram: about 0.1 GB an hour on top of the decoded signal.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import librosa
+import numpy as np
+
+CHUNK_FRAMES = 4096  # 95 s at hop 512 and 22 050 Hz: a typical song is one chunk
+
+
+def n_frames(samples: int, hop_length: int) -> int:
+    """Frames of a centred STFT (librosa's ``center=True``)."""
+    return 1 + samples // hop_length
+
+
+def chunks(y: np.ndarray, n_fft: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES):  # noqa: ANN201 - a generator
+    """(first frame, power spectrogram of frames [first, first + chunk)) for the whole signal."""
+    total = n_frames(y.size, hop_length)
+    half = n_fft // 2
+    for first in range(0, total, chunk_frames):
+        last = min(total, first + chunk_frames)
+        start, stop = first * hop_length - half, (last - 1) * hop_length - half + n_fft
+        segment = _segment(y, start, stop)
+        spectrum = librosa.stft(segment, n_fft=n_fft, hop_length=hop_length, center=False)
+        yield first, (np.abs(spectrum) ** 2).astype(np.float32)
+
+
+def framewise(y: np.ndarray, n_fft: int, hop_length: int, reduce: Callable[[np.ndarray], np.ndarray],
+              chunk_frames: int = CHUNK_FRAMES) -> np.ndarray:
+    """``reduce`` (power (bins, frames) -> (rows, frames)) over every chunk, joined along time."""
+    parts = [reduce(power) for _, power in chunks(y, n_fft, hop_length, chunk_frames)]
+    return np.concatenate(parts, axis=1) if parts else np.zeros((0, 0), dtype=np.float32)
+
+
+def _segment(y: np.ndarray, start: int, stop: int) -> np.ndarray:
+    """y[start:stop] with zeros outside the signal."""
+    segment = np.zeros(stop - start, dtype=np.float32)
+    lo, hi = max(start, 0), min(stop, y.size)
+    if hi > lo:
+        segment[lo - start: hi - start] = y[lo:hi]
+    return segment
+
+
+def frame_rms(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES) -> np.ndarray:
+    """``librosa.feature.rms(y=y, frame_length, hop_length)[0]`` (centred, zero padded), a chunk at a time."""
+    total, half, parts = n_frames(y.size, hop_length), frame_length // 2, []
+    for first in range(0, total, chunk_frames):
+        last = min(total, first + chunk_frames)
+        segment = _segment(y, first * hop_length - half, (last - 1) * hop_length - half + frame_length)
+        parts.append(librosa.feature.rms(y=segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
+    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.float32)
+
+
+def frame_zero_crossings(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES) -> np.ndarray:
+    """``librosa.feature.zero_crossing_rate(y, frame_length, hop_length)[0]``, a chunk at a time."""
+    total, half, parts = n_frames(y.size, hop_length), frame_length // 2, []
+    for first in range(0, total, chunk_frames):
+        last = min(total, first + chunk_frames)
+        segment = _segment(y, first * hop_length - half, (last - 1) * hop_length - half + frame_length)
+        parts.append(librosa.feature.zero_crossing_rate(segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
+    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.float32)
+
+
+def local(envelope: np.ndarray, window: int, compute: Callable[[np.ndarray], np.ndarray],
+          chunk_frames: int = 8 * CHUNK_FRAMES) -> np.ndarray:
+    """``compute`` (an envelope -> one value a frame, each from the ``window`` frames around it,
+    e.g. a tempogram) over chunks of the envelope with ``window`` frames of margin each side."""
+    if envelope.size <= chunk_frames:
+        return compute(envelope)
+    parts = []
+    for first in range(0, envelope.size, chunk_frames):
+        last = min(envelope.size, first + chunk_frames)
+        lo, hi = max(0, first - window), min(envelope.size, last + window)
+        parts.append(compute(envelope[lo:hi])[first - lo: first - lo + last - first])
+    return np.concatenate(parts)
