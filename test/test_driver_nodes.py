@@ -155,7 +155,7 @@ def test_diagnostics_report_faults_and_recovery_on_the_bus(ros_graph: Any, ros_n
         assert wait_for(ros_node, lambda: any(s.level == DiagnosticStatus.ERROR for s in client.robot_status()), 5.0)
         assert "ttyDXL" in client.robot_status()[-1].message
         bus.replug()
-        assert wait_for(ros_node, lambda: client.robot_status()[-1].level == DiagnosticStatus.WARN, 10.0), "back, with the fault on record"
+        assert wait_for(ros_node, lambda: client.robot_status()[-1].level == DiagnosticStatus.WARN, 10.0), [(s.level, s.message) for s in client.robot_status()[-4:]]
         assert "the bus is back" in ros_graph.log("dynamixel_driver")
 
         bus.set_hardware_error(13, ct.OVERHEATING_ERROR)

@@ -6,9 +6,9 @@ executor at ``control_rate`` Hz, publishes /joint_states and /diagnostics, and s
 dance_controller/set_torque (std_srvs/SetBool: torque off only after moving to the rest pose)
 and dance_controller/stop (std_srvs/Trigger: brake and hold). The per-tick rules are the core's
 (controller.ControlLoop), the action's outcome rules too (goals.Goal); a lost bus is retried
-every ``RECOVER_PERIOD`` s. The timers run in the node's default (mutually exclusive) callback
-group, the services in one of their own, goals in threads of their own; all take ``lock`` to
-touch the executor or the backend.
+every ``RECOVER_PERIOD`` s. The control timer runs in the node's default (mutually exclusive)
+callback group, diagnostics and reconnection in one of their own, the services in another, goals
+in threads of their own; all take ``lock`` to touch the executor or the backend.
 """
 
 from __future__ import annotations
@@ -65,14 +65,17 @@ class DriverInterface:
         # the simulator's time for nodes run with use_sim_time:=true
         self.clock_pub = node.create_publisher(Clock, "/clock", 10) if publish_clock and backend.simulated else None
         services = MutuallyExclusiveCallbackGroup()
+        housekeeping = MutuallyExclusiveCallbackGroup()
         self.handles = [
             node.create_subscription(JointTrajectory, "dance_controller/joint_trajectory", self.on_trajectory, LATCHED),
             # services in their own group: a control timer that overruns under load must not starve them
             node.create_service(SetBool, "dance_controller/set_torque", self.on_torque, callback_group=services),
             node.create_service(Trigger, "dance_controller/stop", self.on_stop, callback_group=services),
             node.create_timer(1.0 / rate, self.tick),
-            node.create_timer(1.0, self.publish_diagnostics),
-            node.create_timer(RECOVER_PERIOD, self.try_recover),
+            # diagnostics and reconnection in a group of their own too: a control tick that takes
+            # its whole period (a slow bus) is always ready and would starve them in its group
+            node.create_timer(1.0, self.publish_diagnostics, callback_group=housekeeping),
+            node.create_timer(RECOVER_PERIOD, self.try_recover, callback_group=housekeeping),
         ]
         self.action_server = ActionServer(node, ExecuteTrajectory, "dance_controller/execute_trajectory",
                                           execute_callback=self.execute_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
@@ -204,6 +207,11 @@ class DriverInterface:
         return DiagnosticStatus.WARN if self.loop.messages else DiagnosticStatus.OK
 
     def publish_diagnostics(self) -> None:
+        with self.lock:
+            array = self._diagnostics()
+        self.diagnostics_pub.publish(array)
+
+    def _diagnostics(self) -> DiagnosticArray:
         array = DiagnosticArray()
         array.header.stamp = self.node.get_clock().now().to_msg()
         name = self.node.get_name()
@@ -224,11 +232,11 @@ class DriverInterface:
                     KeyValue(key="safety_interventions", value=str(self.executor.safety.stats.interventions)),
                     KeyValue(key="control_stalls", value=str(self.executor.state.watchdog_trips)),
                     KeyValue(key="commanding", value="stopped" if self.stopped else "on")]))
-        self.diagnostics_pub.publish(array)
+        return array
 
 
 def spin(node: Node) -> None:
-    executor = MultiThreadedExecutor(num_threads=3)  # the control timer keeps a thread while goals run
+    executor = MultiThreadedExecutor(num_threads=8)  # goals hold a thread each while they run; the timers need theirs
     executor.add_node(node)
     try:
         executor.spin()

@@ -12,6 +12,7 @@ plugged back (the same path returns). The real dynamixel-sdk, through pyserial, 
 
 from __future__ import annotations
 
+import gc
 import multiprocessing
 import multiprocessing.process
 import os
@@ -138,9 +139,16 @@ class BusEmulator:
         context = multiprocessing.get_context("fork")
         parent, child = context.Pipe()
         self._process = context.Process(target=_run_bus, args=(self._servos, self.baudrate, self.device, child, self.protocol), daemon=True)
-        self._process.start()
+        # the child must never finalise the parent's objects: a process running rclpy (DDS
+        # threads, C handles) forked and garbage-collected in the child can crash there. Frozen
+        # before the fork, they stay out of the child's collections (the parent unfreezes).
+        gc.freeze()
+        try:
+            self._process.start()
+        finally:
+            gc.unfreeze()
         self._conn = parent
-        if not self._conn.poll(5.0) or self._conn.recv() != "ready":
+        if not self._conn.poll(60.0) or self._conn.recv() != "ready":
             raise RuntimeError("the bus emulator did not start")
 
     def stop(self) -> None:
