@@ -61,7 +61,8 @@ class Client:
         assert wait_for(self.node, future.done, timeout), "no answer in time"
         return future.result()
 
-    def trajectory(self, offset: float, seconds: float = 1.5, delay: float = 0.3, nan: bool = False) -> Any:
+    def trajectory(self, offset: float, seconds: float = 1.5, delay: float = 0.3, nan: bool = False,
+                   start: np.ndarray | None = None) -> Any:
         """Raise the right arm by ``offset`` rad from the rest pose over ``seconds``, ``delay`` s from now."""
         from builtin_interfaces.msg import Duration
         from rclpy.duration import Duration as RosDuration
@@ -73,7 +74,7 @@ class Client:
         target[ARM] += offset
         if nan:
             target[ARM] = float("nan")
-        for t, q in ((0.0, JOINTS.rest), (seconds, target)):
+        for t, q in ((0.0, JOINTS.rest if start is None else start), (seconds, target)):
             msg.points.append(JointTrajectoryPoint(positions=q.tolist(), time_from_start=Duration(sec=int(t), nanosec=int(t % 1 * 1e9))))
         return msg
 
@@ -121,15 +122,17 @@ def test_the_same_client_drives_either_driver(ros_graph: Any, ros_node: Any, nam
         canceled = client.result(second)
         assert canceled.outcome == Result.PREEMPTED and "canceled" in canceled.message
 
-        third = client.send(client.trajectory(0.3, seconds=3.0, delay=0.0))
+        wait_for(ros_node, lambda: False, 0.5)  # the cancel's braking settles
+        third = client.send(client.trajectory(0.3, seconds=3.0, delay=0.0, start=client.states[-1]))
         time.sleep(0.5)
         stopped = client.wait(client.stop.call_async(Trigger.Request()))
         assert stopped.success
         aborted = client.result(third)
         assert aborted.outcome == Result.ABORTED and "dance_controller/stop" in aborted.message
+        wait_for(ros_node, lambda: False, 0.3)  # braking at the acceleration limit, then holding
         held = client.states[-1][ARM]
         wait_for(ros_node, lambda: False, 1.0)
-        assert abs(client.states[-1][ARM] - held) < 0.05, "after stop the pose is held"
+        assert abs(client.states[-1][ARM] - held) < 0.02, "after stop the pose is held"
 
         off = client.wait(client.torque.call_async(SetBool.Request(data=False)))
         assert off.success and "rest pose" in off.message
