@@ -25,7 +25,7 @@ from motion_library.kinematics import Kinematics
 from motion_library.library import MotionLibrary
 from music_analyzer.analysis import MusicAnalysis
 from servo_driver.backend import Backend
-from servo_driver.controller import ControlLoop, execute, slow_move
+from servo_driver.controller import ControlLoop, execute, rest_and_torque_off, slow_move
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.mujoco_backend import MujocoBackend
 from servo_driver.trajectory import Trajectory
@@ -89,11 +89,8 @@ def perform(
     if writer is not None:
         writer.close()
     if hardware and not any(f.fatal for f in log.faults):
-        loop = ControlLoop(backend, executor)
-        loop.torque_off_at_rest(robot, backend.now())
-        while loop.torque_off_when_idle and not loop.stopped:
-            loop.tick(backend.now())
-            backend.wait_until(backend.now() + executor.dt)
+        rest_and_torque_off(ControlLoop(backend, executor), robot, backend.now,
+                            lambda dt: backend.wait_until(backend.now() + dt))
     times, commanded, measured = log.arrays()
     music_time = times - audio_start
     return Performance(measure(analysis, plan, library, backend, music_time, commanded, measured, executor, log.faults, duration),

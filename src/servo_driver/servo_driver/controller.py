@@ -82,6 +82,21 @@ class ControlLoop:
         return True
 
 
+def rest_and_torque_off(loop: ControlLoop, robot: RobotDescription, now: Callable[[], float],
+                        wait: Callable[[float], None]) -> list[Fault]:
+    """Move slowly to the rest pose, ticking ``loop`` on the clock ``now``, and switch torque off
+    there. A fault that stops commanding ends it early with torque on; the faults are returned."""
+    faults: list[Fault] = []
+    loop.torque_off_at_rest(robot, now())
+    try:
+        while loop.torque_off_when_idle and not loop.stopped:
+            faults += loop.tick(now())[1]
+            wait(loop.executor.dt)
+    except BackendError as error:  # the torque-off write itself
+        faults.append(Fault("backend", "communication", f"torque off failed: {error}", fatal=True))
+    return faults
+
+
 @dataclass
 class ExecutionLog:
     times: list[float] = field(default_factory=list)

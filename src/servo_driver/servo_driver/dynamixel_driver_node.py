@@ -18,7 +18,7 @@ from rclpy.lifecycle import State, TransitionCallbackReturn
 
 from dance_description import load_robot
 from servo_driver.backend import BackendError
-from servo_driver.controller import to_rest
+from servo_driver.controller import rest_and_torque_off, to_rest
 from servo_driver.driver_node import DriverInterface, spin
 from servo_driver.dynamixel.backend import DynamixelBackend
 from servo_driver.dynamixel.backend_p1 import make_backend
@@ -92,24 +92,14 @@ class DynamixelDriverNode(LifecycleNode):
         if interface is None or backend is None:
             return
         with interface.lock:  # the control timer must not command meanwhile
-            if not interface.stopped and not self._move_to_rest(interface, backend):
+            if interface.stopped:
+                try:
+                    backend.set_torque(False)
+                except BackendError as error:
+                    self.get_logger().error(f"torque off failed: {error}")
                 return
-            try:
-                backend.set_torque(False)
-            except BackendError as error:
-                self.get_logger().error(f"torque off failed: {error}")
-
-    def _move_to_rest(self, interface: DriverInterface, backend: DynamixelBackend) -> bool:
-        interface.executor.submit(to_rest(self.robot, interface.executor.command), interface.now())
-        while interface.executor.busy:
-            try:
-                state = backend.read_states()
-                backend.write_goals(interface.executor.step(interface.now(), state.position))
-            except BackendError as error:
-                self.get_logger().error(f"cannot reach the rest pose: {error}; torque stays on")
-                return False
-            time.sleep(interface.executor.dt)
-        return True
+            for fault in rest_and_torque_off(interface.loop, self.robot, interface.now, time.sleep):
+                self.get_logger().error(f"moving to rest: {fault.message}")
 
     def on_deactivate(self, state: State) -> TransitionCallbackReturn:
         self._rest_then_torque_off()

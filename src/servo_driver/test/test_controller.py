@@ -117,3 +117,18 @@ def test_a_newer_trajectory_preempts_and_stop_or_a_fault_aborts() -> None:
     backend.report_fault(Fault("bus", "communication", "/dev/ttyUSB0: cable pulled", fatal=True))
     verdict, _ = run(loop, third, 1.0)
     assert verdict is not None and verdict[0] == Outcome.ABORTED and "cable pulled" in verdict[1]
+
+
+def test_rest_and_torque_off_reaches_rest_or_keeps_torque_on_a_fault() -> None:
+    from servo_driver.controller import rest_and_torque_off
+
+    for fail_after, reaches in ((None, True), (20, False)):
+        backend = StandIn(fail_after=fail_after)
+        start = JOINTS.rest.copy()
+        start[JOINTS.index("l_elbow")] = 1.0
+        backend.position = start.copy()
+        loop = ControlLoop(backend, TrajectoryExecutor(JOINTS, 100.0, initial=start))
+        faults = rest_and_torque_off(loop, ROBOT, backend.now, lambda dt, b=backend: b.wait_until(b.t + dt))
+        assert backend.torque is not reaches, "torque off exactly when the rest pose was reached"
+        assert np.allclose(backend.position, JOINTS.rest, atol=1e-6) is reaches
+        assert bool(faults) is not reaches

@@ -8,6 +8,7 @@ no sync read: the driver reads each servo in turn and writes all goals in one SY
 from __future__ import annotations
 
 from servo_driver.dynamixel.control_table import Entry
+from servo_driver.dynamixel.protocol2 import FrameParser
 
 HEADER = bytes([0xFF, 0xFF])
 PING, READ, WRITE, SYNC_WRITE = 0x01, 0x02, 0x03, 0x83
@@ -72,29 +73,13 @@ def status(servo_id: int, error: int, parameters: bytes = b"") -> bytes:
     return packet(servo_id, error, parameters)  # the error byte sits where the instruction was
 
 
-class Parser:
-    """Feeds bytes, yields (id, instruction, parameters) or ("crc", id) for a bad checksum."""
+class Parser(FrameParser):
+    header, length_end = HEADER, 4
 
-    def __init__(self) -> None:
-        self.buffer = bytearray()
+    def frame_length(self, head: bytearray) -> int:
+        return 4 + head[3]
 
-    def feed(self, data: bytes) -> list[tuple]:
-        self.buffer += data
-        out: list[tuple] = []
-        while True:
-            start = self.buffer.find(HEADER)
-            if start < 0:
-                del self.buffer[: max(0, len(self.buffer) - 1)]
-                return out
-            del self.buffer[:start]
-            if len(self.buffer) < 4:
-                return out
-            length = self.buffer[3]
-            if len(self.buffer) < 4 + length:
-                return out
-            frame = bytes(self.buffer[: 4 + length])
-            del self.buffer[: 4 + length]
-            if checksum(frame[2:-1]) != frame[-1]:
-                out.append(("crc", frame[2]))
-                continue
-            out.append((frame[2], frame[4], frame[5:-1]))
+    def decode(self, frame: bytes) -> tuple:
+        if checksum(frame[2:-1]) != frame[-1]:
+            return ("crc", frame[2])
+        return (frame[2], frame[4], frame[5:-1])

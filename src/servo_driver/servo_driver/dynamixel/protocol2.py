@@ -52,31 +52,52 @@ def status(servo_id: int, error: int, parameters: bytes = b"") -> bytes:
     return packet(servo_id, STATUS, bytes([error]) + parameters)
 
 
-class Parser:
-    """Feeds bytes, yields (id, instruction, parameters) or ("crc", id) for a corrupt packet."""
+class FrameParser:
+    """Feeds bytes, yields (id, instruction, parameters) or ("crc", id) for a corrupt packet.
+
+    The scan both protocols share: find the header, wait for the length field and the whole
+    frame, check it; a protocol gives its header, where its length field ends, the frame length
+    that field gives, and how to check and decode a frame."""
+
+    header: bytes = b""
+    length_end = 0  # bytes up to and including the length field
 
     def __init__(self) -> None:
         self.buffer = bytearray()
+
+    def frame_length(self, head: bytearray) -> int:
+        raise NotImplementedError
+
+    def decode(self, frame: bytes) -> tuple:
+        raise NotImplementedError
 
     def feed(self, data: bytes) -> list[tuple]:
         self.buffer += data
         out: list[tuple] = []
         while True:
-            start = self.buffer.find(HEADER)
+            start = self.buffer.find(self.header)
             if start < 0:
-                del self.buffer[: max(0, len(self.buffer) - 3)]
+                del self.buffer[: max(0, len(self.buffer) - len(self.header) + 1)]
                 return out
             del self.buffer[:start]
-            if len(self.buffer) < 7:
+            if len(self.buffer) < self.length_end:
                 return out
-            length = self.buffer[5] | self.buffer[6] << 8
-            if len(self.buffer) < 7 + length:
+            size = self.frame_length(self.buffer)
+            if len(self.buffer) < size:
                 return out
-            frame = bytes(self.buffer[: 7 + length])
-            del self.buffer[: 7 + length]
-            crc = frame[-2] | frame[-1] << 8
-            if crc16(frame[:-2]) != crc:
-                out.append(("crc", frame[4]))
-                continue
-            body = unstuff(frame[7:-2])
-            out.append((frame[4], body[0], body[1:]))
+            frame = bytes(self.buffer[:size])
+            del self.buffer[:size]
+            out.append(self.decode(frame))
+
+
+class Parser(FrameParser):
+    header, length_end = HEADER, 7
+
+    def frame_length(self, head: bytearray) -> int:
+        return 7 + (head[5] | head[6] << 8)
+
+    def decode(self, frame: bytes) -> tuple:
+        if crc16(frame[:-2]) != (frame[-2] | frame[-1] << 8):
+            return ("crc", frame[4])
+        body = unstuff(frame[7:-2])
+        return (frame[4], body[0], body[1:])
