@@ -1,4 +1,4 @@
 music_player:
   ros__parameters:
-    latency_offset: -0.0295     # s; written by dance calibrate
+    latency_offset: -0.0309     # s; written by dance calibrate
     audio_output: "null"    # keeps time without sound

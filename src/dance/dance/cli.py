@@ -202,12 +202,27 @@ def _latency_offset(args: argparse.Namespace) -> float:
     return read_latency_offset()
 
 
-def cmd_perform(args: argparse.Namespace) -> int:
-    from dance.perform import perform, write_report
+def _library_and_planner(args: argparse.Namespace) -> Any:
+    import dance.perform  # noqa: F401  (the planner, the executor and MuJoCo: imported beside the analysis)
 
+    return _library(args)
+
+
+def _analysis_and_library(args: argparse.Namespace) -> tuple[Any, Any]:
+    """Both at once, with the planner's imports: numba's code generation for librosa and numpy's
+    work release the GIL, so on two cores the library's kinematics and imports mostly overlap."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        library = pool.submit(_library_and_planner, args)
+        analysis = _analysis(args)
+        return analysis, library.result()
+
+
+def cmd_perform(args: argparse.Namespace) -> int:
     started = time.perf_counter()
-    analysis = _analysis(args)
-    library = _library(args)
+    analysis, library = _analysis_and_library(args)
+    from dance.perform import perform, write_report
     plan = _plan(args, analysis, library)
     backend = _backend(args, library)
     where = f"on the servos at {args.port}" if args.port else "in MuJoCo"
@@ -425,13 +440,9 @@ def parser() -> argparse.ArgumentParser:
     return top
 
 
-def main(argv: list[str] | None = None) -> int:
-    # offscreen rendering on the CPU; MuJoCo reads this when it is first imported
-    os.environ.setdefault("MUJOCO_GL", "osmesa")
-    args = parser().parse_args(argv)
-    if not getattr(args, "func", None):
-        parser().print_help()
-        return EXIT_USAGE
+def _user_errors() -> tuple[type[Exception], ...]:
+    """The errors that are the user's input, said in one line. Imported when one is raised (their
+    modules are loaded by then), so that a command starts without importing every package."""
     from dance.bag import BagError
     from dance.calibration import CalibrationError
     from dance.video import VideoError
@@ -440,9 +451,21 @@ def main(argv: list[str] | None = None) -> int:
     from motion_library.clip import ClipError
     from music_analyzer.errors import AnalysisError
 
+    return (AnalysisError, ClipError, PlanningError, RobotError, CliError, CalibrationError, VideoError, BagError)
+
+
+def main(argv: list[str] | None = None) -> int:
+    # offscreen rendering on the CPU; MuJoCo reads this when it is first imported
+    os.environ.setdefault("MUJOCO_GL", "osmesa")
+    args = parser().parse_args(argv)
+    if not getattr(args, "func", None):
+        parser().print_help()
+        return EXIT_USAGE
     try:
         return int(args.func(args))
-    except (AnalysisError, ClipError, PlanningError, RobotError, CliError, CalibrationError, VideoError, BagError) as error:
+    except Exception as error:
+        if not isinstance(error, _user_errors()):
+            raise
         print(f"dance {args.command}: error: {error}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:

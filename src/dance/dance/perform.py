@@ -18,9 +18,10 @@ from typing import Any
 
 import numpy as np
 
-from dance.report import beat_alignment, motion_beats, sync_offsets
+from dance.report import beat_alignment, sync_offsets
 from dance.video import VideoWriter
 from dance_planner.planner import Plan
+from motion_library.features import motion_beat_times
 from motion_library.kinematics import Kinematics
 from motion_library.library import MotionLibrary
 from music_analyzer.analysis import MusicAnalysis
@@ -105,9 +106,9 @@ def measure(analysis: MusicAnalysis, plan: Plan, library: MotionLibrary, backend
     beats = np.array(analysis.beats)
     end = plan.segments[-1].end if duration is None else min(plan.segments[-1].end, duration)
     danced = beats[(beats >= plan.segments[0].start) & (beats < end)]
-    measured_beats = motion_beats(music_time, measured, kinematics)
+    measured_beats = motion_beat_times(music_time, measured, kinematics)
     bas, _ = beat_alignment(danced, measured_beats)
-    offsets, lags = sync_offsets(danced, motion_beats(music_time, commanded, kinematics), measured_beats)
+    offsets, lags = sync_offsets(danced, motion_beat_times(music_time, commanded, kinematics), measured_beats)
     abs_ms = np.abs(offsets) * 1000.0
     joints = library.robot.joints
     speed = np.abs(np.diff(commanded, axis=0)) / np.maximum(np.diff(music_time)[:, None], 1e-9)

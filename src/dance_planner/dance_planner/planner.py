@@ -11,11 +11,13 @@ import numpy as np
 
 from dance_description import RobotDescription
 from dance_planner import solvers
+from dance_planner.beat_snap import snap_to_beats
 from dance_planner.exact import exact
 from dance_planner.objective import Objective
 from dance_planner.problem import CRITERIA, MAX_WARP, Candidates, PlanningError, Problem, Segments, check_weights
 from dance_planner.synthesis import Placement, Synthesis, synthesize
-from motion_library.library import ClipEntry
+from motion_library.kinematics import Kinematics
+from motion_library.library import ClipEntry, speed_profile_of
 from music_analyzer.analysis import MusicAnalysis
 
 SOLVERS = ("auto", "exact", "exhaustive", "genetic")
@@ -77,9 +79,17 @@ class Plan:
         Path(path).write_text(json.dumps(self.to_dict(), indent=1) + "\n")
 
 
-def candidates_of(entries: list[ClipEntry]) -> Candidates:
+def candidates_of(entries: list[ClipEntry], kinematics: Kinematics | None = None) -> Candidates:
+    """The planner's view of the clips; ``kinematics`` computes the speed profiles entries lack
+    (clips that came in a message), without it their beat alignment is not judged."""
     peak, start_v, end_v = [], [], []
+    profiles: list[np.ndarray] = []
     for entry in entries:
+        profile = entry.speed_profile
+        if profile is None and kinematics is not None:
+            profile = speed_profile_of(entry.clip, kinematics)
+        if profile is not None:
+            profiles.append(profile)
         clip = entry.clip
         fine = np.linspace(0.0, clip.beats, clip.beats * 32 + 1)
         velocity = clip.velocity_at(fine)  # rad per beat
@@ -96,6 +106,7 @@ def candidates_of(entries: list[ClipEntry]) -> Candidates:
         start_velocity=np.array(start_v),
         end_velocity=np.array(end_v),
         base=[e.clip.name for e in entries],
+        speed_profile=profiles if len(profiles) == len(entries) else None,
     )
 
 
@@ -170,7 +181,8 @@ def plan_dance(
     mismatch = [e.key for e in entries if tuple(e.clip.joint_names) != tuple(joints.names)]
     if mismatch:
         raise PlanningError(f"clips {', '.join(mismatch[:5])} do not use the robot's joints {', '.join(joints.names)}")
-    problem = Problem(segments_of(analysis), candidates_of(entries), check_weights(weights or {}),
+    kinematics = getattr(library, "kinematics", None) or Kinematics(library.robot)
+    problem = Problem(segments_of(analysis), candidates_of(entries, kinematics), check_weights(weights or {}),
                       float(joints.velocity_limit.min()))
     _check_warp(problem, analysis)
     result = solve(problem, solver, baseline, seed)
@@ -180,6 +192,7 @@ def plan_dance(
         for i, c in enumerate(x)
     ]
     synthesis = synthesize(np.array(analysis.beats), placements, joints, rate_hz, analysis.duration)
+    synthesis = snap_to_beats(synthesis, np.array(analysis.beats), kinematics, joints)
     criteria = problem.criteria(x)
     segments = [
         PlannedSegment(

@@ -1,8 +1,10 @@
 """The mapping problem as arrays: segments x candidate clips, and the five criteria.
 
 With x_i the candidate assigned to segment i (N segments, K candidates):
-  C1 beat         mean_i b(w_i),  w = min_m |T_seg * m / T_clip - 1| over m in {1/2, 1, 2},
-                  b(w) = 1 - w / 0.1 for w <= 0.1, else 0 (the minimum)
+  C1 beat         mean_i b(w_i) (1/2 + a_i / 2),  w = min_m |T_seg * m / T_clip - 1| over m in {1/2, 1, 2},
+                  b(w) = 1 - w / 0.1 for w <= 0.1, else 0 (the minimum); a the clip's own Beat
+                  Alignment Score played at that tempo and level (motion_library.features.predicted_alignment): the
+                  tempo may match while the moves' speed minima fall between the beats
   C2 repetition   mean over same-label pairs (i < j) of sim(x_i, x_j); 1 when no label repeats.
                   sim = 1 for the same clip, else exp(-|f_i - f_j|) on standardised (I, S, D)
   C3 intensity    mean_i 1 - |music intensity_i - motion intensity(x_i)|, both in [0, 1]
@@ -22,10 +24,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from motion_library.features import predicted_alignment
+
 CRITERIA = ("beat", "repetition", "intensity", "transition", "connectivity")
 DEFAULT_WEIGHTS = {"beat": 1.0, "repetition": 1.0, "intensity": 1.0, "transition": 1.0, "connectivity": 1.0}
 MAX_WARP = 0.1
 LEVELS = (0.5, 1.0, 2.0)
+ALIGNMENT_FLOOR = 0.5  # a tempo match counts half even when the moves' speed minima miss the beats
 POSE_SCALE = 1.0  # rad
 VELOCITY_SCALE = 4.0  # rad per beat
 
@@ -60,6 +65,7 @@ class Candidates:
     start_velocity: np.ndarray  # (K, J) rad per beat
     end_velocity: np.ndarray  # (K, J) rad per beat
     base: list[str] = field(default_factory=list)  # the clip each candidate comes from (for C2)
+    speed_profile: list[np.ndarray] | None = None  # (K,) features.speed_profile; None: alignment 1
 
 
 @dataclass
@@ -82,6 +88,7 @@ class Problem:
     # derived
     warp: np.ndarray = field(init=False)
     level: np.ndarray = field(init=False)
+    alignment: np.ndarray = field(init=False)  # (N, K) in [0, 1]
     feasible: np.ndarray = field(init=False)
     unary: dict[str, np.ndarray] = field(init=False)  # (N, K) per criterion, in [0, 1]
     similarity: np.ndarray = field(init=False)  # (K, K)
@@ -106,6 +113,8 @@ class Problem:
         speed = cand.peak_speed[None, :] * ratio * self.level
         self.feasible = speed <= self.velocity_limit * (1 + 1e-9)
         beat = np.where(self.warp <= MAX_WARP, 1.0 - self.warp / MAX_WARP, 0.0)
+        self.alignment = self._alignment(beat > 0)
+        beat = beat * (ALIGNMENT_FLOOR + (1.0 - ALIGNMENT_FLOOR) * self.alignment)
         intensity = _unit(cand.features[:, 0])
         self.unary = {
             "beat": beat,
@@ -130,6 +139,22 @@ class Problem:
         i, j = np.triu_indices(n, 1)
         keep = labels[i] == labels[j]
         self.pairs = np.column_stack([i[keep], j[keep]])
+
+    def _alignment(self, needed: np.ndarray) -> np.ndarray:
+        """a of C1 where ``needed`` (elsewhere the tempo term is 0 anyway), once per clip, level and tempo."""
+        profiles = self.candidates.speed_profile
+        alignment = np.ones(needed.shape)
+        if profiles is None:
+            return alignment
+        known: dict[tuple[int, float, float], float] = {}
+        for i, k in zip(*np.nonzero(needed)):
+            level = float(self.level[i, k])
+            seconds_per_beat = round(60.0 / (float(self.segments.tempo_bpm[i]) * level), 3)
+            key = (int(k), level, seconds_per_beat)
+            if key not in known:
+                known[key] = predicted_alignment(profiles[k], seconds_per_beat, level)
+            alignment[i, k] = known[key]
+        return alignment
 
     @property
     def n_segments(self) -> int:

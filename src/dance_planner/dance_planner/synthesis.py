@@ -5,8 +5,10 @@ k lands exactly on music beat k of its segment and the warp is smooth (C1) even 
 tempo drifts. At level 1/2 a clip beat spans two music beats, at level 2 half a beat (the clip
 loops). At each segment boundary the pose jump from one clip's end to the next one's start is
 blended out after the boundary (the offset decays by a quintic smoothstep over BLEND_BEATS), so
-position is continuous (beats left between two segments hold the last pose); a large jump gets a longer blend, so that the blend alone uses at
-most half the speed limit. Before the first segment the robot eases from its rest pose (the
+position is continuous (beats left between two segments hold the last pose); a large jump gets a
+longer blend, so that the blend alone uses at most half the speed limit. Each clip lands still on
+its segment's first and last beats (Placement.pose). beat_snap.py then moves the motion beats
+onto the music's. Before the first segment the robot eases from its rest pose (the
 trajectory may start before the music: ``preroll``); after the last it eases back. Any sample that would leave the joint limits is clamped and any speed
 over the limit is reported: the plan's notes say what synthesis had to change.
 """
@@ -23,6 +25,7 @@ from motion_library.clip import Clip
 
 BLEND_BEATS = 1.0  # shortest boundary blend; longer when the jump needs it to stay under the speed limit
 EASE_BEATS = 2.0
+LANDING_BEATS = 1.0  # over which a clip slows to land still on its segment's first and last beats
 BLEND_SPEED_SHARE = 0.5  # of the speed limit a blend's own motion may use; the clip uses the rest
 SMOOTHSTEP_PEAK = 1.875  # peak slope of the quintic smoothstep
 
@@ -35,6 +38,25 @@ class Placement:
     level: float  # 1, 0.5 (half time) or 2 (double time)
     first_beat: int  # index of the segment's first beat in the song's beats
     n_beats: int
+
+    def pose(self, local_beat: np.ndarray) -> np.ndarray:
+        """Joint positions at the segment's music beats ``local_beat``: the clip, landing still on
+        the segment's first and last beats. A clip's first and last keyframes may be passed through
+        at speed (clips loop); between two clips that is a kink in the motion, and a kink is where
+        no speed minimum, no motion beat, lies on the beat. The velocity there is taken out over
+        LANDING_BEATS (a cubic that leaves the poses at both ends)."""
+        local_beat = np.asarray(local_beat, dtype=float)
+        n, eps = float(self.n_beats), 1e-3
+        start_v = (self._clip_pose(np.array([eps])) - self._clip_pose(np.array([0.0])))[0] / eps
+        end_v = (self._clip_pose(np.array([n - eps])) - self._clip_pose(np.array([n - 2 * eps])))[0] / eps
+        x = np.clip(local_beat / LANDING_BEATS, 0.0, 1.0)
+        y = np.clip((local_beat - n) / LANDING_BEATS + 1.0, 0.0, 1.0)
+        start = LANDING_BEATS * x * (1.0 - x) ** 2
+        end = LANDING_BEATS * y**2 * (y - 1.0)
+        return self._clip_pose(local_beat) - start[:, None] * start_v[None, :] - end[:, None] * end_v[None, :]
+
+    def _clip_pose(self, local_beat: np.ndarray) -> np.ndarray:
+        return np.asarray(self.clip.pose_at(_clip_beat(self.level, local_beat, self.clip.beats)))
 
 
 @dataclass
@@ -58,7 +80,8 @@ def _clip_beat(level: float, b: np.ndarray, clip_beats: int) -> np.ndarray:
     if level == 0.5:
         return b / 2.0
     if level == 2.0:
-        return np.mod(2.0 * b, clip_beats)
+        looped = np.mod(2.0 * b, clip_beats)
+        return np.where((looped == 0.0) & (b > 0.0), float(clip_beats), looped)  # the end is the end, not the start
     return b
 
 
@@ -95,8 +118,7 @@ def synthesize(beats: np.ndarray, placements: list[Placement], joints: JointTabl
         inside = (song_beat >= a) & (song_beat < z)
         if n == len(placements) - 1:
             inside |= (song_beat >= a) & (song_beat <= z)
-        c = _clip_beat(place.level, local[inside], place.clip.beats)
-        pose = place.clip.pose_at(c)
+        pose = place.pose(local[inside])
         if previous_end is not None:
             # beats between two segments (segments start on bar lines: in 3/4 or 5/4 sixteen
             # beats leave a remainder) hold the last clip's end pose; the blend below leaves it
@@ -109,7 +131,7 @@ def synthesize(beats: np.ndarray, placements: list[Placement], joints: JointTabl
             pose = pose + (1.0 - _smoothstep(local[inside] / blend))[:, None] * offset[None, :]
         positions[inside] = pose
         previous_last = z
-        previous_end = place.clip.pose_at(_clip_beat(place.level, np.array([float(place.n_beats)]), place.clip.beats))[0]
+        previous_end = place.pose(np.array([float(place.n_beats)]))[0]
         whole = np.arange(place.n_beats)
         clip_whole = _clip_beat(place.level, whole.astype(float), place.clip.beats)
         on_clip_beat = np.abs(clip_whole - np.round(clip_whole)) < 1e-9

@@ -9,7 +9,15 @@ import numpy as np
 
 from dance_description import RobotDescription, load_robot
 from motion_library.clip import Clip, ClipError, load_clip
-from motion_library.features import FRAMES_PER_BEAT, MotionFeatures, beat_agreement, kinematic_beats, motion_features
+from motion_library.features import (
+    FRAMES_PER_BEAT,
+    PROFILE_FRAMES_PER_BEAT,
+    MotionFeatures,
+    beat_agreement,
+    kinematic_beats,
+    motion_features,
+    speed_profile,
+)
 from motion_library.kinematics import Kinematics
 
 DEFAULT_CLIPS = Path(__file__).resolve().parent / "clips"
@@ -23,22 +31,32 @@ class ClipEntry:
     features: MotionFeatures
     motion_beats: np.ndarray  # in beats, from the motion itself
     beat_agreement: float  # fraction of motion beats on a declared (whole) beat
+    speed_profile: np.ndarray | None = None  # features.speed_profile; None: not computed (a clip from a message)
 
     @property
     def key(self) -> str:
         return self.clip.key
 
 
+def _fine_points(clip: Clip, kinematics: Kinematics) -> np.ndarray:
+    return kinematics.points(clip.pose_at(np.arange(clip.beats * PROFILE_FRAMES_PER_BEAT + 1) / PROFILE_FRAMES_PER_BEAT))
+
+
+def speed_profile_of(clip: Clip, kinematics: Kinematics) -> np.ndarray:
+    return speed_profile(_fine_points(clip, kinematics))
+
+
 def analyse(clip: Clip, kinematics: Kinematics) -> ClipEntry:
     """A clip's entry: its motion features and motion beats, from the joint positions it makes."""
-    beats = np.arange(clip.beats * FRAMES_PER_BEAT + 1) / FRAMES_PER_BEAT
-    points = kinematics.points(clip.pose_at(beats))
+    fine = _fine_points(clip, kinematics)
+    points = fine[:: PROFILE_FRAMES_PER_BEAT // FRAMES_PER_BEAT]
     motion_beats = kinematic_beats(points, rate_hz=FRAMES_PER_BEAT, smoothing_frames=0.0) / FRAMES_PER_BEAT
     return ClipEntry(
         clip=clip,
         features=motion_features(points),
         motion_beats=motion_beats,
         beat_agreement=beat_agreement(motion_beats, np.arange(clip.beats + 1.0), tolerance=1.0 / FRAMES_PER_BEAT),
+        speed_profile=speed_profile(fine),
     )
 
 

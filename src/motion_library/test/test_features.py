@@ -51,3 +51,17 @@ def test_kinematic_beats_are_speed_minima_and_holds_start_on_arrival() -> None:
     hold[9:17, 0, 0] = 1.0
     hold[17:25, 0, 0] = np.linspace(1, 0, 9)[1:]
     assert kinematic_beats(hold, rate_hz=8, smoothing_frames=0).tolist()[0] in (8, 9)
+
+
+def test_predicted_alignment_of_stops_on_and_between_the_beats_and_of_a_fast_half_beat_bounce() -> None:
+    from motion_library.features import PROFILE_FRAMES_PER_BEAT, predicted_alignment
+
+    beat = np.arange(16 * PROFILE_FRAMES_PER_BEAT) / PROFILE_FRAMES_PER_BEAT
+    assert predicted_alignment(np.abs(np.sin(np.pi * beat)), 0.5) > 0.95
+    assert predicted_alignment(np.abs(np.cos(np.pi * beat)), 0.5) < 0.01
+    # a bounce on every half beat, big around the beat and small between: clear at 60 BPM; at
+    # 136 BPM the smoothing keeps only the quiet stretch between the beats
+    bounce = np.abs(np.sin(2 * np.pi * beat)) * (1.4 + np.cos(2 * np.pi * beat))
+    assert predicted_alignment(bounce, 60 / 60) > 0.9
+    assert predicted_alignment(bounce, 60 / 136) < predicted_alignment(bounce, 60 / 60) - 0.3
+    assert predicted_alignment(np.abs(np.sin(np.pi * beat)), 0.5, beats_per_music_beat=2.0) > 0.95, "half time: every other beat"

@@ -5,7 +5,8 @@ librosa's ``beat_track`` with its defaults is the baseline. This tracker changes
    between 60 and 200 BPM with the best onset autocorrelation times a preference for 115 BPM
    (log-normal, 0.6 octave), so 176 BPM is danced at 88 and a 3/4 bar is not taken for a beat;
 2. the tempo may vary: a local tempo curve (narrow prior around the global tempo, smoothed over
-   ~8 s) drives librosa's dynamic-programming tracker, so gradual tempo changes do not drift;
+   ~8 s) drives librosa's dynamic-programming tracker (beat_dp.py: the same, frame for frame,
+   without its import's numba compilation), so gradual tempo changes do not drift;
 3. off-beat locking is checked: the kick (energy rising below 90 Hz, where a dancer steps) decides
    when it is clearly on or between the beats; else, when the onset energy, or the bass onset
    energy, between the beats is clearly stronger than on them, the beats move half a period;
@@ -27,6 +28,7 @@ import numpy as np
 import scipy.ndimage
 import scipy.stats
 
+from music_analyzer import beat_dp
 from music_analyzer.errors import AnalysisError
 from music_analyzer.spectra import frame_rms, framewise, local
 
@@ -231,8 +233,8 @@ def track_beats(y: np.ndarray, sr: int, hop_length: int = 512, oenv: np.ndarray 
         raise AnalysisError("no onsets found: the audio has no rhythm to track")
     tempo, strength = _global_tempo(oenv, sr, hop_length)
     curve = _local_tempo(oenv, sr, hop_length, tempo)
-    # trim=False: librosa trims trailing beats with weak onsets, which drops a sustained last chorus
-    _, frames = librosa.beat.beat_track(onset_envelope=oenv, sr=sr, hop_length=hop_length, bpm=curve, tightness=200, trim=False)
+    # librosa's beat_track(trim=False) (its trimming drops a sustained last chorus), without its import
+    frames = beat_dp.track(oenv, curve, sr / hop_length, tightness=200)
     bass = _bass_onsets(spectra, sr)
     frames = _fix_offbeat(np.asarray(frames, dtype=int), oenv, bass, _kick(spectra))
     frames = frames[_audible(y, frames, hop_length)]
