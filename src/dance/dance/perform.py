@@ -22,7 +22,6 @@ from dance.report import beat_alignment, sync_offsets
 from dance.video import VideoWriter
 from dance_planner.planner import Plan
 from motion_library.features import motion_beat_times
-from motion_library.kinematics import Kinematics
 from motion_library.library import MotionLibrary
 from music_analyzer.analysis import MusicAnalysis
 from servo_driver.backend import Backend
@@ -102,7 +101,7 @@ def measure(analysis: MusicAnalysis, plan: Plan, library: MotionLibrary, backend
             commanded: np.ndarray, measured: np.ndarray, executor: TrajectoryExecutor, faults: list,
             duration: float | None) -> dict[str, Any]:
     """The report (JSON contract of issue 6) of one performance."""
-    kinematics = Kinematics(library.robot)
+    kinematics = library.kinematics
     beats = np.array(analysis.beats)
     end = plan.segments[-1].end if duration is None else min(plan.segments[-1].end, duration)
     danced = beats[(beats >= plan.segments[0].start) & (beats < end)]

@@ -48,7 +48,8 @@ def snap_to_beats(synthesis: Synthesis, music_beats: np.ndarray, kinematics: Kin
     beats = np.asarray(music_beats, dtype=float)
     if beats.size < 2:
         return synthesis
-    reach = SNAP_REACH * float(np.median(np.diff(beats)))
+    beat = float(np.median(np.diff(beats)))
+    reach = SNAP_REACH * beat
     times, positions = synthesis.times, synthesis.positions
     snapped = positions
     warp = times.copy()
@@ -60,7 +61,7 @@ def snap_to_beats(synthesis: Synthesis, music_beats: np.ndarray, kinematics: Kin
             break
         # this round moves the current motion beats onto the beats: compose with the warp so far
         current = np.interp(warp, times, speed_ratio) * np.gradient(warp, times)
-        step = _warp(times, targets, sources, float(np.median(np.diff(beats))), current)
+        step = _warp(times, targets, sources, beat, current)
         warp = np.interp(step, times, warp)
         snapped = np.column_stack([np.interp(warp, times, positions[:, j]) for j in range(positions.shape[1])])
     if snapped is positions:
@@ -112,8 +113,8 @@ def _warp(times: np.ndarray, targets: np.ndarray, sources: np.ndarray, beat: flo
         worst = int(np.argmax(excess))
         if excess[worst] <= 0.0 or t_k.size <= 2:
             return phi
-        # the matched knot nearest the worst stretch snaps halfway, or not at all once that is
-        # under a millisecond (a zero knot is not a match)
+        # the matched knot nearest the worst stretch snaps halfway, or not at all once its shift
+        # is under 2 ms (a zero knot is not a match)
         matched = np.flatnonzero(s_k != 0.0)
         if matched.size == 0:
             return times.copy()

@@ -68,6 +68,11 @@ def kinematic_beats(points: np.ndarray, rate_hz: float, smoothing_frames: float 
     return np.asarray(properties["left_edges"], dtype=int)
 
 
+def step_speed(points: np.ndarray, rate_hz: float) -> np.ndarray:
+    """Mean speed over points between consecutive frames (one value fewer than frames)."""
+    return np.linalg.norm(np.diff(points, axis=0), axis=-1).mean(axis=1) * rate_hz
+
+
 def speed_minima(points: np.ndarray, rate_hz: float = BAS_FPS, smoothing_frames: float = BAS_SMOOTHING,
                  min_prominence: float = 0.0) -> np.ndarray:
     """Motion beats as the Beat Alignment Score takes them: every local minimum of the smoothed mean
@@ -75,8 +80,7 @@ def speed_minima(points: np.ndarray, rate_hz: float = BAS_FPS, smoothing_frames:
     a lag of a few milliseconds can be measured). Frame f is the time of ``points[f]``. With
     ``min_prominence`` (a fraction of the speed's range) only minima the speed rises from by that
     much on both sides count."""
-    speed = np.linalg.norm(np.diff(points, axis=0), axis=-1).mean(axis=1) * rate_hz
-    return minima_of_speed(speed, smoothing_frames, min_prominence)
+    return minima_of_speed(step_speed(points, rate_hz), smoothing_frames, min_prominence)
 
 
 def minima_of_speed(speed: np.ndarray, smoothing_frames: float, min_prominence: float = 0.0) -> np.ndarray:
@@ -110,7 +114,7 @@ def beat_alignment_score(offsets: np.ndarray) -> float:
 
 def speed_profile(points: np.ndarray) -> np.ndarray:
     """Mean point speed (m per beat) between frames of points sampled PROFILE_FRAMES_PER_BEAT a beat."""
-    return np.linalg.norm(np.diff(points, axis=0), axis=-1).mean(axis=1) * PROFILE_FRAMES_PER_BEAT
+    return step_speed(points, PROFILE_FRAMES_PER_BEAT)
 
 
 def predicted_alignment(profile: np.ndarray, seconds_per_beat: float, beats_per_music_beat: float = 1.0) -> float:

@@ -23,14 +23,17 @@ def n_frames(samples: int, hop_length: int) -> int:
     return 1 + samples // hop_length
 
 
-def chunks(y: np.ndarray, n_fft: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES):  # noqa: ANN201 - a generator
-    """(first frame, power spectrogram of frames [first, first + chunk)) for the whole signal."""
-    total = n_frames(y.size, hop_length)
-    half = n_fft // 2
+def _framed(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int):  # noqa: ANN202 - a generator
+    """(first frame, the samples of frames [first, first + chunk)) of a centred, zero-padded framing."""
+    total, half = n_frames(y.size, hop_length), frame_length // 2
     for first in range(0, total, chunk_frames):
         last = min(total, first + chunk_frames)
-        start, stop = first * hop_length - half, (last - 1) * hop_length - half + n_fft
-        segment = _segment(y, start, stop)
+        yield first, _segment(y, first * hop_length - half, (last - 1) * hop_length - half + frame_length)
+
+
+def chunks(y: np.ndarray, n_fft: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES):  # noqa: ANN201 - a generator
+    """(first frame, power spectrogram of frames [first, first + chunk)) for the whole signal."""
+    for first, segment in _framed(y, n_fft, hop_length, chunk_frames):
         spectrum = librosa.stft(segment, n_fft=n_fft, hop_length=hop_length, center=False)
         yield first, (np.abs(spectrum) ** 2).astype(np.float32)
 
@@ -51,24 +54,23 @@ def _segment(y: np.ndarray, start: int, stop: int) -> np.ndarray:
     return segment
 
 
+def _per_frame(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int,
+               compute: Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
+    """``compute`` (uncentred samples -> one value a frame) over the chunks of a centred framing."""
+    parts = [compute(segment) for _, segment in _framed(y, frame_length, hop_length, chunk_frames)]
+    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.float32)
+
+
 def frame_rms(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES) -> np.ndarray:
     """``librosa.feature.rms(y=y, frame_length, hop_length)[0]`` (centred, zero padded), a chunk at a time."""
-    total, half, parts = n_frames(y.size, hop_length), frame_length // 2, []
-    for first in range(0, total, chunk_frames):
-        last = min(total, first + chunk_frames)
-        segment = _segment(y, first * hop_length - half, (last - 1) * hop_length - half + frame_length)
-        parts.append(librosa.feature.rms(y=segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
-    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.float32)
+    return _per_frame(y, frame_length, hop_length, chunk_frames, lambda segment: librosa.feature.rms(
+        y=segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
 
 
 def frame_zero_crossings(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES) -> np.ndarray:
     """``librosa.feature.zero_crossing_rate(y, frame_length, hop_length)[0]``, a chunk at a time."""
-    total, half, parts = n_frames(y.size, hop_length), frame_length // 2, []
-    for first in range(0, total, chunk_frames):
-        last = min(total, first + chunk_frames)
-        segment = _segment(y, first * hop_length - half, (last - 1) * hop_length - half + frame_length)
-        parts.append(librosa.feature.zero_crossing_rate(segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
-    return np.concatenate(parts) if parts else np.zeros(0, dtype=np.float32)
+    return _per_frame(y, frame_length, hop_length, chunk_frames, lambda segment: librosa.feature.zero_crossing_rate(
+        segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
 
 
 def local(envelope: np.ndarray, window: int, compute: Callable[[np.ndarray], np.ndarray],
