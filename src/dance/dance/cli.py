@@ -256,7 +256,7 @@ def cmd_perform(args: argparse.Namespace) -> int:
 
         plot_plan(analysis, plan, Path(args.plot))
         print(f"timeline: {args.plot}")
-    return EXIT_ERROR if report["fell"] or any("commanding stopped" in f for f in report["faults"]) else EXIT_OK
+    return EXIT_ERROR if performance.stopped else EXIT_OK
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:

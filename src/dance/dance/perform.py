@@ -51,6 +51,7 @@ class Performance:
     times: np.ndarray  # s, music time
     commanded: np.ndarray
     measured: np.ndarray
+    stopped: bool = False  # a fatal fault (a fall, the bus lost, a servo fault under the stop policy) ended the dance
 
 
 def perform(
@@ -88,13 +89,14 @@ def perform(
     log = execute(backend, executor, trajectory, settle=SETTLE, on_tick=tick)
     if writer is not None:
         writer.close()
-    if hardware and not any(f.fatal for f in log.faults):
+    stopped = any(f.fatal for f in log.faults)
+    if hardware and not stopped:
         rest_and_torque_off(ControlLoop(backend, executor), robot, backend.now,
                             lambda dt: backend.wait_until(backend.now() + dt))
     times, commanded, measured = log.arrays()
     music_time = times - audio_start
     return Performance(measure(analysis, plan, library, backend, music_time, commanded, measured, executor, log.faults, duration),
-                       music_time, commanded, measured)
+                       music_time, commanded, measured, stopped)
 
 
 def measure(analysis: MusicAnalysis, plan: Plan, library: MotionLibrary, backend: Backend, music_time: np.ndarray,

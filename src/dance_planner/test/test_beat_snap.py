@@ -101,4 +101,4 @@ def test_planned_dance_has_its_motion_beats_on_the_music_beats(library: MotionLi
     offsets = np.abs(found[np.abs(beats[:, None] - found[None, :]).argmin(axis=1)] - beats)
     accented = offsets <= 0.1
     assert accented.mean() > 0.8
-    assert np.median(offsets[accented]) < 0.008 and np.percentile(offsets[accented], 95) < 0.04
+    assert np.median(offsets[accented]) < 0.008 and np.percentile(offsets[accented], 95) < 0.02
