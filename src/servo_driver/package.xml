@@ -15,6 +15,7 @@
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>dance_interfaces</exec_depend>
+  <exec_depend>dance_nodes</exec_depend>
   <exec_depend>dance_description</exec_depend>
   <exec_depend>dynamixel_sdk</exec_depend>
   <exec_depend>python3-serial</exec_depend>

@@ -12,7 +12,7 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
-    ] + [("share/" + package_name + "/config", glob("config/*.yaml"))],
+    ] + [("share/" + package_name + "/config", glob("config/*.yaml")), ("share/" + package_name + "/config/models", glob("config/models/*.yaml"))],
     install_requires=["setuptools"],
     zip_safe=False,
     maintainer="dance developers",

@@ -1,45 +1,35 @@
-"""ros2 launch dance bringup.launch.py [sim:=true] [music:=SONG] [port:=/dev/ttyUSB0] ...
+"""ros2 launch dance bringup.launch.py [sim:=true] [music:=SONG] [live:=true input:=DEVICE] [config:=robotis_op3] ...
 
 Starts the nodes of dance.graph (the same list the workspace test fixture starts), each with
-its parameter file from config/ and the launch arguments it reads. sim:=true (the default)
-starts mujoco_sim, sim:=false dynamixel_driver; nothing else changes.
+its parameter file from config/ and the overrides of the launch arguments given. sim:=true (the
+default) starts mujoco_sim, sim:=false dynamixel_driver. live:=true dances to what the sound
+input hears (music_listener and online_planner instead of music_analyzer, music_player and
+dance_planner). An argument left empty passes nothing, so the parameter files (a driver
+config's port and baud rate) apply.
 """
 
 import os
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument
-from launch.conditions import IfCondition, UnlessCondition
-from launch.substitutions import LaunchConfiguration, PythonExpression
+from launch.actions import DeclareLaunchArgument, OpaqueFunction
+from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
-from dance.graph import GRAPH, LAUNCH_ARGUMENTS
+from dance.graph import LAUNCH_ARGUMENTS, started
+
+
+def _nodes(context, share):  # noqa: ANN001, ANN202 - launch's OpaqueFunction signature
+    arguments = {name: LaunchConfiguration(name).perform(context) for name in LAUNCH_ARGUMENTS}
+    arguments["music"] = arguments["music"] or os.path.join(share, "songs", "default.ogg")
+    return [Node(package=spec.package, executable=spec.executable, name=spec.name,
+                 parameters=[os.path.join(share, "config", spec.config), overrides], output="screen")
+            for spec, overrides in started(arguments)]
 
 
 def generate_launch_description() -> LaunchDescription:
     share = get_package_share_directory("dance")
-    default_song = os.path.join(share, "songs", "default.ogg")
-    actions = []
-    for name, (default, description) in LAUNCH_ARGUMENTS.items():
-        actions.append(DeclareLaunchArgument(name, default_value=default_song if name == "music" and not default else default,
-                                             description=description))
-    sim = LaunchConfiguration("sim")
-    for spec in GRAPH:
-        condition = None
-        if spec.only == "sim":
-            condition = IfCondition(sim)
-        elif spec.only == "hardware":
-            condition = UnlessCondition(sim)
-        overrides = {parameter: LaunchConfiguration(argument) for parameter, argument in spec.arguments.items()}
-        if "n_clusters" in overrides:
-            overrides["n_clusters"] = PythonExpression(["int(", LaunchConfiguration("n_clusters"), ")"])
-        actions.append(Node(
-            package=spec.package,
-            executable=spec.executable,
-            name=spec.name,
-            parameters=[os.path.join(share, "config", spec.config), overrides],
-            output="screen",
-            condition=condition,
-        ))
+    actions = [DeclareLaunchArgument(name, default_value=default, description=description)
+               for name, (default, description) in LAUNCH_ARGUMENTS.items()]
+    actions.append(OpaqueFunction(function=_nodes, args=[share]))
     return LaunchDescription(actions)

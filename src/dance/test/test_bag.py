@@ -1,4 +1,4 @@
-"""dance perform --bag: a rosbag2 folder with MCAP storage, read back and deserialised as ROS messages."""
+"""dance perform --bag: a rosbag2 folder with MCAP storage that rosbags' AnyReader and rclpy both read."""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ SONG = Path(__file__).resolve().parents[1] / "dance" / "songs" / "default.ogg"
 
 def test_the_bag_holds_analysis_plan_trajectory_and_joint_states(tmp_path: Path) -> None:
     from rclpy.serialization import deserialize_message
-    from rosbags.rosbag2 import Reader
+    from rosbags.highlevel import AnyReader
     from sensor_msgs.msg import JointState
     from trajectory_msgs.msg import JointTrajectory
 
@@ -28,12 +28,18 @@ def test_the_bag_holds_analysis_plan_trajectory_and_joint_states(tmp_path: Path)
     assert metadata["storage_identifier"] == "mcap"
     types = {"/music/analysis": MusicAnalysis, "/dance/plan": DancePlan, "/dance/trajectory": JointTrajectory, "/joint_states": JointState}
     messages: dict[str, list] = {topic: [] for topic in types}
-    with Reader(bag) as reader:
+    with AnyReader([bag]) as reader:
         assert {c.topic: c.msgtype for c in reader.connections} == {
             "/music/analysis": "dance_interfaces/msg/MusicAnalysis", "/dance/plan": "dance_interfaces/msg/DancePlan",
             "/dance/trajectory": "trajectory_msgs/msg/JointTrajectory", "/joint_states": "sensor_msgs/msg/JointState"}
         for connection, stamp, raw in reader.messages():
-            messages[connection.topic].append((stamp, deserialize_message(raw, types[connection.topic])))
+            plain = reader.deserialize(raw, connection.msgtype)  # rosbags' own CDR reader: exact sizes
+            ours = deserialize_message(raw, types[connection.topic])
+            messages[connection.topic].append((stamp, ours))
+            if connection.topic == "/joint_states":
+                assert list(plain.name) == list(ours.name) and np.allclose(plain.position, ours.position)
+            if connection.topic == "/music/analysis":
+                assert plain.labels == ours.labels and len(plain.segments) == len(ours.segments)
     (_, analysis), = messages["/music/analysis"]
     (plan_stamp, plan), = messages["/dance/plan"]
     assert analysis.audio.endswith("default.ogg") and len(analysis.segments) == len(analysis.labels)

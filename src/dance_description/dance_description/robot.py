@@ -9,12 +9,10 @@ from typing import Any
 import numpy as np
 import yaml
 
+from dance_description.errors import RobotError
+
 ROBOTS_DIR = Path(__file__).resolve().parent / "robots"
 DEFAULT_ROBOT = "humanoid20"
-
-
-class RobotError(ValueError):
-    """A robot name, folder or joint table that cannot be used; the message names it."""
 
 
 @dataclass(frozen=True)

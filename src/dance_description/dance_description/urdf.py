@@ -12,7 +12,7 @@ import xml.etree.ElementTree as ET
 import mujoco
 import numpy as np
 
-from dance_description.robot import RobotDescription, load_robot
+from dance_description.robot import DEFAULT_ROBOT, RobotDescription, load_robot
 
 
 def _rpy(quat_wxyz: np.ndarray) -> tuple[float, float, float]:
@@ -87,7 +87,7 @@ def export_urdf(robot: RobotDescription) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    robot = load_robot(args[0] if args else "humanoid20")
+    robot = load_robot(args[0] if args else DEFAULT_ROBOT)
     robot.urdf_path.write_text(export_urdf(robot))
     print(robot.urdf_path)
     return 0

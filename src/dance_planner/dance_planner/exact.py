@@ -16,8 +16,8 @@ import time
 
 import numpy as np
 
-from dance_planner.objective import Objective
-from dance_planner.solvers import EPS, SolverResult, _feasible_lists, local_search
+from dance_planner.objective import Objective, chain_viterbi
+from dance_planner.search import EPS, SolverResult, feasible_lists, local_search, root_bound
 
 ROOT_ITERATIONS = 150
 DUAL_LIMIT = 30_000_000  # pairs x K x K entries of the Lagrangian tables; beyond it, no dual bound
@@ -47,15 +47,7 @@ class _Dual:
         return self.base[None] + self.first[:, :, None] + self.second[:, None, :]
 
     def chain(self, unary: np.ndarray) -> tuple[list[np.ndarray], np.ndarray, float]:
-        n = self.o.n
-        v = [np.zeros(self.o.k)] * n
-        v[n - 1] = unary[n - 1]
-        for i in range(n - 2, -1, -1):
-            v[i] = unary[i] + np.max(self.pairwise[i] + v[i + 1][None, :], axis=1)
-        x = np.zeros(n, dtype=int)
-        x[0] = int(np.argmax(v[0]))
-        for i in range(1, n):
-            x[i] = int(np.argmax(self.pairwise[i - 1][x[i - 1]] + v[i]))
+        v, x = chain_viterbi(unary, self.pairwise)
         return v, x, float(v[0][x[0]])
 
     def bound(self) -> tuple[float, np.ndarray, np.ndarray, np.ndarray]:
@@ -106,13 +98,11 @@ def exact(objective: Objective, node_limit: int = 200_000, incumbent: np.ndarray
     """The proven optimum, or (past ``node_limit`` nodes or ``seconds``) the best found and a bound."""
     start = time.perf_counter()
     deadline = start + seconds
-    _feasible_lists(objective)
+    feasible_lists(objective)
     n, k = objective.n, objective.k
     best_x = local_search(objective, objective.viterbi() if incumbent is None else incumbent)
     best = objective.value(best_x)
     if len(objective.pairs) * k * k > DUAL_LIMIT:  # the tables would not fit: the local optimum and the static bound
-        from dance_planner.solvers import root_bound
-
         return SolverResult(best_x, best, "exact", False, root_bound(objective), time.perf_counter() - start, 0)
     dual = _Dual(objective)
     root, points = dual.optimise(best, iterations, deadline)

@@ -10,17 +10,20 @@ from typing import Any, Protocol
 import numpy as np
 
 from dance_description import RobotDescription
+from dance_nodes.parameters import SOLVERS
 from dance_planner import solvers
+from dance_planner.auto import auto
 from dance_planner.beat_snap import snap_to_beats
+from dance_planner.errors import PlanningError
 from dance_planner.exact import exact
 from dance_planner.objective import Objective
-from dance_planner.problem import CRITERIA, MAX_WARP, Candidates, PlanningError, Problem, Segments, check_weights
+from dance_planner.problem import CRITERIA, MAX_WARP, Candidates, Problem, Segments, check_weights
+from dance_planner.search import SolverResult
 from dance_planner.synthesis import Placement, Synthesis, synthesize
 from motion_library.kinematics import Kinematics
 from motion_library.library import ClipEntry, speed_profile_of
 from music_analyzer.analysis import MusicAnalysis
 
-SOLVERS = ("auto", "exact", "exhaustive", "genetic")
 BASELINES = ("lowest", "random", "beat-intensity")
 
 
@@ -123,30 +126,57 @@ def segments_of(analysis: MusicAnalysis) -> Segments:
 
 
 def _check_warp(problem: Problem, analysis: MusicAnalysis) -> None:
+    """Every segment needs a feasible candidate: within MAX_WARP of its tempo and the speed limit."""
     for i in range(problem.n_segments):
-        usable = problem.feasible[i] & (problem.warp[i] <= MAX_WARP)
-        if not usable.any():
-            tempo = problem.segments.tempo_bpm[i]
-            closest = np.argsort(problem.warp[i])[:3]
-            near = ", ".join(f"{problem.candidates.keys[c]} ({problem.candidates.tempo_bpm[c]:.0f} BPM, "
-                             f"warp {problem.warp[i, c]:.0%})" for c in closest)
-            raise PlanningError(
-                f"segment {i} ({analysis.segments[i].start:.1f} s) needs a clip near {tempo:.0f} BPM "
-                f"(or half/double) within {MAX_WARP:.0%} warp and none is; closest: {near}"
-            )
+        if problem.feasible[i].any():
+            continue
+        tempo = problem.segments.tempo_bpm[i]
+        where = f"segment {i} ({analysis.segments[i].start:.1f} s, {tempo:.0f} BPM)"
+        in_warp = np.flatnonzero(problem.warp[i] <= MAX_WARP)
+        if in_warp.size:
+            names = ", ".join(problem.candidates.keys[c] for c in in_warp[:3])
+            raise PlanningError(f"{where}: the clips near its tempo ({names}) would exceed the robot's speed limit")
+        closest = np.argsort(problem.warp[i])[:3]
+        near = ", ".join(f"{problem.candidates.keys[c]} ({problem.candidates.tempo_bpm[c]:.0f} BPM, "
+                         f"warp {problem.warp[i, c]:.0%})" for c in closest)
+        raise PlanningError(f"{where} needs a clip near {tempo:.0f} BPM (or half/double) within {MAX_WARP:.0%} warp "
+                            f"and none is; closest: {near}")
 
 
-def solve(problem: Problem, solver: str = "auto", baseline: str | None = None, seed: int = 0) -> solvers.SolverResult:
+def solve(problem: Problem, solver: str = "auto", baseline: str | None = None, seed: int = 0) -> SolverResult:
+    """Solve the clip-assignment ``problem``.
+
+    Parameters
+    ----------
+    problem : Problem
+        Segments, candidate clips and weights (see ``Problem``).
+    solver : str
+        ``auto``, ``exact``, ``exhaustive`` or ``genetic``.
+    baseline : str, optional
+        ``lowest``, ``random`` or ``beat-intensity`` instead of a solver.
+    seed : int
+        Seed of the stochastic solvers and baselines.
+
+    Returns
+    -------
+    SolverResult
+        The assignment (a candidate index per segment), its score, and the bound that proves it.
+
+    Raises
+    ------
+    PlanningError
+        An unknown solver or baseline.
+    """
     if baseline is not None:
         if baseline not in BASELINES:
             raise PlanningError(f"unknown baseline {baseline!r}; choose one of {', '.join(BASELINES)}")
         if baseline == "lowest":
-            result = solvers.auto(Objective.of(problem, sign=-1.0))
+            result = auto(Objective.of(problem, sign=-1.0))
             result.value = -result.value
         elif baseline == "random":
             rng = np.random.default_rng(seed)
             x = np.array([rng.choice(np.flatnonzero(row)) for row in problem.feasible])
-            result = solvers.SolverResult(x, 0.0, "random", False, 0.0, 0.0)
+            result = SolverResult(x, 0.0, "random", False, 0.0, 0.0)
         else:
             only = {c: (problem.weights[c] if c in ("beat", "intensity") else 0.0) for c in CRITERIA}
             sub = Problem(problem.segments, problem.candidates, only, problem.velocity_limit)
@@ -155,7 +185,7 @@ def solve(problem: Problem, solver: str = "auto", baseline: str | None = None, s
         return result
     objective = Objective.of(problem)
     if solver == "auto":
-        return solvers.auto(objective)
+        return auto(objective)
     if solver == "exact":
         return exact(objective)
     if solver == "exhaustive":
@@ -174,6 +204,38 @@ def plan_dance(
     rate_hz: float = 100.0,
     seed: int = 0,
 ) -> Plan:
+    """The clip sequence that best fits the music, and its joint trajectory.
+
+    Parameters
+    ----------
+    analysis : MusicAnalysis
+        The song's beats, segments, structure and intensity.
+    library : ClipSource
+        The motion library (its clip entries and the robot).
+    weights : dict, optional
+        Criterion name to weight (``beat``, ``repetition``, ``intensity``, ``transition``,
+        ``connectivity``); criteria left out keep their defaults.
+    solver : str
+        ``auto``, ``exact``, ``exhaustive`` or ``genetic``.
+    baseline : str, optional
+        A baseline to plan with instead (``lowest``, ``random``, ``beat-intensity``), for comparison.
+    rate_hz : float
+        Sample rate of the synthesised trajectory, Hz.
+    seed : int
+        Seed of the stochastic solvers and baselines.
+
+    Returns
+    -------
+    Plan
+        Per segment the clip and its time warp, the score E and each criterion, whether it is
+        proven optimal (or its gap), and the synthesised trajectory.
+
+    Raises
+    ------
+    PlanningError
+        An unknown solver, baseline or criterion, a negative weight, or no clip that can fill a
+        segment within the 10 % time warp.
+    """
     entries = library.entries
     if not entries:
         raise PlanningError("the motion library is empty")
@@ -193,7 +255,8 @@ def plan_dance(
     ]
     synthesis = synthesize(np.array(analysis.beats), placements, joints, rate_hz, analysis.duration)
     synthesis = snap_to_beats(synthesis, np.array(analysis.beats), kinematics, joints)
-    criteria = problem.criteria(x)
+    objective = Objective.of(problem)
+    criteria = objective.criteria(x)
     segments = [
         PlannedSegment(
             index=i,
@@ -202,14 +265,14 @@ def plan_dance(
             end=s.end,
             clip=entries[x[i]].key,
             warp=float(problem.warp[i, x[i]]),
-            scores=problem.segment_scores(x, i),
+            scores=objective.segment_scores(x, i),
             level=float(problem.level[i, x[i]]),
         )
         for i, s in enumerate(analysis.segments)
     ]
     return Plan(
         solver=result.solver,
-        score=problem.score(x),
+        score=objective.score(x),
         weights=problem.weights,
         criteria=criteria,
         segments=segments,

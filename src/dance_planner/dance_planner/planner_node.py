@@ -12,27 +12,28 @@ from __future__ import annotations
 import threading
 
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.action import ActionClient
 from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from trajectory_msgs.msg import JointTrajectory
 
 from dance_description import load_robot
 from dance_interfaces.action import ExecuteTrajectory
 from dance_interfaces.msg import DancePlan
 from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
-from dance_interfaces.srv import GetClip, ListClips
-from dance_planner.messages import SAMPLES_PER_BEAT, FetchedClips, entry_from_service, plan_msg, trajectory_msg
-from dance_planner.planner import SOLVERS, ClipSource, plan_dance
-from dance_planner.problem import CRITERIA, DEFAULT_WEIGHTS, PlanningError
+from dance_nodes.parameters import DANCE_PLANNER
+from dance_nodes.qos import latched
+from dance_nodes.schema import ParameterError, declare
+from dance_planner.clips_client import ClipsClient
+from dance_planner.errors import PlanningError
+from dance_planner.messages import plan_msg, trajectory_msg
+from dance_planner.planner import ClipSource, plan_dance
+from dance_planner.problem import CRITERIA
 from motion_library.motion_graph import with_compositions
 from music_analyzer.messages import from_msg
 
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-EXECUTIONS = ("topic", "action")
+LATCHED = latched()
 EXECUTE_ACTION = "/dance_controller/execute_trajectory"
 OUTCOMES = {ExecuteTrajectory.Result.SUCCEEDED: "succeeded", ExecuteTrajectory.Result.REJECTED: "rejected",
             ExecuteTrajectory.Result.ABORTED: "aborted", ExecuteTrajectory.Result.PREEMPTED: "preempted"}
@@ -42,28 +43,13 @@ class DancePlannerNode(Node):
     def __init__(self) -> None:
         super().__init__("dance_planner")
         group = ReentrantCallbackGroup()
-        positive = [FloatingPointRange(from_value=0.0, to_value=100.0, step=0.0)]
-        for criterion in CRITERIA:
-            self.declare_parameter(f"weights.{criterion}", DEFAULT_WEIGHTS[criterion],
-                                   ParameterDescriptor(description=f"weight of the {criterion} criterion", floating_point_range=positive))
-        self.declare_parameter("solver", "auto", ParameterDescriptor(description=f"one of {', '.join(SOLVERS)}"))
-        self.declare_parameter("lead_time", 3.0, ParameterDescriptor(
-            description="s between publishing the plan and the music's start", floating_point_range=[FloatingPointRange(from_value=0.5, to_value=60.0, step=0.0)]))
-        self.declare_parameter("trajectory_rate_hz", 50.0, ParameterDescriptor(
-            description="points per second of the published trajectory", floating_point_range=[FloatingPointRange(from_value=5.0, to_value=500.0, step=0.0)]))
-        self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
-        self.declare_parameter("motion_graph_clips", 0, ParameterDescriptor(
-            description="also offer this many clips composed on the motion graph (0: only the library's clips)",
-            integer_range=[IntegerRange(from_value=0, to_value=2000, step=1)]))
-        self.declare_parameter("execution", "topic", ParameterDescriptor(
-            description="how the trajectory reaches the executor: topic (latched) or action (ExecuteTrajectory)"))
-        execution = str(self.get_parameter("execution").value)
-        if execution not in EXECUTIONS:
-            raise SystemExit(f"dance_planner: parameter execution is {execution!r}; expected one of {', '.join(EXECUTIONS)}")
-        self.execution = execution
-        self.robot = load_robot(self.get_parameter("robot").value)
-        self.list_client = self.create_client(ListClips, "/motion_library/list_clips", callback_group=group)
-        self.get_client = self.create_client(GetClip, "/motion_library/get_clip", callback_group=group)
+        try:
+            self.params = declare(self, DANCE_PLANNER)
+        except ParameterError as error:
+            raise SystemExit(str(error)) from None
+        self.execution = str(self.params["execution"])
+        self.robot = load_robot(str(self.params["robot"]))
+        self.clips = ClipsClient(self, self.robot, group)
         self.plan_pub = self.create_publisher(DancePlan, "/dance/plan", LATCHED)
         self.trajectory_pub = self.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", LATCHED)
         self.observed_pub = self.create_publisher(JointTrajectory, "/dance/trajectory", LATCHED)
@@ -72,27 +58,12 @@ class DancePlannerNode(Node):
         self.create_subscription(MusicAnalysisMsg, "/music/analysis", self.on_analysis, LATCHED, callback_group=group)
         self.lock = threading.Lock()
 
-    def fetch_clips(self) -> FetchedClips:
-        for client in (self.list_client, self.get_client):
-            if not client.wait_for_service(timeout_sec=30.0):
-                raise PlanningError(f"service {client.srv_name} is not available: is the motion_library node running?")
-        listing = self.list_client.call(ListClips.Request())
-        entries = []
-        for features in listing.clips:
-            request = GetClip.Request(name=features.name, tempo_bpm=features.native_tempo_bpm,
-                                      rate_hz=SAMPLES_PER_BEAT * features.native_tempo_bpm / 60.0)
-            reply = self.get_client.call(request)
-            if not reply.success:
-                raise PlanningError(f"get_clip {features.name}: {reply.message}")
-            entries.append(entry_from_service(features, reply.trajectory, self.robot))
-        return FetchedClips(entries, self.robot)
-
     def on_analysis(self, msg: MusicAnalysisMsg) -> None:
         with self.lock:  # a new analysis replans; one plan at a time
             try:
                 analysis = from_msg(msg)
                 weights = {c: float(self.get_parameter(f"weights.{c}").value) for c in CRITERIA}
-                clips: ClipSource = self.fetch_clips()
+                clips: ClipSource = self.clips.fetch()
                 composed = int(self.get_parameter("motion_graph_clips").value)
                 if composed:
                     clips = with_compositions(clips.entries, clips.robot, composed)

@@ -14,8 +14,10 @@ With x_i the candidate assigned to segment i (N segments, K candidates):
   C5 connectivity mean over boundaries of 1 - d / d_max, d = |dq| / 1 rad + |dv| / 4 rad per beat
                   the pose and velocity jump from x_i's last frame to x_i+1's first, d_max the
                   largest such jump between any two candidates
-E = sum_c k_c E_Cc. Hard constraint: a candidate is feasible for a segment when, played at the
-warp it needs, its peak joint speed stays within the robot's speed limit.
+E = sum_c k_c E_Cc, computed in objective.py alone. Hard constraints: a candidate is feasible for
+a segment when it needs at most MAX_WARP of time warp (at its best level: a beat match within
+10 %) and, played so, its peak joint speed stays within the robot's speed limit. This module
+holds the terms; the objective combines them.
 """
 
 from __future__ import annotations
@@ -23,20 +25,19 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from scipy.spatial.distance import cdist
 
+from dance_nodes.parameters import CRITERIA, DANCE_PLANNER
+from dance_planner.errors import PlanningError
 from motion_library.features import predicted_alignment
+from music_analyzer.features import min_max_scale
 
-CRITERIA = ("beat", "repetition", "intensity", "transition", "connectivity")
-DEFAULT_WEIGHTS = {"beat": 1.0, "repetition": 1.0, "intensity": 1.0, "transition": 1.0, "connectivity": 1.0}
+DEFAULT_WEIGHTS = {c: float(DANCE_PLANNER[f"weights.{c}"].default) for c in CRITERIA}  # type: ignore[arg-type]
 MAX_WARP = 0.1
 LEVELS = (0.5, 1.0, 2.0)
 ALIGNMENT_FLOOR = 0.5  # a tempo match counts half even when the moves' speed minima miss the beats
 POSE_SCALE = 1.0  # rad
 VELOCITY_SCALE = 4.0  # rad per beat
-
-
-class PlanningError(ValueError):
-    """An input the planner cannot plan from; the message says which and what was expected."""
 
 
 def check_weights(weights: dict[str, float]) -> dict[str, float]:
@@ -66,6 +67,23 @@ class Candidates:
     end_velocity: np.ndarray  # (K, J) rad per beat
     base: list[str] = field(default_factory=list)  # the clip each candidate comes from (for C2)
     speed_profile: list[np.ndarray] | None = None  # (K,) features.speed_profile; None: alignment 1
+    _pairs: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None, repr=False, compare=False)
+
+    def pair_terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(K, K) similarity (C2), motion distance (C4) and connectivity (C5) of every pair of
+        candidates; they depend on the candidates alone, so a planner that builds many problems
+        over the same candidates (the online one, a bar at a time) computes them once."""
+        if self._pairs is None:
+            standard = (self.features - self.features.mean(axis=0)) / (self.features.std(axis=0) + 1e-12)
+            distance = cdist(standard, standard)
+            similarity = np.exp(-distance)
+            base = np.asarray(self.base or self.keys)
+            similarity = np.where(base[:, None] == base[None, :], np.maximum(similarity, 0.9), similarity)
+            np.fill_diagonal(similarity, 1.0)
+            jump = cdist(self.end_pose, self.start_pose) / POSE_SCALE + cdist(self.end_velocity, self.start_velocity) / VELOCITY_SCALE
+            connectivity = 1.0 - jump / jump.max() if jump.max() > 0 else np.ones_like(jump)
+            self._pairs = (similarity, distance / (distance.max() + 1e-12), connectivity)
+        return self._pairs
 
 
 @dataclass
@@ -111,30 +129,19 @@ class Problem:
         self.warp = np.take_along_axis(warps, best[None], axis=0)[0]
         self.level = np.asarray(LEVELS)[best]
         speed = cand.peak_speed[None, :] * ratio * self.level
-        self.feasible = speed <= self.velocity_limit * (1 + 1e-9)
+        self.feasible = (speed <= self.velocity_limit * (1 + 1e-9)) & (self.warp <= MAX_WARP)
         beat = np.where(self.warp <= MAX_WARP, 1.0 - self.warp / MAX_WARP, 0.0)
         self.alignment = self._alignment(beat > 0)
         beat = beat * (ALIGNMENT_FLOOR + (1.0 - ALIGNMENT_FLOOR) * self.alignment)
-        intensity = _unit(cand.features[:, 0])
+        intensity = min_max_scale(cand.features[:, 0])
         self.unary = {
             "beat": beat,
             "intensity": 1.0 - np.abs(seg.intensity[:, None] - intensity[None, :]),
         }
-        standard = (cand.features - cand.features.mean(axis=0)) / (cand.features.std(axis=0) + 1e-12)
-        distance = np.linalg.norm(standard[:, None] - standard[None, :], axis=-1)
-        self.similarity = np.exp(-distance)
-        base = cand.base or cand.keys
-        same = np.array([[a == b for b in base] for a in base])
-        self.similarity = np.where(same, np.maximum(self.similarity, 0.9), self.similarity)
-        np.fill_diagonal(self.similarity, 1.0)
-        self.motion_distance = distance / (distance.max() + 1e-12)
+        self.similarity, self.motion_distance, self.connectivity = cand.pair_terms()
         cd = np.linalg.norm(seg.centroids[seg.clusters[:-1]] - seg.centroids[seg.clusters[1:]], axis=1)
         all_cd = np.linalg.norm(seg.centroids[:, None] - seg.centroids[None, :], axis=-1)
         self.music_change = cd / all_cd.max() if all_cd.max() > 0 else np.zeros(max(n - 1, 0))
-        dq = np.linalg.norm(cand.end_pose[:, None] - cand.start_pose[None, :], axis=-1)
-        dv = np.linalg.norm(cand.end_velocity[:, None] - cand.start_velocity[None, :], axis=-1)
-        jump = dq / POSE_SCALE + dv / VELOCITY_SCALE
-        self.connectivity = 1.0 - jump / jump.max() if jump.max() > 0 else np.ones_like(jump)
         labels = np.array(list(seg.labels))
         i, j = np.triu_indices(n, 1)
         keep = labels[i] == labels[j]
@@ -163,69 +170,3 @@ class Problem:
     @property
     def n_candidates(self) -> int:
         return len(self.candidates.keys)
-
-    # -- the objective, split for the solvers --
-    def unary_total(self) -> np.ndarray:
-        """(N, K) weighted unary terms; infeasible candidates are -inf."""
-        n = self.n_segments
-        w = self.weights
-        total = (w["beat"] * self.unary["beat"] + w["intensity"] * self.unary["intensity"]) / n
-        return np.where(self.feasible, total, -np.inf)
-
-    def pairwise_total(self, boundary: int) -> np.ndarray:
-        """(K, K) weighted terms between segment ``boundary`` and the next."""
-        n = self.n_segments
-        w = self.weights
-        transition = 1.0 - np.abs(self.music_change[boundary] - self.motion_distance)
-        return (w["transition"] * transition + w["connectivity"] * self.connectivity) / max(n - 1, 1)
-
-    def repetition_weight(self) -> float:
-        return self.weights["repetition"] / len(self.pairs) if len(self.pairs) else 0.0
-
-    def criteria(self, assignment: np.ndarray) -> dict[str, float]:
-        """Each criterion E_C in [0, 1] for an assignment (N,) of candidate indices."""
-        x = np.asarray(assignment)
-        n = x.size
-        rows = np.arange(n)
-        out = {
-            "beat": float(self.unary["beat"][rows, x].mean()),
-            "intensity": float(self.unary["intensity"][rows, x].mean()),
-            "repetition": float(self.similarity[x[self.pairs[:, 0]], x[self.pairs[:, 1]]].mean()) if len(self.pairs) else 1.0,
-        }
-        if n > 1:
-            dx = self.motion_distance[x[:-1], x[1:]]
-            out["transition"] = float(np.mean(1.0 - np.abs(self.music_change - dx)))
-            out["connectivity"] = float(self.connectivity[x[:-1], x[1:]].mean())
-        else:
-            out["transition"] = out["connectivity"] = 1.0
-        return {c: out[c] for c in CRITERIA}
-
-    def score(self, assignment: np.ndarray) -> float:
-        terms = self.criteria(assignment)
-        return float(sum(self.weights[c] * terms[c] for c in CRITERIA))
-
-    def is_feasible(self, assignment: np.ndarray) -> bool:
-        x = np.asarray(assignment)
-        return bool(self.feasible[np.arange(x.size), x].all())
-
-    def segment_scores(self, assignment: np.ndarray, i: int) -> dict[str, float]:
-        """Segment i's share of each criterion, for the plan's per-segment table."""
-        x = np.asarray(assignment)
-        n = x.size
-        partners = [b if a == i else a for a, b in self.pairs if i in (a, b)]
-        scores = {
-            "beat": float(self.unary["beat"][i, x[i]]),
-            "intensity": float(self.unary["intensity"][i, x[i]]),
-            "repetition": float(np.mean([self.similarity[x[i], x[j]] for j in partners])) if partners else 1.0,
-        }
-        if i + 1 < n:
-            scores["transition"] = float(1.0 - abs(self.music_change[i] - self.motion_distance[x[i], x[i + 1]]))
-            scores["connectivity"] = float(self.connectivity[x[i], x[i + 1]])
-        else:
-            scores["transition"] = scores["connectivity"] = 1.0
-        return {c: scores[c] for c in CRITERIA}
-
-
-def _unit(values: np.ndarray) -> np.ndarray:
-    span = values.max() - values.min()
-    return (values - values.min()) / span if span > 1e-12 else np.full(values.size, 0.5)

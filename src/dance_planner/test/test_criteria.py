@@ -3,7 +3,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from dance_planner.problem import Candidates, PlanningError, Problem, Segments, check_weights
+from dance_planner.errors import PlanningError
+from dance_planner.objective import Objective
+from dance_planner.problem import Candidates, Problem, Segments, check_weights
 
 
 def hand_made() -> Problem:
@@ -30,22 +32,22 @@ def test_beat_criterion_falls_with_warp_and_is_minimal_beyond_ten_percent() -> N
 
 def test_repetition_is_one_for_the_same_clip_and_less_for_different() -> None:
     p = hand_made()
-    assert p.criteria(np.array([0, 0]))["repetition"] == 1.0
-    assert p.criteria(np.array([0, 3]))["repetition"] < p.criteria(np.array([0, 1]))["repetition"] < 1.0
+    assert Objective.of(p).criteria(np.array([0, 0]))["repetition"] == 1.0
+    assert Objective.of(p).criteria(np.array([0, 3]))["repetition"] < Objective.of(p).criteria(np.array([0, 1]))["repetition"] < 1.0
 
 
 def test_intensity_matches_music_and_motion_intensity() -> None:
     p = hand_made()
-    assert p.criteria(np.array([0, 3]))["intensity"] == pytest.approx(1.0)
-    assert p.criteria(np.array([3, 0]))["intensity"] == pytest.approx(0.0)
+    assert Objective.of(p).criteria(np.array([0, 3]))["intensity"] == pytest.approx(1.0)
+    assert Objective.of(p).criteria(np.array([3, 0]))["intensity"] == pytest.approx(0.0)
 
 
 def test_transition_and_connectivity() -> None:
     p = hand_made()
     # same cluster on both sides: no music change, so the same motion (no motion change) scores 1
-    assert p.criteria(np.array([1, 1]))["transition"] == pytest.approx(1.0)
-    assert p.criteria(np.array([0, 3]))["transition"] == pytest.approx(0.0)
-    assert p.criteria(np.array([0, 3]))["connectivity"] == pytest.approx(1.0), "identical poses connect perfectly"
+    assert Objective.of(p).criteria(np.array([1, 1]))["transition"] == pytest.approx(1.0)
+    assert Objective.of(p).criteria(np.array([0, 3]))["transition"] == pytest.approx(0.0)
+    assert Objective.of(p).criteria(np.array([0, 3]))["connectivity"] == pytest.approx(1.0), "identical poses connect perfectly"
 
 
 def test_score_is_the_weighted_sum_of_the_criteria() -> None:
@@ -53,8 +55,8 @@ def test_score_is_the_weighted_sum_of_the_criteria() -> None:
     p = hand_made()
     p = Problem(p.segments, p.candidates, weights, 3.36)
     x = np.array([1, 2])
-    terms = p.criteria(x)
-    assert p.score(x) == pytest.approx(sum(weights[c] * terms[c] for c in terms))
+    terms = Objective.of(p).criteria(x)
+    assert Objective.of(p).score(x) == pytest.approx(sum(weights[c] * terms[c] for c in terms))
 
 
 @pytest.mark.parametrize("weights,message", [({"beat": -1}, "finite and >= 0"), ({"beat": float("nan")}, "finite"),

@@ -4,9 +4,10 @@ import numpy as np
 import pytest
 
 from dance_planner import solvers
+from dance_planner.auto import auto
+from dance_planner.errors import PlanningError
 from dance_planner.exact import exact
 from dance_planner.objective import Objective
-from dance_planner.problem import PlanningError
 from dance_planner.synthetic import random_problem
 
 
@@ -21,14 +22,16 @@ def test_exact_equals_exhaustive_on_small_random_instances(seed: int) -> None:
     proven = exact(objective)
     assert proven.proven_optimal
     assert proven.value == pytest.approx(brute.value, abs=1e-9)
-    assert problem.score(proven.assignment) == pytest.approx(problem.score(brute.assignment), abs=1e-9)
+    assert objective.score(proven.assignment) == pytest.approx(objective.score(brute.assignment), abs=1e-9)
 
 
 def test_objective_value_is_the_problem_score() -> None:
     problem = random_problem(6, 5, 3, labels="ABABCA")
     objective = Objective.of(problem)
-    x = np.array([0, 1, 2, 3, 4, 0])
-    assert objective.value(x) == pytest.approx(problem.score(x))
+    rng = np.random.default_rng(0)
+    for _ in range(20):  # feasible assignments: f and E agree on every one
+        x = np.array([rng.choice(np.flatnonzero(row)) for row in problem.feasible])
+        assert objective.value(x) == pytest.approx(objective.score(x))
 
 
 def test_exhaustive_refuses_large_instances() -> None:
@@ -45,6 +48,6 @@ def test_exact_proves_a_realistic_instance_and_beats_the_others() -> None:
 
 
 def test_auto_reports_a_gap_when_it_cannot_prove() -> None:
-    result = solvers.auto(Objective.of(random_problem(40, 120, 2)), seconds=0.3)
+    result = auto(Objective.of(random_problem(40, 120, 2)), seconds=0.3)
     assert result.upper_bound >= result.value - 1e-9
     assert 0.0 <= result.gap < 0.5

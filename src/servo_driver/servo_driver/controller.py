@@ -13,7 +13,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dance_description import RobotDescription
-from servo_driver.backend import Backend, BackendError, Fault, JointStates
+from servo_driver.backend import Backend, Fault, JointStates
+from servo_driver.errors import BackendError
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory
 
@@ -72,10 +73,7 @@ class ControlLoop:
 
     def try_recover(self) -> bool:
         """After a lost bus: reconnect if the backend can; on success hold the measured pose."""
-        recover = getattr(self.backend, "recover", None)
-        if not (self.stopped and getattr(self.backend, "lost", False) and recover is not None):
-            return False
-        if not recover():
+        if not (self.stopped and self.backend.lost) or not self.backend.recover():
             return False
         self.executor.reset(self.backend.read_states().position)
         self.stopped = False
@@ -115,10 +113,26 @@ def execute(
     settle: float = 0.3,
     on_tick: Callable[[float, np.ndarray, np.ndarray], None] | None = None,
 ) -> ExecutionLog:
-    """Run ``trajectory`` to its end plus ``settle`` seconds; returns the log.
+    """Run ``trajectory`` on ``backend`` to its end plus ``settle`` seconds.
 
-    A trajectory whose start time is 0 starts at the backend's current time. Stops early, holding
-    the pose, on a fatal fault (a fall, lost communication); the faults are in the log.
+    Parameters
+    ----------
+    backend : Backend
+        Connected and configured.
+    executor : TrajectoryExecutor
+        The safety filter every goal passes.
+    trajectory : Trajectory
+        A start time of 0 starts at the backend's current time.
+    settle : float
+        s the last pose is held after the end.
+    on_tick : callable, optional
+        Called each control period with the time (s), the goal and the measured positions (rad).
+
+    Returns
+    -------
+    ExecutionLog
+        Times, goals, measured positions and the faults. It stops early, holding the pose, on a
+        fatal fault (a fall, lost communication).
     """
     now = backend.now()
     active = executor.submit(trajectory, now)

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import threading
 import time
+from typing import Any
 
 import numpy as np
 import rclpy
@@ -24,7 +25,6 @@ from rclpy.action.server import ServerGoalHandle
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
@@ -33,13 +33,15 @@ from trajectory_msgs.msg import JointTrajectory
 
 from dance_description import RobotDescription
 from dance_interfaces.action import ExecuteTrajectory
-from servo_driver.backend import Backend, BackendError
+from dance_nodes.qos import latched
+from servo_driver.backend import Backend
 from servo_driver.controller import ControlLoop
+from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
-from servo_driver.trajectory import Trajectory, TrajectoryRejected
+from servo_driver.trajectory import Trajectory
 
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+LATCHED = latched()
 RECOVER_PERIOD = 0.5  # s between reconnection attempts
 FEEDBACK_PERIOD = 0.1  # s between action feedback messages
 
@@ -62,8 +64,8 @@ class DriverInterface:
         self.goals: list[Goal] = []
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        # the simulator's time for nodes run with use_sim_time:=true
-        self.clock_pub = node.create_publisher(Clock, "/clock", 10) if publish_clock and backend.simulated else None
+        # the simulator's time for nodes run with use_sim_time:=true (mujoco_sim's publish_clock)
+        self.clock_pub = node.create_publisher(Clock, "/clock", 10) if publish_clock else None
         services = MutuallyExclusiveCallbackGroup()
         housekeeping = MutuallyExclusiveCallbackGroup()
         self.handles = [
@@ -83,10 +85,10 @@ class DriverInterface:
 
     def destroy(self) -> None:
         self.action_server.destroy()
+        destroyers: dict[str, Any] = {"Subscription": self.node.destroy_subscription, "Service": self.node.destroy_service,
+                                      "Timer": self.node.destroy_timer}
         for handle in self.handles:
-            kind = type(handle).__name__
-            {"Subscription": self.node.destroy_subscription, "Service": self.node.destroy_service,
-             "Timer": self.node.destroy_timer}[kind](handle)
+            destroyers[type(handle).__name__](handle)
         self.node.destroy_publisher(self.joint_pub)
         self.node.destroy_publisher(self.diagnostics_pub)
         if self.clock_pub is not None:
@@ -185,10 +187,9 @@ class DriverInterface:
             self.node.get_logger().error(fault.message)
         if state is None:
             return
-        if self.backend.simulated:  # hardware time passes by itself; the simulator's is stepped
-            self.backend.wait_until(self.backend.now() + self.executor.dt)
-            if self.clock_pub is not None:
-                self.clock_pub.publish(Clock(clock=Time(seconds=self.backend.now()).to_msg()))
+        self.backend.step(self.executor.dt)  # a simulator's physics; hardware's time passes by itself
+        if self.clock_pub is not None:
+            self.clock_pub.publish(Clock(clock=Time(seconds=self.backend.now()).to_msg()))
         msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),
                          velocity=state.velocity.tolist(), effort=state.effort.tolist())
         msg.header.stamp = self.node.get_clock().now().to_msg()
@@ -215,7 +216,7 @@ class DriverInterface:
         array = DiagnosticArray()
         array.header.stamp = self.node.get_clock().now().to_msg()
         name = self.node.get_name()
-        for servo in self.backend.status():
+        for servo in self.backend.health():
             level = DiagnosticStatus.ERROR if servo.error_bits else DiagnosticStatus.OK
             array.status.append(DiagnosticStatus(
                 level=level, name=f"{name}: {servo.joint}", hardware_id=servo.joint,

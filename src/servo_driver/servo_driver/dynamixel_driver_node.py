@@ -12,17 +12,17 @@ from __future__ import annotations
 import time
 
 import rclpy
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.lifecycle import Node as LifecycleNode
 from rclpy.lifecycle import State, TransitionCallbackReturn
 
 from dance_description import load_robot
-from servo_driver.backend import BackendError
+from dance_nodes.parameters import DYNAMIXEL_DRIVER
+from dance_nodes.schema import ParameterError, declare
 from servo_driver.controller import rest_and_torque_off, to_rest
 from servo_driver.driver_node import DriverInterface, spin
 from servo_driver.dynamixel.backend import DynamixelBackend
-from servo_driver.dynamixel.backend_p1 import make_backend
 from servo_driver.dynamixel.config import load_bus_config
+from servo_driver.errors import BackendError
 
 AUTOSTART_RETRY = 2.0  # s between configure attempts
 AUTOSTART_TRIES = 15
@@ -31,15 +31,10 @@ AUTOSTART_TRIES = 15
 class DynamixelDriverNode(LifecycleNode):
     def __init__(self) -> None:
         super().__init__("dynamixel_driver")
-        self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
-        self.declare_parameter("config", "humanoid20_dynamixel", ParameterDescriptor(
-            description="driver config: a file, or a shipped name (humanoid20_dynamixel, robotis_op3, humanoid20_mx28_protocol1)"))
-        self.declare_parameter("port", "", ParameterDescriptor(description="serial port; empty: the config's"))
-        self.declare_parameter("baudrate", 0, ParameterDescriptor(
-            description="baud rate; 0: the config's", integer_range=[IntegerRange(from_value=0, to_value=4_500_000, step=1)]))
-        self.declare_parameter("control_rate", 100.0, ParameterDescriptor(
-            description="executor rate in Hz", floating_point_range=[FloatingPointRange(from_value=10.0, to_value=1000.0, step=0.0)]))
-        self.declare_parameter("autostart", True, ParameterDescriptor(description="configure and activate at start-up"))
+        try:
+            declare(self, DYNAMIXEL_DRIVER)
+        except ParameterError as error:
+            raise SystemExit(str(error)) from None
         self.backend: DynamixelBackend | None = None
         self.interface: DriverInterface | None = None
         self.start_attempts = 0
@@ -63,7 +58,7 @@ class DynamixelDriverNode(LifecycleNode):
             robot = load_robot(self.get_parameter("robot").value)
             bus = load_bus_config(self.get_parameter("config").value, port=self.get_parameter("port").value or None,
                                   baudrate=int(self.get_parameter("baudrate").value) or None)
-            backend = make_backend(robot, bus)
+            backend = DynamixelBackend(robot, bus)
             backend.connect()
             backend.configure()
         except (BackendError, ValueError) as error:

@@ -1,5 +1,10 @@
 """The trajectory executor: interpolation, replacement, hold, safety filter, tracking, watchdog.
 
+A trajectory submitted while another runs replaces it from its own start time, as in
+joint_trajectory_controller: one that starts now takes over at once; one that starts later
+waits while the running one goes on (the tail is replaced, the present is not), so a planner
+can hand over the next bar while this one is danced.
+
 When the stream of commands stops (a trajectory ends and no new one comes), the executor holds
 the last commanded pose. The watchdog counts control ticks that come later than
 ``watchdog_timeout`` after the previous one; the node reports them on /diagnostics.
@@ -43,6 +48,7 @@ class Tracking:
 @dataclass
 class ExecutorState:
     active: Trajectory | None = None
+    pending: Trajectory | None = None  # submitted to start later than the running one's present
     hold: np.ndarray | None = None
     last_step: float | None = None
     watchdog_trips: int = 0
@@ -73,10 +79,25 @@ class TrajectoryExecutor:
         return self.safety.position.copy()
 
     def submit(self, trajectory: Trajectory, now: float) -> Trajectory:
-        """Validate and make ``trajectory`` the running one, replacing any other.
+        """Validate and make ``trajectory`` the running one, replacing any other from its start time.
 
-        A zero start time means now. Joints it does not name hold their current command.
-        Raises TrajectoryRejected (the robot keeps its pose).
+        Parameters
+        ----------
+        trajectory : Trajectory
+            Times are on the executor's clock (s); a zero start time means now. Joints it does not
+            name hold their current command.
+        now : float
+            The current time, s.
+
+        Returns
+        -------
+        Trajectory
+            The validated trajectory, in the joint table's order.
+
+        Raises
+        ------
+        TrajectoryRejected
+            See ``validate``; the robot keeps its pose.
         """
         checked = validate(trajectory, self.joints)
         start = checked.start_time if checked.start_time > 0 else now
@@ -87,24 +108,28 @@ class TrajectoryExecutor:
         if checked.velocities is not None:
             velocities = np.zeros_like(full)
             velocities[:, index] = checked.velocities
-        self.state.active = Trajectory(self.joints.names, checked.times, full, velocities, start)
+        incoming = Trajectory(self.joints.names, checked.times, full, velocities, start)
         self.state.generation += 1
         self.state.ended_by = ""
-        if self.state.active.end_time < now:
+        if self.state.active is not None and start > now:
+            self.state.pending = incoming  # the running one goes on until ``start``
+        else:
+            self.state.active, self.state.pending = incoming, None
+        if incoming.end_time < now:
             self.state.events.append("trajectory ends before now: holding its last point")
-        return self.state.active
+        return incoming
 
     def reset(self, position: np.ndarray) -> None:
         """Forget any trajectory and hold ``position`` (e.g. the measured pose after a reconnection)."""
         self.safety.reset(position)
-        self.state.active = None
+        self.state.active = self.state.pending = None
         self.state.generation += 1
         self.state.ended_by = "reset"
         self.state.hold = self.safety.position.copy()
 
     def stop(self) -> None:
         """Drop the trajectory, brake at the acceleration limit and hold where each joint stops."""
-        self.state.active = None
+        self.state.active = self.state.pending = None
         self.state.generation += 1
         self.state.ended_by = "stop"
         velocity = self.safety.velocity
@@ -112,7 +137,21 @@ class TrajectoryExecutor:
         self.state.hold = np.clip(self.command + braking, self.joints.lower, self.joints.upper)
 
     def step(self, now: float, measured: np.ndarray | None = None) -> np.ndarray:
-        """The safe goal for time ``now``; call once per control period."""
+        """The safe goal for time ``now``; call once per control period.
+
+        Parameters
+        ----------
+        now : float
+            The current time, s.
+        measured : np.ndarray, optional
+            (joints,) measured positions (rad), for the tracking statistics.
+
+        Returns
+        -------
+        np.ndarray
+            (joints,) goal positions (rad) within the joint limits, the speed and acceleration limits
+            from the previous goal; the last goal held when the stream has stalled.
+        """
         last = self.state.last_step
         if last is not None and now - last > self.watchdog_timeout:
             # a late tick is not a reason to abandon the dance: the safety filter bounds the
@@ -120,6 +159,9 @@ class TrajectoryExecutor:
             self.state.watchdog_trips += 1
             self.state.events.append(f"control loop stalled {now - last:.3f} s")
         self.state.last_step = now
+        pending = self.state.pending
+        if pending is not None and now >= pending.start_time:
+            self.state.active, self.state.pending = pending, None
         active = self.state.active
         if active is not None:
             desired, _ = active.sample(now)
@@ -143,4 +185,4 @@ class TrajectoryExecutor:
 
     @property
     def busy(self) -> bool:
-        return self.state.active is not None
+        return self.state.active is not None or self.state.pending is not None

@@ -12,24 +12,16 @@ import math
 import os
 import time
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import mujoco
 import numpy as np
 
 from dance_description import RobotDescription, load_robot
-from servo_driver.backend import Backend, BackendError, Fault, JointStates, ServoStatus
+from servo_driver.backend import Backend, BalanceReport, Fault, JointStates, ServoStatus
+from servo_driver.errors import BackendError
 
 SLIDE_TOLERANCE = 0.01  # m a sole may move while in contact before it counts as sliding
-
-
-@dataclass
-class BalanceReport:
-    fell: bool = False
-    fall_time: float | None = None
-    min_torso_height: float = float("inf")
-    max_tilt: float = 0.0  # rad
-    max_foot_slide: float = 0.0  # m
-    standing_height: float = 0.0
 
 
 @dataclass
@@ -39,10 +31,10 @@ class MujocoBackend(Backend):
     fall_height: float = 0.6  # fraction of the standing torso height
     fall_tilt: float = 0.8  # rad
     viewer: bool = False  # MuJoCo's interactive viewer, synced every control period (needs a display)
+    name: ClassVar[str] = "mujoco"
 
     def __post_init__(self) -> None:
-        self.joint_names = self.robot.joints.names
-        self.simulated = True
+        Backend.__init__(self, self.robot.joints.names)
         self.model: mujoco.MjModel | None = None
         self.report = BalanceReport()
         self._wall_start = 0.0
@@ -78,11 +70,16 @@ class MujocoBackend(Backend):
             raise BackendError(f"the MuJoCo viewer cannot open: {error}") from None
 
     def reset(self, pose: np.ndarray) -> None:
-        """Stand the robot in ``pose`` with its lowest sole on the floor, and let it settle."""
+        """Stand the robot in ``pose`` with its soles level and the lowest on the floor (the torso
+        leans as far as the legs make it), and let it settle."""
         m, d = self._model(), self.data
         mujoco.mj_resetData(m, d)
         d.qpos[self._qpos] = pose
         d.ctrl[self._actuator] = pose
+        mujoco.mj_kinematics(m, d)
+        normal = np.mean([d.geom_xmat[g].reshape(3, 3)[:, 2] for g in self._feet], axis=0)
+        level = _shortest_rotation(normal / np.linalg.norm(normal), np.array([0.0, 0.0, 1.0]))
+        mujoco.mju_mat2Quat(d.qpos[3:7], level.reshape(-1))
         mujoco.mj_kinematics(m, d)
         lowest = min(self._geom_bottom(g) for g in self._feet)
         d.qpos[2] -= lowest
@@ -110,7 +107,7 @@ class MujocoBackend(Backend):
         m.actuator_biasprm[self._actuator, 1] = -self._kp if enabled else 0.0
 
     def write_goals(self, positions: np.ndarray) -> None:
-        self.data.ctrl[self._actuator] = positions
+        self.data.ctrl[self._actuator] = self.check_goals(positions)
 
     def read_states(self) -> JointStates:
         d = self.data
@@ -124,7 +121,18 @@ class MujocoBackend(Backend):
     def now(self) -> float:
         return float(self.data.time)
 
+    def step(self, dt: float) -> None:
+        """Physics for ``dt`` s, as fast as it goes (the caller's timer paces the loop)."""
+        self._advance(self.now() + dt)
+
     def wait_until(self, t: float) -> None:
+        self._advance(t)
+        if self.realtime:
+            delay = self._wall_start + t - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+
+    def _advance(self, t: float) -> None:
         m, d = self._model(), self.data
         steps = int(np.ceil((t - d.time) / m.opt.timestep - 1e-6))
         if steps > 0:
@@ -132,18 +140,21 @@ class MujocoBackend(Backend):
             self._watch()  # once a control period is fast enough to catch a fall or a slide
             if self._viewer is not None:
                 self._viewer.sync()  # type: ignore[attr-defined]
-        if self.realtime:
-            delay = self._wall_start + t - time.monotonic()
-            if delay > 0:
-                time.sleep(delay)
 
     def close(self) -> None:
         if self._viewer is not None:
             self._viewer.close()  # type: ignore[attr-defined]
             self._viewer = None
 
-    def status(self) -> list[ServoStatus]:
+    def health(self) -> list[ServoStatus]:
         return [ServoStatus(joint=n, temperature=40.0, voltage=12.0) for n in self.joint_names]
+
+    def balance(self) -> BalanceReport:
+        return self.report
+
+    def scene(self) -> tuple[mujoco.MjModel, mujoco.MjData]:
+        """The model and data a renderer draws (dance.video)."""
+        return self._model(), self.data
 
     # -- balance watch --
     def _model(self) -> mujoco.MjModel:
@@ -178,3 +189,14 @@ class MujocoBackend(Backend):
                     name = mujoco.mj_id2name(self._model(), mujoco.mjtObj.mjOBJ_GEOM, foot)
                     self.report_fault(Fault(str(name), "foot_slide", f"{name} slid {slide * 100:.1f} cm at t={d.time:.2f} s"))
                 r.max_foot_slide = slide
+
+
+def _shortest_rotation(source: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """(3, 3) the smallest rotation taking unit ``source`` to unit ``target``."""
+    axis = np.cross(source, target)
+    sin, cos = float(np.linalg.norm(axis)), float(np.dot(source, target))
+    if sin < 1e-9:
+        return np.eye(3) if cos > 0 else np.diag([1.0, -1.0, -1.0])
+    k = axis / sin
+    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + sin * cross + (1 - cos) * cross @ cross

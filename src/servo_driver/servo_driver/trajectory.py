@@ -12,10 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dance_description import JointTable
-
-
-class TrajectoryRejected(ValueError):
-    """A trajectory the executor will not run; the message is the reason."""
+from servo_driver.errors import TrajectoryRejected
 
 
 @dataclass
@@ -56,11 +53,27 @@ class Trajectory:
 
 
 def validate(trajectory: Trajectory, joints: JointTable, tolerance: float = 1e-6) -> Trajectory:
-    """The trajectory reordered to the joint table's order, or TrajectoryRejected with the reason.
+    """The trajectory reordered to the joint table's order, or the reason it is refused.
 
-    Joints the trajectory does not name hold their first commanded value from the caller
-    (filled in by the executor); unknown joints, NaN, non-increasing times and positions
-    outside the joint limits are rejected.
+    Parameters
+    ----------
+    trajectory : Trajectory
+        Joint names, times (s) and positions (rad), velocities (rad/s) optional.
+    joints : JointTable
+        The robot's joints and limits.
+    tolerance : float
+        rad a position may lie outside a limit (rounding).
+
+    Returns
+    -------
+    Trajectory
+        In the joint table's order. Joints the trajectory does not name hold their first
+        commanded value from the caller (filled in by the executor).
+
+    Raises
+    ------
+    TrajectoryRejected
+        Unknown joints, NaN, times that do not increase, or positions outside the joint limits.
     """
     names = tuple(trajectory.joint_names)
     unknown = [n for n in names if n not in joints.names]

@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from dance_description import load_robot
-from servo_driver.backend import Backend, BackendError, Fault, JointStates
+from servo_driver.backend import Fault
 from servo_driver.controller import ControlLoop, execute
+from servo_driver.dummy_backend import DummyBackend
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
 from servo_driver.trajectory import Trajectory
@@ -15,34 +16,11 @@ ROBOT = load_robot()
 JOINTS = ROBOT.joints
 
 
-class StandIn(Backend):
-    simulated = True
-
-    def __init__(self, fail_after: int | None = None) -> None:
-        self.joint_names = JOINTS.names
-        self.t, self.writes, self.fail_after, self.torque = 0.0, 0, fail_after, True
-        self.position = JOINTS.rest.copy()
-
-    def connect(self) -> None: ...
-    def configure(self) -> None: ...
-
-    def set_torque(self, enabled: bool) -> None:
-        self.torque = enabled
-
-    def write_goals(self, positions: np.ndarray) -> None:
-        if self.fail_after is not None and self.writes >= self.fail_after:
-            raise BackendError("stand-in bus: unplugged")
-        self.writes += 1
-        self.position = positions.copy()
-
-    def read_states(self) -> JointStates:
-        return JointStates(self.position.copy(), np.zeros(len(JOINTS.names)), np.zeros(len(JOINTS.names)), self.t)
-
-    def now(self) -> float:
-        return self.t
-
-    def wait_until(self, t: float) -> None:
-        self.t = max(self.t, t)
+def StandIn(fail_after: int | None = None) -> DummyBackend:  # noqa: N802 - reads as the stand-in it makes
+    backend = DummyBackend(ROBOT, fail_after=fail_after)
+    backend.connect()
+    backend.set_torque(True)
+    return backend
 
 
 def test_a_backend_error_stops_execution_with_a_fatal_fault() -> None:
@@ -87,7 +65,7 @@ def run(loop: ControlLoop, goal: Goal, until: float, t: float = 0.0) -> tuple[tu
     return verdict, t
 
 
-def loop_on(backend: StandIn) -> ControlLoop:
+def loop_on(backend: DummyBackend) -> ControlLoop:
     return ControlLoop(backend, TrajectoryExecutor(JOINTS, 100.0, initial=JOINTS.rest))
 
 

@@ -9,23 +9,23 @@ import numpy as np
 import pytest
 
 from dance_description import load_robot
-from servo_driver.backend import BackendError
 from servo_driver.controller import execute
-from servo_driver.dynamixel import control_table as ct
 from servo_driver.dynamixel import protocol1 as p1
 from servo_driver.dynamixel import protocol2 as p2
 from servo_driver.dynamixel.backend import DynamixelBackend
-from servo_driver.dynamixel.backend_p1 import Protocol1Backend, make_backend
 from servo_driver.dynamixel.config import load_bus_config
 from servo_driver.dynamixel.emulator import BusEmulator
-from servo_driver.dynamixel.models import MODELS
-from servo_driver.dynamixel.units import RAD_PER_TICK, rad_to_ticks, ticks_to_rad
+from servo_driver.dynamixel.models import model
+from servo_driver.dynamixel.units import rad_to_ticks, ticks_to_rad
+from servo_driver.errors import BackendError
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory
 
 ROBOT = load_robot()
 JOINTS = ROBOT.joints
 CONFIG = load_bus_config("humanoid20_dynamixel")
+X = model("XM430-W350")
+X_TICK = (X.rad_per_tick, X.center_tick)
 
 
 @pytest.fixture
@@ -35,7 +35,7 @@ def bus() -> Iterator[BusEmulator]:
 
 
 def backend_on(bus: BusEmulator, config_name: str = "humanoid20_dynamixel", **kwargs: object) -> DynamixelBackend:
-    backend = make_backend(ROBOT, load_bus_config(config_name, port=bus.device), **kwargs)
+    backend = DynamixelBackend(ROBOT, load_bus_config(config_name, port=bus.device), **kwargs)  # type: ignore[arg-type]
     backend.connect()
     backend.configure()
     return backend
@@ -44,10 +44,10 @@ def backend_on(bus: BusEmulator, config_name: str = "humanoid20_dynamixel", **kw
 def test_units_round_trip_and_direction() -> None:
     rad = np.array([0.0, 0.5, -1.2])
     for direction in (1.0, -1.0):
-        ticks = rad_to_ticks(rad, np.full(3, direction), np.full(3, 0.1))
-        assert np.allclose(ticks_to_rad(ticks, np.full(3, direction), np.full(3, 0.1)), rad, atol=RAD_PER_TICK)
-    assert rad_to_ticks(np.array([0.0]), np.ones(1), np.zeros(1))[0] == 2048
-    assert rad_to_ticks(np.array([np.pi / 2]), np.ones(1), np.zeros(1))[0] == 3072
+        ticks = rad_to_ticks(rad, np.full(3, direction), np.full(3, 0.1), *X_TICK, X.max_tick)
+        assert np.allclose(ticks_to_rad(ticks, np.full(3, direction), np.full(3, 0.1), *X_TICK), rad, atol=X.rad_per_tick)
+    assert rad_to_ticks(np.array([0.0]), np.ones(1), np.zeros(1), *X_TICK, X.max_tick)[0] == 2048
+    assert rad_to_ticks(np.array([np.pi / 2]), np.ones(1), np.zeros(1), *X_TICK, X.max_tick)[0] == 3072
 
 
 def test_protocol_codec_matches_the_sdk() -> None:
@@ -63,10 +63,10 @@ def test_protocol_codec_matches_the_sdk() -> None:
 
 def test_start_up_pings_checks_models_and_sets_up(bus: BusEmulator) -> None:
     backend = backend_on(bus)
-    assert bus.register(1, ct.RETURN_DELAY_TIME) == 0 and bus.register(1, ct.OPERATING_MODE) == ct.POSITION_CONTROL_MODE
+    assert bus.register(1, "return_delay_time") == 0 and bus.register(1, "operating_mode") == 3
     instructions = bus.stats()["instructions"]
     assert instructions[p2.PING] >= 20 and instructions[p2.SYNC_READ] >= 1  # type: ignore[index]
-    status = {s.joint: s for s in backend.status()}
+    status = {s.joint: s for s in backend.health()}
     assert status["head_pan"].voltage == pytest.approx(12.0) and status["head_pan"].temperature == 38
     backend.close()
 
@@ -101,15 +101,15 @@ def dance_on_the_bus(bus: BusEmulator, config_name: str, rate: float) -> None:
     assert not log.faults
     for servo in config.servos:
         j = JOINTS.index(servo.joint)
-        model = MODELS[servo.model]
+        servo_model = model(servo.model)
         goals = bus.goals(servo.id)[-len(times):]
         assert len(goals) >= 1.5 * rate, "one goal a control period"
-        goal_rad = ticks_to_rad(np.array([g for _, g in goals]), 1.0, 0.0, model.rad_per_tick, model.center_tick)
+        goal_rad = ticks_to_rad(np.array([g for _, g in goals]), 1.0, 0.0, servo_model.rad_per_tick, servo_model.center_tick)
         # each goal on the bus is one of the commands sent around its place in the sequence (a
         # packet dropped under load shifts the rest by one)
         place = np.arange(len(goal_rad)) + len(commanded) - len(goal_rad)
         nearest = np.min([np.abs(goal_rad - commanded[np.clip(place + d, 0, len(commanded) - 1), j]) for d in range(-3, 4)], axis=0)
-        assert np.max(nearest) < 2 * model.rad_per_tick
+        assert np.max(nearest) < 2 * servo_model.rad_per_tick
     settled = int(0.5 * rate)
     assert np.sqrt(np.mean((measured[settled:] - commanded[settled:]) ** 2)) < 0.08, "the emulated servos follow"
     assert times[-1] - start > 2.0
@@ -139,15 +139,15 @@ def test_protocol1_dance_reaches_mx28_servos(bus_p1: BusEmulator) -> None:
 
 def test_protocol1_hardware_error_comes_with_the_status_packets(bus_p1: BusEmulator) -> None:
     backend = backend_on(bus_p1, "humanoid20_mx28_protocol1")
-    assert isinstance(backend, Protocol1Backend)
-    assert bus_p1.register(13, p1.RETURN_DELAY_TIME) == 0 and bus_p1.register(13, p1.MOVING_SPEED) == 0
-    bus_p1.set_hardware_error(13, p1.OVERLOAD_ERROR)
+    assert backend.protocol.__class__.__name__ == "PerServoRead", "no sync read on Protocol 1.0"
+    assert bus_p1.register(13, "return_delay_time") == 0 and bus_p1.register(13, "moving_speed") == 0
+    bus_p1.set_hardware_error(13, "overload")
     backend.read_states()
     assert not backend.faults(), "two readings must agree"
     backend.read_states()
     faults = backend.faults()
     assert faults and faults[0].kind == "overload" and "r_knee (ID 13)" in faults[0].message and faults[0].fatal
-    assert {s.joint: s for s in backend.status()}["r_knee"].voltage == pytest.approx(12.0)
+    assert {s.joint: s for s in backend.health()}["r_knee"].voltage == pytest.approx(12.0)
     backend.close()
 
 
@@ -158,7 +158,7 @@ def test_a_servo_whose_range_cannot_hold_the_joint_limits_is_refused(tmp_path: o
     path = Path(str(tmp_path)) / "ax12.yaml"
     path.write_text(text)
     with pytest.raises(BackendError, match=r"joints.l_shoulder_pitch: its limits \[-166, 166\] deg do not fit the AX-12A's 300 deg range at offset 0.00 rad; choose a servo with a wider range"):
-        make_backend(ROBOT, load_bus_config(path))
+        DynamixelBackend(ROBOT, load_bus_config(path))
     path.write_text(text.replace("protocol: 1.0", "protocol: 2.0"))
     with pytest.raises(BackendError, match="AX-12A speaks Protocol 1.0, the bus is configured for 2.0"):
         load_bus_config(path)
@@ -202,7 +202,7 @@ def test_cable_pulled_is_detected_stops_commanding_and_recovers(bus: BusEmulator
     assert len(bus.goals(1)) == goals_before + 1, "commanding resumes after the reconnection"
     for servo in CONFIG.servos:
         last = bus.goals(servo.id)[-1][1]
-        assert abs(ticks_to_rad(np.array([last]), 1.0, 0.0)[0] - held[JOINTS.index(servo.joint)]) < 2 * RAD_PER_TICK, "the pose is held"
+        assert abs(ticks_to_rad(np.array([last]), 1.0, 0.0, *X_TICK)[0] - held[JOINTS.index(servo.joint)]) < 2 * X.rad_per_tick, "the pose is held"
     backend.close()
 
 
@@ -210,7 +210,7 @@ def test_cable_pulled_is_detected_stops_commanding_and_recovers(bus: BusEmulator
 def test_servo_hardware_error_is_reported_with_the_policy(bus: BusEmulator, policy: str) -> None:
     backend = backend_on(bus, poll_group=20)  # one error read and one health read, alternating
     backend.bus = load_bus_config("humanoid20_dynamixel", port=bus.device).__class__(**{**backend.bus.__dict__, "on_servo_error": policy})
-    bus.set_hardware_error(13, ct.OVERHEATING_ERROR)
+    bus.set_hardware_error(13, "overheating")
 
     def cycle() -> None:  # the housekeeping reads follow the goal write
         backend.write_goals(backend.read_states().position)
@@ -223,8 +223,8 @@ def test_servo_hardware_error_is_reported_with_the_policy(bus: BusEmulator, poli
     assert faults and faults[0].kind == "overheating" and "r_knee (ID 13)" in faults[0].message
     assert faults[0].fatal == (policy == "stop_all")
     assert (13 in backend.disabled) == (policy == "continue_without")
-    status = {s.joint: s for s in backend.status()}
-    assert status["r_knee"].error_bits == ct.OVERHEATING_ERROR and status["r_knee"].temperature == 81
+    status = {s.joint: s for s in backend.health()}
+    assert status["r_knee"].error_bits == X.error_bits("overheating") and status["r_knee"].temperature == 81
     backend.close()
 
 
@@ -234,7 +234,7 @@ def test_corrupted_replies_and_a_silent_servo_count_as_communication_errors(bus:
     bus.silence(7)
     for _ in range(3):
         backend.read_states()
-    status = {s.joint: s for s in backend.status()}
+    status = {s.joint: s for s in backend.health()}
     assert status["r_hip_yaw"].communication_errors == 3
     assert sum(s.communication_errors for s in status.values()) <= 3 + 3, "each corrupt reply costs one servo one reading"
     assert not backend.lost, "the rest of the bus still answers"
@@ -256,7 +256,7 @@ def test_a_servo_that_stops_answering_is_a_servo_fault_not_a_lost_bus(bus: BusEm
     assert faults[0].fatal == (policy == "stop_all")
     assert not backend.lost, "the other nineteen still answer"
     assert (7 in backend.disabled) == (policy == "continue_without")
-    status = {s.joint: s for s in backend.status()}
+    status = {s.joint: s for s in backend.health()}
     assert all(s.communication_errors == 0 for j, s in status.items() if j != "r_hip_yaw")
     assert np.allclose(backend.read_states().position, before, atol=0.01)
     backend.close()

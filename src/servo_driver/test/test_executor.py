@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 from dance_description import load_robot
+from servo_driver.errors import TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
-from servo_driver.trajectory import Trajectory, TrajectoryRejected
+from servo_driver.trajectory import Trajectory
 
 JOINTS = load_robot().joints
 TICK = 2 * np.pi / 4096  # one XM430 encoder tick
@@ -71,3 +72,21 @@ def test_stop_holds_the_current_pose_and_stalls_are_counted() -> None:
     assert trail[-1] == pytest.approx(trail[-10]), "it comes to rest and holds"
     assert abs(trail[-1] - at_stop) <= speed**2 / (2 * JOINTS.acceleration_limit[elbow]) + 0.02
     assert np.all(np.diff(trail) >= -TICK), "braking does not reverse by more than one encoder tick"
+
+
+def test_a_trajectory_that_starts_later_replaces_only_the_tail() -> None:
+    """The running trajectory is danced until the next one's start stamp, then the next one."""
+    executor = TrajectoryExecutor(JOINTS, 100.0)
+    elbow = JOINTS.index("l_elbow")
+    rest = JOINTS.rest[elbow]
+    executor.submit(Trajectory(("l_elbow",), np.array([0.0, 4.0]), np.array([[rest], [rest + 1.2]])), now=0.0)
+    for tick in range(1, 101):
+        executor.step(tick * 0.01)
+    executor.submit(Trajectory(("l_elbow",), np.array([0.0, 1.0]), np.array([[rest + 0.45], [rest]]), start_time=1.5), now=1.0)
+    commands = [executor.step(tick * 0.01)[elbow] for tick in range(101, 300)]
+    before = commands[: 49]  # up to t = 1.49 s: still the first ramp, 0.3 rad/s
+    assert np.allclose(np.diff(before), 0.003, atol=1e-6), "the running trajectory goes on until the next one starts"
+    assert commands[49] == pytest.approx(rest + 0.45, abs=0.01) and commands[-1] == pytest.approx(rest, abs=1e-6)
+    assert not executor.busy
+    executor.submit(ramp("l_elbow", rest + 1.0, start=5.0), now=3.0)  # nothing running: it holds its first point
+    assert executor.busy and executor.step(3.01)[elbow] == pytest.approx(rest, abs=1e-6)

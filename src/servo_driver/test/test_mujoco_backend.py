@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from dance_description import load_robot
-from servo_driver.backend import BackendError
 from servo_driver.controller import execute
+from servo_driver.errors import BackendError
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.mujoco_backend import MujocoBackend
 from servo_driver.trajectory import Trajectory
@@ -21,7 +21,7 @@ def test_stands_still_at_rest() -> None:
     sim = MujocoBackend(robot=ROBOT)
     sim.connect()
     sim.wait_until(2.0)
-    assert not sim.report.fell and sim.report.max_foot_slide < 0.005
+    assert not sim.balance().fell and sim.balance().max_foot_slide < 0.005
     assert np.allclose(sim.read_states().position, JOINTS.rest, atol=0.05)
 
 
@@ -37,7 +37,7 @@ def test_a_smooth_trajectory_is_tracked() -> None:
     _, commanded, measured = log.arrays()
     rmse = float(np.sqrt(np.mean((measured - commanded) ** 2)))
     assert rmse < TRACKING_RMSE
-    assert not sim.report.fell
+    assert not sim.balance().fell
 
 
 def test_a_toppling_trajectory_is_reported_as_a_fall() -> None:
@@ -49,7 +49,7 @@ def test_a_toppling_trajectory_is_reported_as_a_fall() -> None:
         lean[JOINTS.index(name)] = value
     trajectory = Trajectory(JOINTS.names, np.array([0.0, 1.0, 3.0]), np.array([JOINTS.rest, lean, lean]))
     log = execute(sim, TrajectoryExecutor(JOINTS, 100.0), trajectory)
-    assert sim.report.fell
+    assert sim.balance().fell
     assert any(f.kind == "fall" and f.fatal for f in log.faults)
 
 

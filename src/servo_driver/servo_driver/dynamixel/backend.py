@@ -1,16 +1,14 @@
-"""The Dynamixel backend on the official dynamixel-sdk (Protocol 2.0, X series).
+"""The Dynamixel backend on the official dynamixel-sdk, for either protocol.
 
 connect: open the port at the configured baud rate (and warn, with the fix, when the USB
 latency timer is above 1 ms); configure: ping every servo and check its model number, then
-with torque off set position-control mode, return delay time and a zero profile (the executor
-shapes the motion); each cycle one GroupSyncRead of present current, velocity and position and
-one GroupSyncWrite of goal positions, then one small housekeeping GroupSyncRead, round-robin over
-groups of ``poll_group`` servos: their hardware error status, then their input voltage and
-temperature. Reading all of them every cycle would not fit a 10 ms period at 1 Mbps with 20
-servos; one group a cycle does, and still sees every servo's errors every few tens of ms. A bus
-that stops answering for ``lost_after``
-seconds (a streak of failed reads that long), or a port that errors (cable pulled), is a fatal
-fault; ``recover()`` reopens the port.
+write, with torque off, what its model file's ``set_up`` says (position control, no return
+delay, no profile: the executor shapes the motion). Each cycle: the protocol's reads
+(protocols.py: a sync read on 2.0, one read a servo on 1.0), one SYNC WRITE of the goals, then the
+protocol's housekeeping. Registers are decoded from the model files (models.py) by their unit.
+A bus that stops answering for ``lost_after`` seconds (a streak of failed reads that long), or a
+port that errors with the device gone (cable pulled), is a fatal fault; ``recover()`` reopens
+the port.
 """
 
 from __future__ import annotations
@@ -27,21 +25,17 @@ import numpy as np
 import serial
 
 from dance_description import RobotDescription
-from servo_driver.backend import Backend, BackendError, Fault, JointStates, ServoStatus
-from servo_driver.dynamixel import control_table as ct
-from servo_driver.dynamixel import replies
+from servo_driver.backend import Backend, Fault, JointStates, ServoStatus
 from servo_driver.dynamixel.config import BusConfig
-from servo_driver.dynamixel.units import (
-    AMPERE_PER_CURRENT_UNIT,
-    TORQUE_PER_AMPERE,
-    rad_to_ticks,
-    ticks_to_rad,
-)
+from servo_driver.dynamixel.models import Entry, Field, Model
+from servo_driver.dynamixel.protocols import for_protocol
+from servo_driver.dynamixel.units import rad_to_ticks, ticks_to_rad
+from servo_driver.errors import BackendError
 
 PORT_ERRORS = (serial.SerialException, OSError, termios.error)  # what a vanished device raises
 WAKE_EARLY = 0.001  # s before a control tick that the loop stops sleeping and spins
-SETUP_TRIES = 3
-MISSING_SHARE = 0.25  # of the servos missing in one cycle beyond which it is the bus, not the servos  # a dropped packet at start-up is retried before a servo counts as missing
+SETUP_TRIES = 3  # a dropped packet at start-up is retried before a servo counts as missing
+MISSING_SHARE = 0.25  # of the servos missing in one cycle beyond which it is the bus, not the servos
 
 
 def latency_timer_ms(port: str) -> int | None:
@@ -59,26 +53,24 @@ class DynamixelBackend(Backend):
     robot: RobotDescription
     bus: BusConfig
     lost_after: float = 0.1  # s without an answer before the bus counts as lost
-    poll_group: int = 5  # servos per housekeeping read (one read per cycle)
+    poll_group: int = 5  # servos per housekeeping read (one read per cycle, Protocol 2.0)
     missing_after: int = 5  # cycles a servo may miss while the others answer before it is a fault
     warnings: list[str] = field(default_factory=list)
-    TORQUE_ENABLE: ClassVar[ct.Entry] = ct.TORQUE_ENABLE
-    GOAL_POSITION: ClassVar[ct.Entry] = ct.GOAL_POSITION
+    name: ClassVar[str] = "dynamixel"
 
     def __post_init__(self) -> None:
-        self.joint_names = self.robot.joints.names
+        Backend.__init__(self, self.robot.joints.names)
         self.ids, self.direction, self.offset = self.bus.arrays(self.joint_names)
-        self._ids = [int(servo_id) for servo_id in self.ids]
-        self._index = {servo_id: k for k, servo_id in enumerate(self._ids)}
-        models = self.bus.models(self.joint_names)
-        self._rad_per_tick = np.array([m.rad_per_tick for m in models])
-        self._center = np.array([m.center_tick for m in models])
-        self._max_tick = np.array([m.max_tick for m in models])
-        self._velocity_unit = np.array([m.rad_s_per_velocity_unit for m in models])
-        self._stall_torque = np.array([m.stall_torque for m in models])
-        self._check_ranges(models)
+        self.servo_ids = [int(servo_id) for servo_id in self.ids]
+        self.index = {servo_id: k for k, servo_id in enumerate(self.servo_ids)}
+        self.models: list[Model] = self.bus.models(self.joint_names)
+        self._rad_per_tick = np.array([m.rad_per_tick for m in self.models])
+        self._center = np.array([m.center_tick for m in self.models])
+        self._max_tick = np.array([m.max_tick for m in self.models])
+        self._check_ranges(self.models)
         self.port: sdk.PortHandler | None = None
         self.packet = sdk.PacketHandler(self.bus.protocol)
+        self.protocol = for_protocol(self.bus.protocol, self)
         n = len(self.joint_names)
         self._position = np.zeros(n)
         self._velocity = np.zeros(n)
@@ -90,11 +82,14 @@ class DynamixelBackend(Backend):
         self._comm_errors = np.zeros(n, dtype=int)
         self._port_errors = 0
         self._missed = np.zeros(n, dtype=int)  # consecutive cycles without a reply
-        self._latency = 0.016  # s, the USB latency timer (set at connect)
+        self.latency = 0.016  # s, the USB latency timer (set at connect)
         self._silent_since: float | None = None  # first failed read of the current streak
-        self._cycles = 0
-        self.lost = False
+        self._lost = False
         self.disabled: set[int] = set()  # servo IDs left out after a hardware error (continue_without)
+
+    @property
+    def lost(self) -> bool:
+        return self._lost
 
     def _check_ranges(self, models: list) -> None:
         """Every joint's limits must map inside its servo's ticks: else goals would be clipped silently."""
@@ -125,83 +120,60 @@ class DynamixelBackend(Backend):
             raise BackendError(f"cannot open serial port {port} at {self.bus.baudrate} baud")
         latency = latency_timer_ms(port)
         # where there is no latency timer to read (a pty, a non-FTDI adapter) assume the SDK's 16 ms
-        self._latency = (latency if latency is not None else sdk.port_handler.LATENCY_TIMER) / 1000.0
+        self.latency = (latency if latency is not None else sdk.port_handler.LATENCY_TIMER) / 1000.0
         if latency is not None and latency > 1:
             name = Path(os.path.realpath(port)).name
             self.warnings.append(f"USB latency timer of {port} is {latency} ms (1 ms wanted for 100 Hz control); fix: "
                                  f"echo 1 | sudo tee /sys/bus/usb-serial/devices/{name}/latency_timer")
-        self.lost = False
+        self._lost = False
         self._silent_since = None
 
-    def _port(self) -> sdk.PortHandler:
+    def port_handler(self) -> sdk.PortHandler:
         if self.port is None:
             raise BackendError("Dynamixel backend used before connect()")
         return self.port
 
-    def _write(self, servo_id: int, entry: ct.Entry, value: int) -> None:
+    def _write(self, servo_id: int, entry: Entry, value: int) -> None:
         write = {1: self.packet.write1ByteTxRx, 2: self.packet.write2ByteTxRx, 4: self.packet.write4ByteTxRx}[entry.size]
         for _ in range(SETUP_TRIES):
-            result, error = write(self._port(), servo_id, entry.address, value)
+            result, error = write(self.port_handler(), servo_id, entry.address, value)
             if result == sdk.COMM_SUCCESS:
                 return
-        if result != sdk.COMM_SUCCESS:
-            raise BackendError(f"servo {servo_id}: writing address {entry.address} failed: {self.packet.getTxRxResult(result)}")
+        raise BackendError(f"servo {servo_id}: writing address {entry.address} failed: {self.packet.getTxRxResult(result)}")
 
     def configure(self) -> None:
-        port = self._port()
+        port = self.port_handler()
         missing, wrong = [], []
-        for servo in self.bus.servos:
+        for servo, model in zip(self.bus.servos_in(self.joint_names), self.models):
             for _ in range(SETUP_TRIES):
                 try:
-                    model, result, _ = self.packet.ping(port, servo.id)
+                    number, result, _ = self.packet.ping(port, servo.id)
                 except IndexError:  # the SDK's Protocol 1.0 ping took a late, shorter reply for its model read
-                    model, result = 0, sdk.COMM_RX_CORRUPT
+                    number, result = 0, sdk.COMM_RX_CORRUPT
                 if result == sdk.COMM_SUCCESS:
                     break
             if result != sdk.COMM_SUCCESS:
                 missing.append(f"{servo.joint} (ID {servo.id})")
-            elif model != ct.MODEL_NUMBERS[servo.model]:
-                wrong.append(f"{servo.joint} (ID {servo.id}) is model {model}, config says {servo.model} ({ct.MODEL_NUMBERS[servo.model]})")
+            elif number != model.number:
+                wrong.append(f"{servo.joint} (ID {servo.id}) is model {number}, config says {servo.model} ({model.number})")
         if missing or wrong:
             parts = ([f"no answer from {', '.join(missing)}"] if missing else []) + wrong
             raise BackendError(f"{self.bus.port}: {'; '.join(parts)}")
         self._set_up_servos()
-        self._make_groups()
+        self.protocol.make_groups(port)
         self.read_states()
-        for reader, entry, group in self._housekeeping_reads:
-            self._poll(reader, entry, group)
+        self.protocol.poll_all()
 
     def _set_up_servos(self) -> None:
-        """With torque off: position control, no return delay, no profile (the executor shapes the motion)."""
-        for servo in self.bus.servos:
-            self._write(servo.id, ct.TORQUE_ENABLE, 0)
-            self._write(servo.id, ct.RETURN_DELAY_TIME, self.bus.return_delay_time)
-            self._write(servo.id, ct.OPERATING_MODE, ct.POSITION_CONTROL_MODE)
-            self._write(servo.id, ct.PROFILE_ACCELERATION, 0)
-            self._write(servo.id, ct.PROFILE_VELOCITY, 0)
-
-    def _make_groups(self) -> None:
-        """The SDK's group packets are bound to one port handler: made anew after a reconnection."""
-        port = self._port()
-        self._goal_writer = sdk.GroupSyncWrite(port, self.packet, self.GOAL_POSITION.address, self.GOAL_POSITION.size)
-        self._torque_writer = sdk.GroupSyncWrite(port, self.packet, self.TORQUE_ENABLE.address, 1)
-        self._state_reader = sdk.GroupSyncRead(port, self.packet, ct.STATE_BLOCK.address, ct.STATE_BLOCK.size)
-        self._housekeeping_reads: list[tuple[sdk.GroupSyncRead, ct.Entry, list[int]]] = []
-        ids = [int(i) for i in self.ids]
-        for first in range(0, len(ids), max(1, self.poll_group)):
-            group = ids[first: first + max(1, self.poll_group)]
-            for entry in (ct.HARDWARE_ERROR_STATUS, ct.HEALTH_BLOCK):
-                reader = sdk.GroupSyncRead(port, self.packet, entry.address, entry.size)
-                for servo_id in group:
-                    reader.addParam(servo_id)
-                self._housekeeping_reads.append((reader, entry, group))
-        for servo_id in ids:
-            self._state_reader.addParam(servo_id)
+        """With torque off, what each model file's set_up says (None: the bus config's return delay)."""
+        for servo_id, model in zip(self.servo_ids, self.models):
+            for name, value in model.set_up:
+                self._write(servo_id, model.entry(name), self.bus.return_delay_time if value is None else value)
 
     # -- the cycle --
     def _lose(self, why: str) -> None:
-        if not self.lost:
-            self.lost = True
+        if not self._lost:
+            self._lost = True
             self.report_fault(Fault("bus", "communication", f"{self.bus.port}: {why}; commanding stopped", fatal=True))
 
     def _port_error(self, error: Exception, what: str) -> None:
@@ -222,66 +194,62 @@ class DynamixelBackend(Backend):
             return int(writer.txPacket())
         except PORT_ERRORS as error:
             self._port_error(error, what)
-            if self.lost:
+            if self._lost:
                 raise BackendError(f"{self.bus.port}: {what} failed: {error}") from None
             return int(sdk.COMM_TX_FAIL)
 
     def set_torque(self, enabled: bool) -> None:
         what = f"torque {'on' if enabled else 'off'}"
-        result = self._sync_write(self._torque_writer, {int(i): [1 if enabled else 0] for i in self.ids}, what)
+        size = self.protocol.torque.size
+        values = {servo_id: list(int(enabled).to_bytes(size, "little")) for servo_id in self.servo_ids}
+        result = self._sync_write(self.protocol.torque_writer, values, what)
         if result != sdk.COMM_SUCCESS:
             raise BackendError(f"{self.bus.port}: {what} failed: {self.packet.getTxRxResult(result)}")
 
     def write_goals(self, positions: np.ndarray) -> None:
-        if self.lost:
+        if self._lost:
             raise BackendError(f"{self.bus.port}: the bus is lost; not commanding")
+        positions = self.check_goals(positions)
         ticks = rad_to_ticks(positions, self.direction, self.offset, self._rad_per_tick, self._center, self._max_tick)
-        size = self.GOAL_POSITION.size
-        goals = {int(i): list(int(t).to_bytes(size, "little")) for i, t in zip(self.ids, ticks)}
-        result = self._sync_write(self._goal_writer, goals, "goal write")
+        size = self.protocol.goal.size
+        goals = {servo_id: list(int(t).to_bytes(size, "little")) for servo_id, t in zip(self.servo_ids, ticks)}
+        result = self._sync_write(self.protocol.goal_writer, goals, "goal write")
         if result != sdk.COMM_SUCCESS:
             return  # the next reads tell a dead bus from a dropped packet
-        self._housekeeping()
-
-    def _housekeeping(self) -> None:
-        """The next of the round-robin reads of error status and health."""
-        reader, entry, group = self._housekeeping_reads[self._cycles % len(self._housekeeping_reads)]
-        self._cycles += 1
         try:
-            self._poll(reader, entry, group)
+            self.protocol.housekeeping()
         except PORT_ERRORS as error:
             self._port_error(error, "housekeeping read")
 
-    def _group_read(self, reader: sdk.GroupSyncRead, ids: list[int], size: int) -> dict[int, tuple[int, bytes]]:
-        """Send one GroupSyncRead; the replies that came, by servo ID (the disabled left out)."""
-        wanted = {i for i in ids if i not in self.disabled}
-        if not wanted or reader.txPacket() != sdk.COMM_SUCCESS:
-            return {}
-        timeout = replies.reply_timeout(len(wanted), size, 10.0 / self.bus.baudrate,
-                                        self.bus.return_delay_time * 2e-6, self._latency)
-        return replies.collect(self.packet, self._port(), wanted, size, timeout)
+    def _decode(self, k: int, fields: tuple[Field, ...], data: bytes, address: int) -> None:
+        """The registers of one reply, each by its unit (models.py)."""
+        model, direction = self.models[k], self.direction[k]
+        for f in fields:
+            value = f.raw(data, address)
+            if f.unit == "position":
+                self._position[k] = ticks_to_rad(value, direction, self.offset[k], self._rad_per_tick[k], self._center[k])
+            elif f.unit == "velocity":
+                self._velocity[k] = value * model.rad_s_per_velocity_unit / direction
+            elif f.unit == "current":
+                self._effort[k] = value * model.newton_metre_per_current_unit / direction
+            elif f.unit == "load":
+                self._effort[k] = value * model.load_unit * model.stall_torque / direction
+            elif f.unit == "decivolt":
+                self._voltage[k] = value * 0.1
+            elif f.unit == "celsius":
+                self._temperature[k] = value
 
-    def _read_replies(self) -> dict[int, tuple[int, bytes]]:
-        """(status error byte, state block) of every servo that answered this cycle."""
-        return self._group_read(self._state_reader, self._ids, ct.STATE_BLOCK.size)
-
-    def _decode(self, k: int, error: int, data: bytes) -> None:
-        def field_(entry: ct.Entry) -> int:
-            offset = entry.address - ct.STATE_BLOCK.address
-            return int.from_bytes(data[offset: offset + entry.size], "little", signed=True)
-
-        self._position[k] = ticks_to_rad(field_(ct.PRESENT_POSITION), self.direction[k], self.offset[k], self._rad_per_tick[k], self._center[k])
-        self._velocity[k] = field_(ct.PRESENT_VELOCITY) * self._velocity_unit[k] / self.direction[k]
-        self._effort[k] = field_(ct.PRESENT_CURRENT) * AMPERE_PER_CURRENT_UNIT * TORQUE_PER_AMPERE / self.direction[k]
+    def decode_health(self, k: int, data: bytes, address: int) -> None:
+        self._decode(k, self.models[k].health, data, address)
 
     def read_states(self) -> JointStates:
         now = time.monotonic()
         try:
-            got = self._read_replies()
+            got = self.protocol.read_states()
         except PORT_ERRORS as error:
             self._port_error(error, "state read")
             got = {}
-        for k, servo_id in enumerate(self._ids):
+        for k, servo_id in enumerate(self.servo_ids):
             if servo_id in self.disabled:
                 continue
             if servo_id not in got:
@@ -289,7 +257,11 @@ class DynamixelBackend(Backend):
                 self._missed[k] += 1
                 continue
             self._missed[k] = 0
-            self._decode(k, *got[servo_id])
+            status_error, data = got[servo_id]
+            model = self.models[k]
+            self._decode(k, model.state, data, model.state_block.address)
+            if model.errors == "status_byte":  # every status packet carries the servo's own faults
+                self.check_error_bits(k, status_error & model.error_mask)
         if got:
             self._silent_since = None
             self._check_missing(len(got))
@@ -303,7 +275,7 @@ class DynamixelBackend(Backend):
         """A servo silent for ``missing_after`` cycles while the others answer is a servo fault.
         A cycle where more than a quarter of the servos miss is the bus's (late replies on a
         loaded machine, noise), not theirs: it does not count against any of them."""
-        active = len(self._ids) - len(self.disabled)
+        active = len(self.servo_ids) - len(self.disabled)
         if active - answered > MISSING_SHARE * active:
             self._missed[self._missed > 0] -= 1
             return
@@ -311,7 +283,7 @@ class DynamixelBackend(Backend):
             self._servo_fault(int(k), "communication", f"no answer for {self.missing_after} cycles")
 
     def _servo_fault(self, k: int, kind: str, what: str) -> None:
-        servo_id = self._ids[k]
+        servo_id = self.servo_ids[k]
         self._missed[k] = 0  # reported once
         stop = self.bus.on_servo_error == "stop_all"
         self.report_fault(Fault(self.joint_names[k], kind, f"{self.joint_names[k]} (ID {servo_id}): {what}; "
@@ -319,27 +291,15 @@ class DynamixelBackend(Backend):
         if not stop:
             self.disabled.add(servo_id)
 
-    def _poll(self, reader: sdk.GroupSyncRead, entry: ct.Entry, group: list[int]) -> None:
-        for servo_id, (_, data) in self._group_read(reader, group, entry.size).items():
-            k = self._index[servo_id]
-            if entry is ct.HEALTH_BLOCK:
-                self._voltage[k] = int.from_bytes(data[0:2], "little") * 0.1
-                self._temperature[k] = data[ct.PRESENT_TEMPERATURE.address - entry.address]
-            else:
-                self._check_error_bits(k, data[0])
-
-    def _check_error_bits(self, k: int, bits: int) -> None:
-        # two consecutive polls must agree: a late reply to an earlier read can be taken for
-        # this one after a timeout (the SDK checks the ID, not the length)
+    def check_error_bits(self, k: int, bits: int) -> None:
+        """A servo's hardware error bits: a fault once two consecutive readings agree (a late
+        reply to an earlier read can be taken for this one after a timeout: the SDK checks the
+        ID, not the length)."""
         confirmed, self._error_seen[k] = bits if bits == self._error_seen[k] else 0, bits
         if confirmed and not self._errors[k]:
-            names = self._error_names(confirmed)
+            names = self.models[k].error_names(confirmed)
             self._servo_fault(k, names[0] if names else "hardware_error", f"hardware error {', '.join(names) or confirmed}")
         self._errors[k] = confirmed
-
-    @staticmethod
-    def _error_names(bits: int) -> list[str]:
-        return ct.error_names(bits)
 
     def now(self) -> float:
         return time.monotonic()
@@ -353,7 +313,7 @@ class DynamixelBackend(Backend):
         while time.monotonic() < t:
             pass
 
-    def status(self) -> list[ServoStatus]:
+    def health(self) -> list[ServoStatus]:
         return [ServoStatus(joint=j, temperature=float(self._temperature[k]), voltage=float(self._voltage[k]),
                             error_bits=int(self._errors[k]), communication_errors=int(self._comm_errors[k]))
                 for k, j in enumerate(self.joint_names)]
@@ -370,16 +330,16 @@ class DynamixelBackend(Backend):
             for servo_id in self.ids:
                 if int(servo_id) in self.disabled:
                     continue
-                _, result, _ = self.packet.ping(self._port(), int(servo_id))
+                _, result, _ = self.packet.ping(self.port_handler(), int(servo_id))
                 if result != sdk.COMM_SUCCESS:
-                    self.lost = True
+                    self._lost = True
                     return False
         except BackendError:
-            self.lost = True
+            self._lost = True
             return False
-        self._make_groups()
+        self.protocol.make_groups(self.port_handler())
         self.read_states()
-        return not self.lost
+        return not self._lost
 
     def close(self) -> None:
         if self.port is not None and self.port.is_open:

@@ -8,10 +8,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from servo_driver.backend import BackendError
-from servo_driver.dynamixel import protocol1 as p1
-from servo_driver.dynamixel.control_table import BAUD_RATES
-from servo_driver.dynamixel.models import MODELS, Model
+from servo_driver.dynamixel.models import Model, model, models
+from servo_driver.errors import BackendError
 
 CONFIG_DIR = Path(__file__).resolve().parents[2] / "config"
 
@@ -39,16 +37,19 @@ class BusConfig:
     def ids(self) -> list[int]:
         return [s.id for s in self.servos]
 
-    def models(self, joints: tuple[str, ...]) -> list[Model]:
-        by_joint = {s.joint: s for s in self.servos}
-        return [MODELS[by_joint[j].model] for j in joints]
-
-    def arrays(self, joints: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def servos_in(self, joints: tuple[str, ...]) -> list[ServoConfig]:
+        """The servos of ``joints``, in that order. Raises BackendError naming joints without one."""
         by_joint = {s.joint: s for s in self.servos}
         missing = [j for j in joints if j not in by_joint]
         if missing:
             raise BackendError(f"{self.source}: no servo configured for joints {', '.join(missing)}")
-        ordered = [by_joint[j] for j in joints]
+        return [by_joint[j] for j in joints]
+
+    def models(self, joints: tuple[str, ...]) -> list[Model]:
+        return [model(s.model) for s in self.servos_in(joints)]
+
+    def arrays(self, joints: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        ordered = self.servos_in(joints)
         return (np.array([s.id for s in ordered]), np.array([s.direction for s in ordered], dtype=float),
                 np.array([s.offset for s in ordered]))
 
@@ -56,8 +57,8 @@ class BusConfig:
 def load_bus_config(path: str | Path, port: str | None = None, baudrate: int | None = None) -> BusConfig:
     path = Path(path) if Path(path).exists() else CONFIG_DIR / f"{path}.yaml"
     if not path.is_file():
-        known = ", ".join(sorted(p.stem for p in CONFIG_DIR.glob("*.yaml")))
-        raise BackendError(f"{path}: no such driver config; shipped configs: {known}")
+        shipped = ", ".join(sorted(p.stem for p in CONFIG_DIR.glob("*.yaml")))
+        raise BackendError(f"{path}: no such driver config; shipped configs: {shipped}")
     try:
         raw = yaml.safe_load(path.read_text())
     except yaml.YAMLError as error:
@@ -72,25 +73,26 @@ def load_bus_config(path: str | Path, port: str | None = None, baudrate: int | N
     if protocol not in (1.0, 2.0):
         raise BackendError(f"{path}: protocol: expected 2.0 (X series) or 1.0 (AX, MX), got {protocol}")
     rate = int(baudrate or need(raw, "baudrate", "top level"))  # type: ignore[call-overload]
-    rates = BAUD_RATES if protocol == 2.0 else p1.BAUD_RATES
-    if rate not in rates:
-        raise BackendError(f"{path}: baudrate {rate} is not a Protocol {protocol} rate ({', '.join(map(str, rates))})")
+    known = models()
     servos = []
     joints = need(raw, "joints", "top level")
     if not isinstance(joints, dict):
         raise BackendError(f"{path}: joints: expected a mapping joint: {{id, model, direction, offset}}")
     for joint, entry in joints.items():
-        model = str(need(entry, "model", f"joints.{joint}"))
-        if model not in MODELS:
-            raise BackendError(f"{path}: joints.{joint}.model: unknown model {model!r}; known: {', '.join(MODELS)}")
-        if MODELS[model].protocol != protocol:
-            same = ", ".join(n for n, m in MODELS.items() if m.protocol == protocol)
-            raise BackendError(f"{path}: joints.{joint}.model: {model} speaks Protocol {MODELS[model].protocol}, "
+        name = str(need(entry, "model", f"joints.{joint}"))
+        if name not in known:
+            raise BackendError(f"{path}: joints.{joint}.model: unknown model {name!r}; known: {', '.join(known)}")
+        if known[name].protocol != protocol:
+            same = ", ".join(n for n, m in known.items() if m.protocol == protocol)
+            raise BackendError(f"{path}: joints.{joint}.model: {name} speaks Protocol {known[name].protocol}, "
                                f"the bus is configured for {protocol} ({same})")
+        if rate not in known[name].baud_rates:
+            raise BackendError(f"{path}: baudrate {rate} is not a rate of the {name} "
+                               f"({', '.join(map(str, known[name].baud_rates))})")
         direction = int(entry.get("direction", 1))
         if direction not in (-1, 1):
             raise BackendError(f"{path}: joints.{joint}.direction: expected 1 or -1, got {direction}")
-        servos.append(ServoConfig(joint, int(need(entry, "id", f"joints.{joint}")), model, direction, float(entry.get("offset", 0.0))))  # type: ignore[call-overload]
+        servos.append(ServoConfig(joint, int(need(entry, "id", f"joints.{joint}")), name, direction, float(entry.get("offset", 0.0))))  # type: ignore[call-overload]
     ids = [s.id for s in servos]
     if len(set(ids)) != len(ids):
         raise BackendError(f"{path}: servo IDs repeat")

@@ -1,8 +1,9 @@
 """A Dynamixel bus on a pseudo-terminal, for tests and for trying a config without hardware
 (``dance emulate-bus --config CONFIG``).
 
-Protocol 2.0 servos are XM430-W350 control tables, Protocol 1.0 servos AX/MX ones
-(emulator_p1.py); both move toward their goal at a bounded speed. Each
+Each servo is its model's control table (the driver's model files, config/models/): Protocol
+2.0 servos here, Protocol 1.0 ones in emulator_p1.py; both move toward their goal at a bounded
+speed. Each
 instruction costs its bytes' time on the bus at the configured baud rate (10 bits a byte), each
 reply the servo's return delay plus its bytes' time. Faults can be injected: a servo missing or
 silent, corrupted replies, hardware error bits, and the cable pulled (the device disappears) and
@@ -12,6 +13,8 @@ plugged back (the same path returns). The real dynamixel-sdk, through pyserial, 
 
 from __future__ import annotations
 
+import array
+import fcntl
 import gc
 import multiprocessing
 import multiprocessing.process
@@ -21,93 +24,95 @@ import struct
 import tempfile
 import time
 import tty
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from multiprocessing.connection import Connection
 from pathlib import Path
 
-from servo_driver.dynamixel import control_table as ct
 from servo_driver.dynamixel import emulator_p1
 from servo_driver.dynamixel import protocol1 as p1
 from servo_driver.dynamixel import protocol2 as p2
 from servo_driver.dynamixel.emulator_p1 import EmulatedServo1
-from servo_driver.dynamixel.models import MODELS
-from servo_driver.dynamixel.units import RAD_PER_TICK, RAD_S_PER_VELOCITY_UNIT
+from servo_driver.dynamixel.models import Entry, Model, model
 
 FIRMWARE = 48
+TCGETS2 = 0x802C542A  # Linux: read a tty's termios2, whose speeds are plain integers
 
 
 @dataclass
 class EmulatedServo:
+    """A Protocol 2.0 servo: its model's control table, moving toward its goal at ``speed``."""
+
     id: int
-    model_number: int = ct.MODEL_NUMBERS["XM430-W350"]
+    model: Model
     speed: float = 4.8  # rad/s no-load
-    table: bytearray = field(default_factory=lambda: bytearray(ct.TABLE_SIZE))
-    position: float = 2048.0  # ticks, continuous
     silent: bool = False
-    GOAL: ct.Entry = ct.GOAL_POSITION
 
     def __post_init__(self) -> None:
-        self.set(ct.MODEL_NUMBER, self.model_number)
-        self.set(ct.FIRMWARE_VERSION, FIRMWARE)
-        self.set(ct.ID, self.id)
-        self.set(ct.BAUD_RATE, 3)
-        self.set(ct.RETURN_DELAY_TIME, 250)
-        self.set(ct.OPERATING_MODE, ct.POSITION_CONTROL_MODE)
-        self.set(ct.TEMPERATURE_LIMIT, 80)
-        self.set(ct.MAX_POSITION_LIMIT, 4095)
-        self.set(ct.STATUS_RETURN_LEVEL, 2)
-        self.set(ct.POSITION_P_GAIN, 800)
-        self.set(ct.SHUTDOWN, 52)
-        self.set(ct.PRESENT_INPUT_VOLTAGE, 120)
-        self.set(ct.PRESENT_TEMPERATURE, 38)
-        self.set(ct.GOAL_POSITION, 2048)
-        self.set(ct.PRESENT_POSITION, 2048)
+        m = self.model
+        self.table = bytearray(m.table_size)
+        self.position = float(m.center_tick)
+        self.model_number = m.number
+        self.GOAL = m.entry("goal_position")
+        for name, value in (("model_number", m.number), ("firmware_version", FIRMWARE), ("id", self.id),
+                            ("baud_rate", m.baud_rates[1_000_000]), ("return_delay_time", 250), ("operating_mode", 3),
+                            ("temperature_limit", 80), ("max_position_limit", m.max_tick), ("status_return_level", 2),
+                            ("position_p_gain", 800), ("shutdown", m.error_bits("input_voltage", "overheating", "overload")),
+                            ("present_input_voltage", 120), ("present_temperature", 38),
+                            ("goal_position", m.center_tick), ("present_position", m.center_tick)):
+            self.set(m.entry(name), value)
 
-    def get(self, entry: ct.Entry) -> int:
+    def get(self, entry: Entry) -> int:
         return int.from_bytes(self.table[entry.address: entry.address + entry.size], "little")
 
-    def set(self, entry: ct.Entry, value: int) -> None:
+    def set(self, entry: Entry, value: int) -> None:
         self.table[entry.address: entry.address + entry.size] = (value & ((1 << (8 * entry.size)) - 1)).to_bytes(entry.size, "little")
 
     def write(self, address: int, data: bytes) -> int:
         """Write as the servo would; returns the status error byte."""
-        if address + len(data) > ct.TABLE_SIZE:
+        m = self.model
+        if address + len(data) > m.table_size:
             return p2.ERR_ACCESS
-        torque = self.get(ct.TORQUE_ENABLE)
-        if torque and address < ct.TORQUE_ENABLE.address:
+        torque = m.entry("torque_enable")
+        if self.get(torque) and address < torque.address:
             return p2.ERR_ACCESS  # EEPROM area is locked while torque is on
         self.table[address: address + len(data)] = data
-        if self.get(ct.HARDWARE_ERROR_STATUS):
-            self.set(ct.TORQUE_ENABLE, 0)  # shutdown keeps torque off until a reboot
+        if self.get(m.entry("hardware_error_status")):
+            self.set(torque, 0)  # shutdown keeps torque off until a reboot
         return 0
 
     def step(self, dt: float) -> None:
-        goal = float(self.get(ct.GOAL_POSITION))
+        m = self.model
+        goal = float(self.get(self.GOAL))
         velocity = 0.0
-        if self.get(ct.TORQUE_ENABLE) and not self.get(ct.HARDWARE_ERROR_STATUS):
-            reach = self.speed / RAD_PER_TICK * dt
+        if self.get(m.entry("torque_enable")) and not self.get(m.entry("hardware_error_status")):
+            reach = self.speed / m.rad_per_tick * dt
             move = max(-reach, min(reach, goal - self.position))
             self.position += move
-            velocity = move * RAD_PER_TICK / dt / RAD_S_PER_VELOCITY_UNIT if dt > 0 else 0.0
-        self.set(ct.PRESENT_POSITION, int(round(self.position)))
-        self.set(ct.PRESENT_VELOCITY, int(round(velocity)))
-        self.set(ct.PRESENT_CURRENT, int(abs(velocity) * 2))
+            velocity = move * m.rad_per_tick / dt / m.rad_s_per_velocity_unit if dt > 0 else 0.0
+        self.set(m.entry("present_position"), int(round(self.position)))
+        self.set(m.entry("present_velocity"), int(round(velocity)))
+        self.set(m.entry("present_current"), int(abs(velocity) * 2))
 
     @property
     def error_byte(self) -> int:
-        return p2.ALERT if self.get(ct.HARDWARE_ERROR_STATUS) else 0
+        return p2.ALERT if self.get(self.model.entry("hardware_error_status")) else 0
 
     @property
     def return_delay(self) -> float:
-        return self.get(ct.RETURN_DELAY_TIME) * 2e-6
+        return self.get(self.model.entry("return_delay_time")) * 2e-6
 
-    def inject_error(self, bits: int) -> None:
-        self.set(ct.HARDWARE_ERROR_STATUS, bits)
-        self.set(ct.TORQUE_ENABLE, 0)
-        if bits & ct.OVERHEATING_ERROR:
-            self.set(ct.PRESENT_TEMPERATURE, 81)
-        if bits & ct.INPUT_VOLTAGE_ERROR:
-            self.set(ct.PRESENT_INPUT_VOLTAGE, 90)
+    def inject_error(self, names: tuple[str, ...]) -> None:
+        m = self.model
+        self.set(m.entry("hardware_error_status"), m.error_bits(*names))
+        self.set(m.entry("torque_enable"), 0)
+        if "overheating" in names:
+            self.set(m.entry("present_temperature"), 81)
+        if "input_voltage" in names:
+            self.set(m.entry("present_input_voltage"), 90)
+
+    def reboot(self) -> None:
+        self.set(self.model.entry("hardware_error_status"), 0)
+        self.set(self.model.entry("torque_enable"), 0)
 
 
 class BusEmulator:
@@ -123,7 +128,7 @@ class BusEmulator:
         self._servos = dict(servos)
         self.baudrate = baudrate
         # the models' protocol (a bus speaks one)
-        protocols = {MODELS[m].protocol for m in servos.values()}
+        protocols = {model(m).protocol for m in servos.values()}
         self.protocol = protocol if protocol is not None else (protocols.pop() if len(protocols) == 1 else 2.0)
         self._process: multiprocessing.process.BaseProcess | None = None
         self._conn: Connection | None = None
@@ -178,8 +183,9 @@ class BusEmulator:
     def silence(self, servo_id: int, silent: bool = True) -> None:
         self._call("silence", servo_id, silent)
 
-    def set_hardware_error(self, servo_id: int, bits: int) -> None:
-        self._call("set_hardware_error", servo_id, bits)
+    def set_hardware_error(self, servo_id: int, *errors: str) -> None:
+        """Raise the named hardware errors (the model file's names: "overheating", "overload", ...)."""
+        self._call("set_hardware_error", servo_id, errors)
 
     def set_model(self, servo_id: int, model_number: int) -> None:
         self._call("set_model", servo_id, model_number)
@@ -188,8 +194,9 @@ class BusEmulator:
         """Corrupt the next ``replies`` status packets (one flipped byte each)."""
         self._call("corrupt", replies)
 
-    def register(self, servo_id: int, entry: ct.Entry) -> int:
-        return int(self._call("register", servo_id, entry))  # type: ignore[call-overload]
+    def register(self, servo_id: int, name: str) -> int:
+        """The value of control table entry ``name`` of servo ``servo_id``."""
+        return int(self._call("register", servo_id, name))  # type: ignore[call-overload]
 
     def goals(self, servo_id: int) -> list[tuple[float, int]]:
         """(time, goal ticks) of every goal write that reached servo ``servo_id``."""
@@ -198,6 +205,10 @@ class BusEmulator:
     def stats(self) -> dict[str, object]:
         """Instruction counts and the seconds the bus spent transmitting."""
         return dict(self._call("stats"))  # type: ignore[call-overload]
+
+    def port_baudrate(self) -> int:
+        """The baud rate the driver set the port to (what its serial library asked of the tty)."""
+        return int(self._call("port_baudrate"))  # type: ignore[call-overload]
 
 
 def _run_bus(servos: dict[int, str], baudrate: int, device: str, conn: Connection, protocol: float) -> None:
@@ -209,7 +220,7 @@ class _Bus:
     def __init__(self, servos: dict[int, str], baudrate: int, device: str, protocol: float = 2.0) -> None:
         self.protocol = protocol
         self.servos: dict[int, EmulatedServo | EmulatedServo1] = {
-            i: EmulatedServo(i, ct.MODEL_NUMBERS[m]) if protocol == 2.0 else EmulatedServo1(i, MODELS[m]) for i, m in servos.items()}
+            i: EmulatedServo(i, model(m)) if protocol == 2.0 else EmulatedServo1(i, model(m)) for i, m in servos.items()}
         self.baudrate = baudrate
         self.device = device
         self.goal_log: list[tuple[float, int, int]] = []
@@ -251,17 +262,26 @@ class _Bus:
         self.servos[servo_id].silent = silent
 
     def set_model(self, servo_id: int, model_number: int) -> None:
-        self.servos[servo_id].model_number = model_number
-        self.servos[servo_id].set(ct.MODEL_NUMBER, model_number)
+        servo = self.servos[servo_id]
+        servo.model_number = model_number
+        servo.set(servo.model.entry("model_number"), model_number)
 
-    def register(self, servo_id: int, entry: ct.Entry) -> int:
-        return self.servos[servo_id].get(entry)
+    def register(self, servo_id: int, name: str) -> int:
+        servo = self.servos[servo_id]
+        return servo.get(servo.model.entry(name))
 
     def stats(self) -> dict[str, object]:
         return {"instructions": dict(self.instructions), "bus_seconds": self.bus_seconds}
 
-    def set_hardware_error(self, servo_id: int, bits: int) -> None:
-        self.servos[servo_id].inject_error(bits)
+    def port_baudrate(self) -> int:
+        if self._slave is None:
+            return 0
+        settings = array.array("i", [0] * 64)
+        fcntl.ioctl(self._slave, TCGETS2, settings)  # struct termios2: c_ispeed is its tenth int
+        return int(settings[9])
+
+    def set_hardware_error(self, servo_id: int, errors: tuple[str, ...]) -> None:
+        self.servos[servo_id].inject_error(errors)
 
     def corrupt(self, replies: int) -> None:
         self.corrupt_replies = replies
@@ -358,8 +378,7 @@ class _Bus:
                     self._send(servo, p2.status(servo.id, error or servo.error_byte))
         elif instruction == p2.REBOOT:
             for servo in self._targets(servo_id):
-                servo.set(ct.HARDWARE_ERROR_STATUS, 0)
-                servo.set(ct.TORQUE_ENABLE, 0)
+                servo.reboot()
                 self._send(servo, p2.status(servo.id, 0))
         elif instruction == p2.SYNC_WRITE:
             address, size = struct.unpack("<HH", params[:4])

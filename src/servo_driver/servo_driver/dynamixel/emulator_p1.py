@@ -1,49 +1,44 @@
-"""The Protocol 1.0 servos of the bus emulator: an AX/MX control table moving toward its goal,
-and the instructions the driver uses (PING, READ, WRITE, SYNC WRITE)."""
+"""The Protocol 1.0 servos of the bus emulator: an AX/MX control table (its model file) moving
+toward its goal, and the instructions the driver uses (PING, READ, WRITE, SYNC WRITE)."""
 
 from __future__ import annotations
 
 import struct
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from servo_driver.dynamixel import protocol1 as p1
-from servo_driver.dynamixel.control_table import Entry
-from servo_driver.dynamixel.models import MODELS, Model
+from servo_driver.dynamixel.models import Entry, Model
 
 FIRMWARE = 38
 
 
 @dataclass
 class EmulatedServo1:
+    """A Protocol 1.0 servo: its model's control table, moving toward its goal at ``speed``."""
+
     id: int
-    model: Model = field(default_factory=lambda: MODELS["AX-12A"])
+    model: Model
     speed: float = 5.5  # rad/s no-load (AX-12A: 59 rpm at 12 V)
-    table: bytearray = field(default_factory=lambda: bytearray(p1.TABLE_SIZE))
     silent: bool = False
     hardware_error: int = 0  # the error byte of every status packet
-    GOAL: Entry = p1.GOAL_POSITION
 
     def __post_init__(self) -> None:
-        self.position = float(self.model.center_tick)
-        self.model_number = self.model.number
-        self.set(p1.MODEL_NUMBER, self.model.number)
-        self.set(p1.FIRMWARE_VERSION, FIRMWARE)
-        self.set(p1.ID, self.id)
-        self.set(p1.BAUD_RATE, 1)
-        self.set(p1.RETURN_DELAY_TIME, 250)
-        self.set(p1.CCW_ANGLE_LIMIT, self.model.max_tick)
-        self.set(p1.TEMPERATURE_LIMIT, 70)
-        self.set(p1.STATUS_RETURN_LEVEL, 2)
-        self.set(p1.SHUTDOWN, p1.OVERHEATING_ERROR | p1.OVERLOAD_ERROR)
-        self.set(p1.PRESENT_VOLTAGE, 120)
-        self.set(p1.PRESENT_TEMPERATURE, 36)
-        self.set(p1.GOAL_POSITION, self.model.center_tick)
-        self.set(p1.PRESENT_POSITION, self.model.center_tick)
+        m = self.model
+        self.table = bytearray(m.table_size)
+        self.position = float(m.center_tick)
+        self.model_number = m.number
+        self.GOAL = m.entry("goal_position")
+        for name, value in (("model_number", m.number), ("firmware_version", FIRMWARE), ("id", self.id),
+                            ("baud_rate", m.baud_rates[1_000_000]), ("return_delay_time", 250), ("ccw_angle_limit", m.max_tick),
+                            ("temperature_limit", 70), ("status_return_level", 2), ("shutdown", m.error_bits("overheating", "overload")),
+                            ("present_voltage", 120), ("present_temperature", 36),
+                            ("goal_position", m.center_tick), ("present_position", m.center_tick)):
+            self.set(m.entry(name), value)
 
     @property
     def return_delay(self) -> float:
-        return self.get(p1.RETURN_DELAY_TIME) * 2e-6
+        return self.get(self.model.entry("return_delay_time")) * 2e-6
 
     @property
     def error_byte(self) -> int:
@@ -55,33 +50,36 @@ class EmulatedServo1:
     def set(self, entry: Entry, value: int) -> None:
         self.table[entry.address: entry.address + entry.size] = (value & ((1 << (8 * entry.size)) - 1)).to_bytes(entry.size, "little")
 
-    def inject_error(self, bits: int) -> None:
-        self.hardware_error = bits
-        if bits & self.get(p1.SHUTDOWN):
-            self.set(p1.TORQUE_ENABLE, 0)
-        if bits & p1.OVERHEATING_ERROR:
-            self.set(p1.PRESENT_TEMPERATURE, 75)
-        if bits & p1.INPUT_VOLTAGE_ERROR:
-            self.set(p1.PRESENT_VOLTAGE, 80)
+    def inject_error(self, names: tuple[str, ...]) -> None:
+        m = self.model
+        self.hardware_error = m.error_bits(*names)
+        if self.hardware_error & self.get(m.entry("shutdown")):
+            self.set(m.entry("torque_enable"), 0)
+        if "overheating" in names:
+            self.set(m.entry("present_temperature"), 75)
+        if "input_voltage" in names:
+            self.set(m.entry("present_voltage"), 80)
 
     def write(self, address: int, data: bytes) -> int:
-        if address + len(data) > p1.TABLE_SIZE:
+        m = self.model
+        if address + len(data) > m.table_size:
             return p1.RANGE_ERROR
         self.table[address: address + len(data)] = data
-        if self.hardware_error & self.get(p1.SHUTDOWN):
-            self.set(p1.TORQUE_ENABLE, 0)  # shutdown keeps torque off until power is cycled
+        if self.hardware_error & self.get(m.entry("shutdown")):
+            self.set(m.entry("torque_enable"), 0)  # shutdown keeps torque off until power is cycled
         return 0
 
     def step(self, dt: float) -> None:
-        goal = float(self.get(p1.GOAL_POSITION))
+        m = self.model
+        goal = float(self.get(self.GOAL))
         move = 0.0
-        if self.get(p1.TORQUE_ENABLE):
-            reach = self.speed / self.model.rad_per_tick * dt
+        if self.get(m.entry("torque_enable")):
+            reach = self.speed / m.rad_per_tick * dt
             move = max(-reach, min(reach, goal - self.position))
             self.position += move
-        self.set(p1.PRESENT_POSITION, int(round(self.position)))
-        speed = abs(move) * self.model.rad_per_tick / dt / self.model.rad_s_per_velocity_unit if dt > 0 else 0.0
-        self.set(p1.PRESENT_SPEED, min(1023, int(round(speed))) | (0x400 if move < 0 else 0))
+        self.set(m.entry("present_position"), int(round(self.position)))
+        speed = abs(move) * m.rad_per_tick / dt / m.rad_s_per_velocity_unit if dt > 0 else 0.0
+        self.set(m.entry("present_speed"), min(1023, int(round(speed))) | (0x400 if move < 0 else 0))
 
 
 def handle(servos: Callable[[int], list[EmulatedServo1]], send: Callable[[EmulatedServo1, bytes], None],
