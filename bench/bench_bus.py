@@ -17,10 +17,10 @@ import time
 import numpy as np
 
 from dance_description import load_robot
-from servo_driver.dynamixel import control_table as ct
-from servo_driver.dynamixel.backend_p1 import make_backend
+from servo_driver.dynamixel.backend import DynamixelBackend
 from servo_driver.dynamixel.config import load_bus_config
 from servo_driver.dynamixel.emulator import BusEmulator
+from servo_driver.dynamixel.models import model
 from servo_driver.executor import TrajectoryExecutor
 
 RATE = 100.0
@@ -33,17 +33,20 @@ def sync_read_bytes(n: int, size: int) -> int:
 def theoretical_bytes(n: int, poll_group: int) -> float:
     """Bytes on the wire per cycle: sync write, sync read and its n replies, and the mean of the
     round-robin housekeeping reads (error status, then health, of ``poll_group`` servos)."""
-    sync_write = 14 + n * (1 + ct.GOAL_POSITION.size)
+    x = model("XM430-W350")
+    health = x.health_block
+    assert health is not None
+    sync_write = 14 + n * (1 + x.entry("goal_position").size)
     groups = [min(poll_group, n - first) for first in range(0, n, poll_group)]
-    polls = [sync_read_bytes(g, size) for g in groups for size in (1, ct.HEALTH_BLOCK.size)]
-    return sync_write + sync_read_bytes(n, ct.STATE_BLOCK.size) + sum(polls) / len(polls)
+    polls = [sync_read_bytes(g, size) for g in groups for size in (1, health.size)]
+    return sync_write + sync_read_bytes(n, x.state_block.size) + sum(polls) / len(polls)
 
 
 def run(baudrate: int, seconds: float, config_name: str = "humanoid20_dynamixel", rate: float = RATE) -> dict:
     robot = load_robot()
     config = load_bus_config(config_name, baudrate=baudrate)
     with BusEmulator({s.id: s.model for s in config.servos}, baudrate=baudrate) as bus:
-        backend = make_backend(robot, load_bus_config(config_name, port=bus.device, baudrate=baudrate))
+        backend = DynamixelBackend(robot, load_bus_config(config_name, port=bus.device, baudrate=baudrate))
         backend.connect()
         backend.configure()
         backend.set_torque(True)

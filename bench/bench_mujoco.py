@@ -48,7 +48,7 @@ def main() -> None:
     print(json.dumps({"benchmark": "mujoco_backend", "simulated_seconds": round(simulated, 2),
                       "x_realtime_with_executor": round(float(np.median(factors)), 1), "repeats": [round(f, 1) for f in factors], "x_realtime_mujoco_alone": round(raw, 1),
                       "timestep": model.opt.timestep, "actuators": int(model.nu), "target_x_realtime_with_executor": 30,
-                      "fell": sim.report.fell, "tracking_rmse_rad": float(np.sqrt(np.mean((np.array(log.measured) - np.array(log.commanded)) ** 2))),
+                      "fell": sim.balance().fell, "tracking_rmse_rad": float(np.sqrt(np.mean((np.array(log.measured) - np.array(log.commanded)) ** 2))),
                       "machine": {"cpus": os.cpu_count(), "platform": platform.platform()}}))
 
 

@@ -13,6 +13,7 @@ import platform
 import sys
 
 from dance_planner import solvers
+from dance_planner.auto import auto
 from dance_planner.exact import exact
 from dance_planner.objective import Objective
 from dance_planner.synthetic import random_problem
@@ -30,7 +31,7 @@ def main() -> None:
     rows = []
     for n, k in sizes:
         objective = Objective.of(random_problem(n, k, seed=n * 1000 + k))
-        results = {"exact": exact(objective, seconds=args.seconds), "auto": solvers.auto(objective),
+        results = {"exact": exact(objective, seconds=args.seconds), "auto": auto(objective),
                    "genetic": solvers.genetic(objective, seconds=min(args.seconds, 5.0))}
         best = max(r.value for r in results.values())
         proven = results["exact"].proven_optimal

@@ -1,73 +1,131 @@
-"""The beat, downbeat and structure evaluation (music_analyzer.evaluation): every song of the set
-rendered with fluidsynth, scored with mir_eval, our tracker beside librosa's default (its
-downbeats: every bar's worth of its beats from its first). Prints JSON and a Markdown table.
+"""Beat, bar and meter evaluation on music this project did not write (the evaluation corpus,
+music_analyzer.corpus), and on the project's own ten songs as a regression set. Ours (the whole
+``dance analyze``) beside librosa's default and madmom when installed; means per source and
+overall; prints a Markdown table and one JSON line.
 
-    .venv/bin/python bench/eval_beats.py [--songs pop_120,waltz_3_4] [--out DIR]
+    .venv/bin/python -m music_analyzer.corpus build --out corpus          # once (12 min)
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom] [--limit N]
+    .venv/bin/python bench/eval_beats.py --part own
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
 
-from music_analyzer.analysis import analyze
-from music_analyzer.audio import ANALYSIS_SR, load_audio
-from music_analyzer.beats import track_beats_librosa
-from music_analyzer.evaluation import SONGS, build, render, score
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-METRICS = ("beat_f", "cmlt", "amlt", "downbeat_f", "starts_on_bars", "pairwise_f")
+from peers import librosa_track, madmom_track  # noqa: E402
 
+from music_analyzer.analysis import analyze  # noqa: E402
+from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
+from music_analyzer.corpus.build import load  # noqa: E402
+from music_analyzer.corpus.score import score  # noqa: E402
+from music_analyzer.corpus.split import is_validation  # noqa: E402
+from music_analyzer.corpus.truth import Truth  # noqa: E402
+from music_analyzer.errors import AnalysisError  # noqa: E402
+from music_analyzer.evaluation import SONGS, build, render  # noqa: E402
+from music_analyzer.segments import cut_segments  # noqa: E402
 
-def evaluate(names: list[str] | None, folder: Path) -> dict:
-    rows = []
-    for spec in SONGS:
-        if names and spec.name not in names:
-            continue
-        midi, truth = build(spec)
-        wav = render(midi, folder / f"{spec.name}.wav")
-        analysis = analyze(wav)
-        ours = score(truth, np.array(analysis.beats), np.array(analysis.downbeats),
-                     [(s.start, s.end, s.label) for s in analysis.segments])
-        _, beats = track_beats_librosa(load_audio(wav, ANALYSIS_SR), ANALYSIS_SR)
-        per_bar = spec.beats_per_bar // 3 if spec.compound else spec.beats_per_bar
-        baseline = score(truth, beats, beats[::per_bar])
-        rows.append({"song": spec.name, "ours": ours, "librosa": baseline, "labels": analysis.labels,
-                     "true_labels": spec.sections, "tempo_bpm": round(analysis.tempo_bpm, 1), "beats_per_bar": analysis.beats_per_bar})
-    mean = {who: {m: float(np.mean([r[who][m] for r in rows if m in r[who]])) for m in METRICS if any(m in r[who] for r in rows)}
-            for who in ("ours", "librosa")}
-    return {"benchmark": "beat_evaluation", "rows": rows, "mean": mean,
-            "targets": {"beat_f": 0.85, "amlt": 0.95, "starts_on_bars": 0.9, "pairwise_f": 0.8}}
+METRICS = ("beat_f", "cmlt", "amlt", "downbeat_f", "meter", "starts_on_bars", "no_beat")
+TARGETS = {"beat_f": 0.90, "amlt": 0.95, "starts_on_bars": 0.90, "meter": 0.90}
+# sound without a beat (speech, applause, noise): no_beat is the share the tracker refuses
 
 
-def table(result: dict) -> str:
-    head = "| song | ours: beat F / CMLt / AMLt / downbeat F / on bars / pairwise F | librosa: beat F / CMLt / AMLt / downbeat F | labels (true) |"
-    lines = [head, "|---|---|---|---|"]
+def _segments_of(beats: np.ndarray, downbeats: np.ndarray) -> list[tuple[float, float, str]]:
+    index = {int(i) for i in np.flatnonzero(np.isin(np.round(beats, 6), np.round(downbeats, 6)))}
+    return [(b.start, b.end, "") for b in cut_segments(np.asarray(beats), index, 16)]
 
-    def cells(scores: dict, keys: tuple[str, ...]) -> str:
-        return " / ".join(f"{scores[k]:.2f}" if k in scores else "–" for k in keys)
 
-    for r in result["rows"] + [{"song": "**mean**", "ours": result["mean"]["ours"], "librosa": result["mean"]["librosa"], "labels": "", "true_labels": ""}]:
-        lines.append(f"| {r['song']} | {cells(r['ours'], METRICS)} | {cells(r['librosa'], METRICS[:4])} | "
-                     f"{r['labels']} ({r['true_labels']}) |" if r["labels"] else
-                     f"| {r['song']} | {cells(r['ours'], METRICS)} | {cells(r['librosa'], METRICS[:4])} | |")
-    return "\n".join(lines)
+def ours(path: Path, truth: Truth) -> dict:
+    try:
+        a = analyze(path)
+    except AnalysisError as error:
+        if truth.beats.size == 0:
+            return {"no_beat": float("no steady beat" in str(error))}
+        return {"error": str(error), **{m: 0.0 for m in METRICS if m != "no_beat"}}
+    if truth.beats.size == 0:
+        return {"no_beat": 0.0, "tempo_bpm": round(a.tempo_bpm, 1)}
+    result = score(truth, np.array(a.beats), np.array(a.downbeats), [(s.start, s.end, s.label) for s in a.segments],
+                   a.beats_per_bar)
+    result.update({"tempo_bpm": round(a.tempo_bpm, 1), "beats_per_bar": a.beats_per_bar})
+    return result
+
+
+def peer(name: str, path: Path, truth: Truth) -> dict:
+    if name == "librosa":
+        found = librosa_track(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, truth.beats_per_bar)
+    else:
+        found = madmom_track(path)
+    if truth.beats.size == 0:  # a peer that finds fewer than two beats says there is none
+        return {"no_beat": float(len(found["beats"]) < 2)}
+    segments = _segments_of(found.get("bar_beats", found["beats"]), found["downbeats"])
+    return score(truth, found["beats"], found["downbeats"], segments or None, found["beats_per_bar"])
+
+
+def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path, Truth]]:
+    if args.part == "own":
+        out = []
+        for spec in SONGS:
+            midi, truth = build(spec)
+            out.append((spec.name, "own", render(midi, scratch / f"{spec.name}.wav"), truth))
+        return out
+    items = [(item, truth) for item, truth in load(args.corpus, args.part)
+             if not args.validation or is_validation(item.origin)][: args.limit]
+    return [(item.id, item.source, args.corpus / item.audio, truth) for item, truth in items]
+
+
+def _means(rows: list[dict], who: str) -> dict:
+    return {m: round(float(np.mean([r[who][m] for r in rows if m in r[who]])), 3) for m in METRICS if any(m in r[who] for r in rows)}
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--songs", help="comma-separated song names (default: all)")
-    parser.add_argument("--out", help="keep the rendered songs here")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
+    parser.add_argument("--part", choices=("dev", "heldout", "own"), default="heldout")
+    parser.add_argument("--peers", default="librosa", help="comma-separated: librosa, madmom (empty: none)")
+    parser.add_argument("--limit", type=int)
+    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
+    parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
+    peers = [p for p in args.peers.split(",") if p]
+    rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with tempfile.TemporaryDirectory() as scratch:
-        folder = Path(args.out or scratch)
-        folder.mkdir(parents=True, exist_ok=True)
-        result = evaluate(args.songs.split(",") if args.songs else None, folder)
-    print(table(result))
-    print(json.dumps(result))
+        for name, source, path, truth in _songs(args, Path(scratch)):
+            row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
+            started = time.perf_counter()
+            row["ours"] = ours(path, truth)
+            timing["ours"] += time.perf_counter() - started
+            for p in peers:
+                started = time.perf_counter()
+                row[p] = peer(p, path, truth)
+                timing[p] += time.perf_counter() - started
+            rows.append(row)
+            print(f"{name}: " + " ".join(f"{who} " + (f"F {row[who]['beat_f']:.2f}" if "beat_f" in row[who] else f"no beat {row[who].get('no_beat')}")
+                                           for who in ["ours", *peers]), file=sys.stderr, flush=True)
+    who_all = ["ours", *peers]
+    sources = sorted({r["source"] for r in rows})
+    result = {"benchmark": "beat_evaluation", "part": args.part, "songs": len(rows), "targets": TARGETS,
+              "mean": {who: _means(rows, who) for who in who_all},
+              "by_source": {s: {who: _means([r for r in rows if r["source"] == s], who) for who in who_all} for s in sources},
+              "seconds": {k: round(v, 1) for k, v in timing.items()}, "rows": rows}
+    lines = ["| tracker | songs | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
+    for who in who_all:
+        for s in [*sources, "all"]:
+            means = result["mean"][who] if s == "all" else result["by_source"][s][who]
+            count = len(rows) if s == "all" else sum(1 for r in rows if r["source"] == s)
+            lines.append(f"| {who} ({s}) | {count} | " + " | ".join(f"{means[m]:.2f}" if m in means else "–" for m in METRICS) + " |")
+    print("\n".join(lines))
+    text = json.dumps(result)
+    if args.json:
+        args.json.write_text(text + "\n")
+    print(text)
 
 
 if __name__ == "__main__":

@@ -1,5 +1,4 @@
+# music_analyzer's parameters: their types, defaults and ranges are its schema (dance_nodes/parameters.py;
+# ros2 param describe /music_analyzer <name> on a running graph). Set here only what you change.
 music_analyzer:
-  ros__parameters:
-    audio_file: ""          # set by the launch argument music (the bundled song when empty)
-    n_clusters: 0           # 0: automatic (best silhouette)
-    beats_per_segment: 16
+  ros__parameters: {}

@@ -11,15 +11,14 @@ from typing import Any
 import numpy as np
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio
-from music_analyzer.beats import beat_spectra, onset_envelope, track_beats
+from music_analyzer.beats import track_beats
 from music_analyzer.errors import AnalysisError
 from music_analyzer.features import FEATURE_NAMES, WINDOW, frame_features, segment_features, segment_intensity
 from music_analyzer.segments import cut_segments
 from music_analyzer.structure import SegmentClusterer
 
 HOP_LENGTH = WINDOW
-MIN_BEAT_STRENGTH = 0.08  # onset periodicity below this is noise, not music with a beat
-ONSET_LAG = HOP_LENGTH / ANALYSIS_SR  # the onset envelope marks an onset one frame late
+MIN_BEAT_STRENGTH = 0.2  # the network's median beat probability at the beats found; below it: noise or speech
 
 
 @dataclass
@@ -96,7 +95,32 @@ def analyze(
     beats_per_segment: int = 16,
     progress: Callable[[str], None] | None = None,
 ) -> MusicAnalysis:
-    """Beats, segments, the 30 features, structure and intensity of the song at ``path``."""
+    """Beats, segments, the 30 features, structure and intensity of the song at ``path``.
+
+    Parameters
+    ----------
+    path : str or Path
+        An audio file any installed decoder reads (WAV, FLAC, OGG, MP3, ...); it is decoded to
+        mono at 22 050 Hz.
+    n_clusters : int
+        Sections the segments are clustered into; 0 chooses the count by silhouette.
+    beats_per_segment : int
+        Beats per segment (>= 4); segments start on bar lines where the bars allow.
+    progress : callable, optional
+        Called with the name of each stage as it starts.
+
+    Returns
+    -------
+    MusicAnalysis
+        Beat times (s), bar lines, meter, tempo (BPM), the segments with their features and
+        labels, the structure string (such as ``ABACAB``) and each segment's intensity in [0, 1].
+
+    Raises
+    ------
+    AnalysisError
+        The file is missing or undecodable, ``n_clusters`` < 0 or ``beats_per_segment`` < 4, no
+        steady beat is found (silence, noise, speech), or the song is shorter than one segment.
+    """
     step = progress or (lambda _: None)
     if n_clusters < 0:
         raise AnalysisError(f"n_clusters must be >= 0 (0 chooses automatically), got {n_clusters}")
@@ -106,17 +130,17 @@ def analyze(
     y = load_audio(path, ANALYSIS_SR)
     sr = ANALYSIS_SR
     step("tracking beats")
-    spectra = beat_spectra(y, sr, HOP_LENGTH)
-    oenv = onset_envelope(y, sr, HOP_LENGTH, spectra)
-    track = track_beats(y, sr, HOP_LENGTH, oenv, spectra)
-    del spectra
+    try:
+        track = track_beats(y, sr)
+    except AnalysisError as error:
+        raise AnalysisError(f"{path}: no steady beat found ({error}); is it noise, silence or speech?") from None
     if track.beat_strength < MIN_BEAT_STRENGTH:
         raise AnalysisError(
-            f"{path}: no steady beat found (periodicity {track.beat_strength:.2f} < {MIN_BEAT_STRENGTH}); "
-            "is it noise or speech?"
+            f"{path}: no steady beat found (beat probability {track.beat_strength:.2f} < {MIN_BEAT_STRENGTH}); "
+            "is it noise, silence or speech?"
         )
-    beats = np.maximum(track.beats - ONSET_LAG, 0.0)
-    downbeat_index = set(range(track.first_downbeat, beats.size, track.beats_per_bar))
+    beats = track.beats
+    downbeat_index = {int(i) for i in track.downbeat_index}
     bounds = cut_segments(beats, downbeat_index, beats_per_segment)
     if not bounds:
         raise AnalysisError(
@@ -124,7 +148,7 @@ def analyze(
             f"({len(y) / sr:.1f} s at {track.tempo_bpm:.0f} BPM)"
         )
     step("extracting features")
-    frames = frame_features(y, sr, oenv)
+    frames = frame_features(y, sr)
     spans = [(b.start, b.end) for b in bounds]
     features = segment_features(frames, spans)
     intensity = segment_intensity(frames, spans)

@@ -3,36 +3,36 @@
 from __future__ import annotations
 
 import rclpy
-from rcl_interfaces.msg import IntegerRange, ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
+from dance_nodes.parameters import MUSIC_ANALYZER
+from dance_nodes.qos import latched
+from dance_nodes.schema import ParameterError, declare
 from music_analyzer.analysis import analyze
 from music_analyzer.errors import AnalysisError
 from music_analyzer.messages import to_msg
 
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+LATCHED = latched()
 
 
 class MusicAnalyzerNode(Node):
     def __init__(self) -> None:
         super().__init__("music_analyzer")
-        self.declare_parameter("audio_file", "", ParameterDescriptor(description="the song to analyse (wav, flac, ogg, mp3)"))
-        self.declare_parameter("n_clusters", 0, ParameterDescriptor(
-            description="structure clusters; 0 chooses automatically", integer_range=[IntegerRange(from_value=0, to_value=26, step=1)]))
-        self.declare_parameter("beats_per_segment", 16, ParameterDescriptor(
-            description="beats in one segment", integer_range=[IntegerRange(from_value=4, to_value=64, step=1)]))
+        try:
+            self.params = declare(self, MUSIC_ANALYZER)
+        except ParameterError as error:
+            raise SystemExit(str(error)) from None
         self.publisher = self.create_publisher(MusicAnalysisMsg, "/music/analysis", LATCHED)
         self.analyse()
 
     def analyse(self) -> None:
-        audio = self.get_parameter("audio_file").value
+        audio = str(self.params["audio_file"])
         if not audio:
             self.get_logger().error("parameter audio_file is empty: set it to the song to analyse")
             return
         try:
-            analysis = analyze(audio, int(self.get_parameter("n_clusters").value), int(self.get_parameter("beats_per_segment").value))
+            analysis = analyze(audio, int(self.params["n_clusters"]), int(self.params["beats_per_segment"]))
         except AnalysisError as error:
             self.get_logger().error(f"parameter audio_file: {error}")
             return

@@ -1,5 +1,6 @@
-"""The one error type of the analyzer: its message names the file and what was wrong."""
+"""The errors of music_analyzer (no imports: the CLI sorts errors with it at start-up)."""
 
 
 class AnalysisError(ValueError):
-    pass
+    """Audio, an analysis file or a parameter the analyzer cannot use; the message names the file
+    or parameter and what was wrong."""

@@ -3,8 +3,8 @@ with real instrument sounds (fluidsynth and a General MIDI soundfont), scored wi
 
 Each song is built on a beat grid we compute (tempo, meter, swing, ramps, pickups), so its beat,
 bar and section times are exact; the MIDI notes are placed on that grid. The reference beats are
-at the level a dancer would step to, the analyzer's stated target: the notated beat up to 150
-BPM, every other beat above (a 180 BPM song is danced at 90); in 6/8 the dotted quarter.
+the notated ones, as in the evaluation corpus (corpus/truth.py): in 6/8 the dotted quarter.
+These songs are the project's own, regression tests of the tracker; the measure is the corpus.
 """
 
 from __future__ import annotations
@@ -14,9 +14,11 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
-import mir_eval
 import numpy as np
 import pretty_midi
+
+from music_analyzer.corpus.score import score  # noqa: F401 - the evaluation's scoring, used with build()
+from music_analyzer.corpus.truth import Truth
 
 SOUNDFONTS = ("/usr/share/sounds/sf2/FluidR3_GM.sf2", "/usr/share/sounds/sf2/default-GM.sf2")
 KICK, SNARE, HAT, OPEN_HAT, CRASH = 36, 38, 42, 46, 49
@@ -55,13 +57,6 @@ SONGS = (
     SongSpec("syncopated_100", 100, syncopated=True, sections="ABAB"),
     SongSpec("intro_pickup_104", 104, intro_bars=2, pickup_beats=1, sections="ABAB"),
 )
-
-
-@dataclass
-class Truth:
-    beats: np.ndarray  # s, the dance level
-    downbeats: np.ndarray  # s
-    sections: list[tuple[float, float, str]]
 
 
 def _grid(spec: SongSpec) -> tuple[np.ndarray, int]:
@@ -141,11 +136,9 @@ def build(spec: SongSpec) -> tuple[pretty_midi.PrettyMIDI, Truth]:
             note(leads[label], root + 24 + [0, 4, 7, 9, 7, 4][b % 6], t, period * 0.45, 85)
     bar_lines = notated[first_bar::per_bar]
     beat_level = notated[first_bar - spec.pickup_beats :: step] if spec.compound else notated[first_bar - spec.pickup_beats:]
-    if not spec.compound and spec.bpm > 150:
-        beat_level = notated[first_bar::2]
     ends = [s[0] for s in sections[1:]] + [bar_lines[-1]]
     truth = Truth(beats=beat_level[beat_level <= bar_lines[-1] + 1e-9], downbeats=bar_lines,
-                  sections=[(s[0], e, s[2]) for s, e in zip(sections, ends)])
+                  beats_per_bar=per_bar // step, sections=[(s[0], e, s[2]) for s, e in zip(sections, ends)])
     midi.instruments = [drums, bass, *pads.values(), *[leads[k] for k in PARTS if PARTS[k][1]]]
     return midi, truth
 
@@ -166,27 +159,3 @@ def render(midi: pretty_midi.PrettyMIDI, wav: Path, sr: int = 22050) -> Path:
     subprocess.run([fluidsynth, "-ni", "-q", "-g", "0.6", "-r", str(sr), "-F", str(wav), soundfont(), str(mid)],
                    check=True, capture_output=True)
     return wav
-
-
-def score(truth: Truth, beats: np.ndarray, downbeats: np.ndarray | None = None,
-          segments: list[tuple[float, float, str]] | None = None) -> dict[str, float]:
-    """mir_eval's beat F-measure, CMLt, AMLt (first 5 s trimmed, as mir_eval does), downbeat F,
-    segment starts on bar lines, and the labels' pairwise F against the sections."""
-    ref, est = mir_eval.beat.trim_beats(truth.beats), mir_eval.beat.trim_beats(np.asarray(beats))
-    _, cmlt, _, amlt = mir_eval.beat.continuity(ref, est)
-    out = {"beat_f": float(mir_eval.beat.f_measure(ref, est)), "cmlt": float(cmlt), "amlt": float(amlt)}
-    if downbeats is not None:
-        out["downbeat_f"] = float(mir_eval.beat.f_measure(truth.downbeats, np.asarray(downbeats)))
-    if segments:
-        starts = np.array([s[0] for s in segments])
-        out["starts_on_bars"] = float(np.mean(np.min(np.abs(starts[:, None] - truth.downbeats[None, :]), axis=1) <= 0.07))
-        lo, hi = max(truth.sections[0][0], segments[0][0]), min(truth.sections[-1][1], segments[-1][1])
-        ref_i = np.array([[max(a, lo), min(b, hi)] for a, b, _ in truth.sections if b > lo and a < hi])
-        ref_l = [lab for a, b, lab in truth.sections if b > lo and a < hi]
-        est_i = np.array([[max(a, lo), min(b, hi)] for a, b, _ in segments if b > lo and a < hi])
-        est_l = [lab for a, b, lab in segments if b > lo and a < hi]
-        est_i, est_l = mir_eval.util.adjust_intervals(est_i - lo, est_l, t_min=0.0, t_max=hi - lo)
-        ref_i, ref_l = mir_eval.util.adjust_intervals(ref_i - lo, ref_l, t_min=0.0, t_max=hi - lo)
-        _, _, f = mir_eval.segment.pairwise(ref_i, ref_l, est_i, est_l, frame_size=0.1)
-        out["pairwise_f"] = float(f)
-    return out

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import librosa
 import numpy as np
 import scipy.ndimage
 import scipy.signal
 
+from music_analyzer import dsp
 from music_analyzer.spectra import frame_zero_crossings, framewise
 
 TIMBRAL = ["centroid", "rolloff", "flux", "zero_crossings"] + [f"mfcc{i}" for i in range(1, 6)]
@@ -38,50 +38,96 @@ class FrameFeatures:
 
     timbral: np.ndarray
     rms: np.ndarray
-    onset: np.ndarray  # the beat tracker's (median) onset envelope
+    onset: np.ndarray  # the mean mel spectral flux a frame (librosa's onset strength of the 40-band mel)
     onset_times: np.ndarray  # s, onsets picked from the mean mel spectral flux: how busy the music is
     pitch_frames: np.ndarray  # (128, pitch frames): spectral-peak salience per MIDI note
     sr: int
 
 
-def frame_features(y: np.ndarray, sr: int, onset: np.ndarray) -> FrameFeatures:
-    """The frame features of the whole song, its spectra taken a chunk at a time (spectra.py)."""
-    mel_bank = librosa.filters.mel(sr=sr, n_fft=WINDOW, n_mels=40)
+def frame_features(y: np.ndarray, sr: int) -> FrameFeatures:
+    """The frame features of the whole song (spectra taken a chunk at a time, so memory stays flat).
+
+    Parameters
+    ----------
+    y : np.ndarray
+        Mono audio samples, float.
+    sr : int
+        Sample rate of ``y`` in Hz.
+
+    Returns
+    -------
+    FrameFeatures
+        Per analysis frame: loudness, onset envelope, spectral shape, chroma and the timbre bands
+        the segment features summarise.
+    """
+    mel_bank = dsp.mel_filters(sr, WINDOW, n_mels=40)
     previous: list[np.ndarray] = []
 
     def timbre(power: np.ndarray) -> np.ndarray:
         spectrum = np.sqrt(power)
-        centroid = librosa.feature.spectral_centroid(S=spectrum, sr=sr, n_fft=WINDOW)
-        rolloff = librosa.feature.spectral_rolloff(S=spectrum, sr=sr, n_fft=WINDOW, roll_percent=0.85)
+        centroid = dsp.spectral_centroid(spectrum, sr, WINDOW)
+        rolloff = dsp.spectral_rolloff(spectrum, sr, WINDOW, roll_percent=0.85)
         normalised = spectrum / (spectrum.sum(axis=0, keepdims=True) + 1e-12)
         before = previous[0] if previous else normalised[:, :1]  # the song's first frame has no flux
         flux = np.sqrt((np.diff(np.hstack([before, normalised]), axis=1) ** 2).sum(axis=0, keepdims=True))
         previous[:] = [normalised[:, -1:]]
-        rms = librosa.feature.rms(S=spectrum, frame_length=WINDOW)
+        rms = dsp.rms_from_magnitude(spectrum, WINDOW)
         return np.vstack([centroid, rolloff, flux, rms, mel_bank @ power])
 
     rows = framewise(y, WINDOW, WINDOW, timbre)
     centroid, rolloff, flux, rms_all, mel = rows[0], rows[1], rows[2], rows[3], rows[4:]
     zcr = frame_zero_crossings(y, WINDOW, WINDOW)
-    mel_db = librosa.power_to_db(mel)
-    mfcc = librosa.feature.mfcc(S=mel_db, n_mfcc=6)[1:6]
+    mel_db = dsp.power_to_db(mel)
+    mfcc = dsp.mfcc(mel_db, n_mfcc=6)[1:6]
     n = min(centroid.size, zcr.size, mfcc.shape[1])
     timbral = np.vstack([centroid[:n], rolloff[:n], flux[:n], zcr[:n], mfcc[:, :n]])
     rms = rms_all[:n]
-    flux_envelope = librosa.onset.onset_strength(S=mel_db, sr=sr)
-    onset_times = librosa.onset.onset_detect(
-        onset_envelope=flux_envelope, sr=sr, hop_length=WINDOW, units="time", backtrack=False
-    )
+    flux_envelope = dsp.onset_strength(mel_db)
+    onset_times = dsp.frames_to_time(pick_onsets(flux_envelope, sr, WINDOW), sr, WINDOW)
     return FrameFeatures(
-        timbral=timbral, rms=rms, onset=onset, onset_times=onset_times, pitch_frames=_pitch_salience(y, sr), sr=sr
+        timbral=timbral, rms=rms, onset=flux_envelope, onset_times=onset_times, pitch_frames=_pitch_salience(y, sr), sr=sr
     )
+
+
+def pick_onsets(envelope: np.ndarray, sr: int, hop_length: int) -> np.ndarray:
+    """Onset frames of ``envelope``: librosa.onset.onset_detect with its defaults, in numpy.
+
+    librosa's peak picker is a numba kernel with an on-disk cache that two first runs at once
+    corrupt; this is the same rule: frame n is an onset when, on the envelope scaled to 0..1,
+    it is the maximum of frames n-pre_max .. n+post_max-1, at least 0.07 above the mean of
+    frames n-pre_avg .. n+post_avg-1, and more than ``wait`` frames after the previous onset
+    (windows truncated at the ends; 30, 0, 100, 100 and 30 ms as librosa sets them).
+    """
+    env = envelope - envelope.min() if envelope.size else envelope
+    if env.size:
+        env = env / (env.max() + np.finfo(env.dtype).tiny)
+    if not env.any() or not np.all(np.isfinite(env)):
+        return np.zeros(0, dtype=int)
+    pre_max, post_max = int(0.03 * sr // hop_length), int(0.00 * sr // hop_length + 1)
+    pre_avg, post_avg = int(0.10 * sr // hop_length), int(0.10 * sr // hop_length + 1)
+    wait, delta = int(0.03 * sr // hop_length), 0.07
+    n = env.size
+    index = np.arange(n)
+    padded = np.pad(env, (pre_max, post_max), constant_values=-np.inf)
+    windows = np.lib.stride_tricks.sliding_window_view(padded, pre_max + post_max)[:n]
+    is_max = env == windows.max(axis=1)
+    cumulative = np.r_[0.0, np.cumsum(env, dtype=np.float64)]
+    lo, hi = np.maximum(index - pre_avg, 0), np.minimum(index + post_avg, n)
+    mean = (cumulative[hi] - cumulative[lo]) / (hi - lo)
+    peaks: list[int] = []
+    last = -wait - 1
+    for i in np.flatnonzero(is_max & (env >= mean + delta)).tolist():
+        if i > last + wait:
+            peaks.append(i)
+            last = i
+    return np.asarray(peaks, dtype=int)
 
 
 def _pitch_salience(y: np.ndarray, sr: int) -> np.ndarray:
     """Per frame, the three strongest spectral peaks between 60 Hz and 2 kHz, binned by MIDI note."""
-    freqs = librosa.fft_frequencies(sr=sr, n_fft=PITCH_FFT)
+    freqs = dsp.fft_frequencies(sr, PITCH_FFT)
     band = (freqs >= 60.0) & (freqs <= 2000.0)
-    notes = np.clip(np.round(librosa.hz_to_midi(freqs[band])).astype(int), 0, 127)
+    notes = np.clip(np.round(dsp.hz_to_midi(freqs[band])).astype(int), 0, 127)
 
     def salience_of(power: np.ndarray) -> np.ndarray:
         sub = np.sqrt(power[band])
@@ -110,7 +156,7 @@ def _running_stats(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def _beat_histogram(onset: np.ndarray, sr: int) -> np.ndarray:
     fps = sr / WINDOW
     env = onset - onset.mean()
-    ac = librosa.autocorrelate(env)
+    ac = dsp.autocorrelate(env)
     zero = ac[0] if ac.size and ac[0] > 0 else 1.0
     lags = np.arange(ac.size)
     with np.errstate(divide="ignore"):
@@ -152,7 +198,20 @@ def _pitch_histogram(salience: np.ndarray) -> np.ndarray:
 
 
 def segment_features(frames: FrameFeatures, bounds: list[tuple[float, float]]) -> np.ndarray:
-    """(n_segments, 30) features, in FEATURE_NAMES order, of the segments [start, end) in s."""
+    """The 30 features of each segment, in FEATURE_NAMES order.
+
+    Parameters
+    ----------
+    frames : FrameFeatures
+        The song's ``frame_features``.
+    bounds : list of (float, float)
+        Each segment's [start, end) in s.
+
+    Returns
+    -------
+    np.ndarray
+        (n_segments, 30).
+    """
     fps = frames.sr / WINDOW
     pitch_fps = frames.sr / (PITCH_FFT // 2)
     mean, var = _running_stats(frames.timbral)
@@ -169,23 +228,34 @@ def segment_features(frames: FrameFeatures, bounds: list[tuple[float, float]]) -
     return np.array(rows).reshape(len(bounds), len(FEATURE_NAMES))
 
 
-def segment_intensity(frames: FrameFeatures, bounds: list[tuple[float, float]]) -> np.ndarray:
-    """Music intensity per segment in [0, 1] over the song: loudness and onset activity, equally.
-
-    Loudness (mean RMS level in dB) carries the dynamics, onset activity (onsets per second) how
-    busy the rhythm is; a dancer feels both as energy. Each is scaled to
-    [0, 1] over the song because the planner matches relative, not absolute, intensity.
-    """
+def segment_energy(frames: FrameFeatures, bounds: list[tuple[float, float]]) -> tuple[np.ndarray, np.ndarray]:
+    """Per segment [start, end) s: loudness (mean RMS level, dB) and onset activity (onsets a second)."""
     fps = frames.sr / WINDOW
     loudness, activity = [], []
     for start, end in bounds:
         a, b = int(start * fps), max(int(start * fps) + 1, int(end * fps))
-        loudness.append(float(np.mean(librosa.amplitude_to_db(frames.rms[a:b] + 1e-6, ref=1.0))))
+        loudness.append(float(np.mean(dsp.amplitude_to_db(frames.rms[a:b] + 1e-6, ref=1.0))))
         activity.append(float(np.sum((frames.onset_times >= start) & (frames.onset_times < end)) / max(end - start, 1e-3)))
+    return np.asarray(loudness), np.asarray(activity)
 
-    def scale(values: list[float]) -> np.ndarray:
-        v = np.asarray(values)
-        span = v.max() - v.min() if v.size else 0.0
-        return (v - v.min()) / span if span > 1e-9 else np.full(v.size, 0.5)
 
-    return 0.5 * scale(loudness) + 0.5 * scale(activity)
+def intensity_of(loudness: np.ndarray, activity: np.ndarray) -> np.ndarray:
+    """Music intensity in [0, 1] over the segments given: loudness and onset activity, equally.
+
+    Loudness carries the dynamics, onset activity how busy the rhythm is; a dancer feels both as
+    energy. Each is scaled to [0, 1] over the segments because the planner matches relative, not
+    absolute, intensity.
+    """
+    return 0.5 * min_max_scale(np.asarray(loudness)) + 0.5 * min_max_scale(np.asarray(activity))
+
+
+def segment_intensity(frames: FrameFeatures, bounds: list[tuple[float, float]]) -> np.ndarray:
+    """Music intensity per segment in [0, 1] over the song (``intensity_of`` its ``segment_energy``)."""
+    return intensity_of(*segment_energy(frames, bounds))
+
+
+def min_max_scale(values: np.ndarray) -> np.ndarray:
+    """``values`` mapped linearly onto [0, 1] (all 0.5 when they are all equal)."""
+    v = np.asarray(values, dtype=float)
+    span = float(v.max() - v.min()) if v.size else 0.0
+    return (v - v.min()) / span if span > 1e-12 else np.full(v.size, 0.5)

@@ -6,33 +6,32 @@ from __future__ import annotations
 
 import rclpy
 from builtin_interfaces.msg import Time
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.time import Time as RosTime
 
 from dance_interfaces.msg import Beat, DancePlan
 from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
+from dance_nodes.parameters import MUSIC_PLAYER
+from dance_nodes.qos import latched
+from dance_nodes.schema import ParameterError, declare
 from music_analyzer.player import BeatClock
 
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+LATCHED = latched()
 
 
 class MusicPlayerNode(Node):
     def __init__(self) -> None:
         super().__init__("music_player")
-        self.declare_parameter("latency_offset", 0.0, ParameterDescriptor(
-            description="s the audio output lags; the player starts this much earlier",
-            floating_point_range=[FloatingPointRange(from_value=-1.0, to_value=1.0, step=0.0)]))
-        self.declare_parameter("audio_output", "null", ParameterDescriptor(description="'null' keeps time without sound"))
+        try:
+            self.params = declare(self, MUSIC_PLAYER)
+        except ParameterError as error:
+            raise SystemExit(str(error)) from None
         self.analysis: MusicAnalysisMsg | None = None
         self.clock_: BeatClock | None = None
         self.beat_pub = self.create_publisher(Beat, "/music/beat", 10)
         self.create_subscription(MusicAnalysisMsg, "/music/analysis", self.on_analysis, LATCHED)
         self.create_subscription(DancePlan, "/dance/plan", self.on_plan, LATCHED)
         self.create_timer(0.005, self.tick)
-        if self.get_parameter("audio_output").value != "null":
-            self.get_logger().warning("only the null audio output is available here; keeping time without sound")
 
     def on_analysis(self, msg: MusicAnalysisMsg) -> None:
         self.analysis = msg

@@ -2,7 +2,7 @@
 
 A one-hour song at 22 050 Hz is 80 M samples; its 2048-point power spectrogram alone would be
 0.6 GB (and its complex STFT twice that). ``framewise`` computes the same frames as
-``librosa.stft(y, n_fft, hop_length, center=True)`` (zero padding at the ends) a chunk of
+``librosa.stft(y, n_fft, hop_length, center=True)`` (zero padding at the ends; dsp.py) a chunk of
 CHUNK_FRAMES at a time and keeps only what ``reduce`` makes of each chunk's power spectrogram:
 a few rows per frame (mel bands, chroma, sums). Memory then grows with the frames kept, not
 with the spectrogram: about 0.1 GB an hour on top of the decoded signal.
@@ -12,8 +12,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-import librosa
 import numpy as np
+
+from music_analyzer import dsp
 
 CHUNK_FRAMES = 4096  # 95 s at hop 512 and 22 050 Hz: a typical song is one chunk
 
@@ -34,8 +35,7 @@ def _framed(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int
 def chunks(y: np.ndarray, n_fft: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES):  # noqa: ANN201 - a generator
     """(first frame, power spectrogram of frames [first, first + chunk)) for the whole signal."""
     for first, segment in _framed(y, n_fft, hop_length, chunk_frames):
-        spectrum = librosa.stft(segment, n_fft=n_fft, hop_length=hop_length, center=False)
-        yield first, (np.abs(spectrum) ** 2).astype(np.float32)
+        yield first, dsp.power_spectrogram(segment, n_fft, hop_length)
 
 
 def framewise(y: np.ndarray, n_fft: int, hop_length: int, reduce: Callable[[np.ndarray], np.ndarray],
@@ -63,14 +63,14 @@ def _per_frame(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: 
 
 def frame_rms(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES) -> np.ndarray:
     """``librosa.feature.rms(y=y, frame_length, hop_length)[0]`` (centred, zero padded), a chunk at a time."""
-    return _per_frame(y, frame_length, hop_length, chunk_frames, lambda segment: librosa.feature.rms(
-        y=segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
+    return _per_frame(y, frame_length, hop_length, chunk_frames, lambda segment: dsp.frame_rms(segment, frame_length, hop_length))
 
 
 def frame_zero_crossings(y: np.ndarray, frame_length: int, hop_length: int, chunk_frames: int = CHUNK_FRAMES) -> np.ndarray:
-    """``librosa.feature.zero_crossing_rate(y, frame_length, hop_length)[0]``, a chunk at a time."""
-    return _per_frame(y, frame_length, hop_length, chunk_frames, lambda segment: librosa.feature.zero_crossing_rate(
-        segment, frame_length=frame_length, hop_length=hop_length, center=False)[0])
+    """``librosa.feature.zero_crossing_rate(y, frame_length, hop_length)[0]``, a chunk at a time
+    (its first and last frames padded with zeros, where librosa repeats the edge sample)."""
+    return _per_frame(y, frame_length, hop_length, chunk_frames,
+                      lambda segment: dsp.zero_crossing_rate(segment, frame_length, hop_length))
 
 
 def local(envelope: np.ndarray, window: int, compute: Callable[[np.ndarray], np.ndarray],

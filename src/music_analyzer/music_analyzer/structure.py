@@ -38,7 +38,10 @@ def silhouette(distances: np.ndarray, labels: np.ndarray) -> float:
 
 
 class SegmentClusterer:
-    """scikit-learn style: ``fit(features)`` then ``labels_``, ``centroids_``; deterministic.
+    """scikit-learn style and deterministic: ``fit(features)`` sets ``labels_`` (the cluster of
+    each segment, numbered by first appearance), ``centroids_`` (standardised feature space) and
+    ``structure_`` (letters and all); ``predict(features)`` gives new segments the nearest
+    centroid's cluster; ``fit_predict`` returns the Structure.
 
     ``n_clusters=0`` chooses n in 2..min(8, n_segments // 2 + 1) by the best mean silhouette,
     taking 1 when no n reaches ``min_silhouette`` (a song whose segments are all alike has one
@@ -72,11 +75,30 @@ class SegmentClusterer:
         return best_n
 
     def fit(self, features: np.ndarray) -> SegmentClusterer:
+        """Cluster the segments' feature rows.
+
+        Parameters
+        ----------
+        features : np.ndarray
+            (n_segments, n_features) one row per segment, unscaled (standardised here).
+
+        Returns
+        -------
+        SegmentClusterer
+            Itself, with ``labels_`` (n_segments,), ``centroids_`` (n_clusters, n_features, in the
+            standardised space), ``scaler_`` and ``structure_`` set. Clusters are numbered, and
+            lettered, in the order they first occur.
+
+        Raises
+        ------
+        ValueError
+            ``features`` is not a non-empty 2-D array.
+        """
         features = np.asarray(features, dtype=float)
         if features.ndim != 2 or features.shape[0] == 0:
             raise ValueError("features must be a non-empty (n_segments, n_features) array")
-        x = StandardScaler().fit_transform(features)
-        x = np.nan_to_num(x)
+        self.scaler_ = StandardScaler().fit(features)
+        x = np.nan_to_num(self.scaler_.transform(features))
         n = self.n_clusters or self._choose_n(x)
         n = min(n, x.shape[0])
         raw = self._kmeans(x, n) if n > 1 else np.zeros(x.shape[0], dtype=int)
@@ -86,6 +108,7 @@ class SegmentClusterer:
         clusters = np.array([order[int(c)] for c in raw])
         centroids = np.array([x[clusters == k].mean(axis=0) for k in range(len(order))])
         letters = string.ascii_uppercase
+        self.labels_, self.centroids_ = clusters, centroids
         self.structure_ = Structure(
             labels="".join(letters[c] if c < 26 else "?" for c in clusters),
             clusters=clusters,
@@ -94,5 +117,23 @@ class SegmentClusterer:
         )
         return self
 
+    def predict(self, features: np.ndarray) -> np.ndarray:
+        """The cluster of each row of ``features``: its nearest centroid.
+
+        Parameters
+        ----------
+        features : np.ndarray
+            (n, n_features) rows in the units ``fit`` saw.
+
+        Returns
+        -------
+        np.ndarray
+            (n,) cluster indices.
+        """
+        x = np.nan_to_num(self.scaler_.transform(np.atleast_2d(np.asarray(features, dtype=float))))
+        return np.argmin(pairwise_distances(x, self.centroids_), axis=1)
+
     def fit_predict(self, features: np.ndarray) -> Structure:
+        """``fit(features).structure_``: the labels string, clusters and centroids of the segments.
+        """
         return self.fit(features).structure_

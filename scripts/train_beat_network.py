@@ -1,0 +1,298 @@
+"""Train the beat network (a frame's beat and bar line) or the bar network (a beat's bar line,
+from beat-synchronous features) on the development part of the evaluation corpus.
+
+    python -m venv /tmp/train && /tmp/train/bin/pip install -r scripts/requirements-train.txt -c constraints.txt
+    .venv/bin/python -m music_analyzer.corpus build --out corpus --part dev
+    /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz [--causal]
+    /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz [--causal]
+
+The bar network is trained on the beat network's outputs: train the beat network first.
+
+Reads only the ``dev`` part (the held-out part is for the evaluation alone); a seventh of it,
+chosen by a hash of each song's source unit, is the validation set that picks the epoch.
+Features come from ``music_analyzer.beat_features`` (numpy, the same function the tracker
+runs), so the training venv needs the workspace on its path (this script adds it). Targets:
+1 on the frame of a beat (bar line), 0.5 on its two neighbours; positive frames weigh
+POS_WEIGHT, and the network's outputs are mapped back to probabilities at inference. Augmentation:
+time stretch of the features by 0.75-1.33 (the targets stretched with them), band shifts, band masks.
+Deterministic for a given seed on one machine (torch's CPU kernels; two threads).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path[:0] = [str(ROOT / "src" / "music_analyzer")]
+
+from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
+from music_analyzer.beat_features import FPS, N_FEATURES, N_MELS, beat_features  # noqa: E402
+from music_analyzer.corpus.split import is_validation  # noqa: E402
+
+CHANNELS, KERNEL, BLOCKS = 32, 5, 10
+CHUNK = 1500  # frames (30 s)
+POS_WEIGHT = (3.0, 8.0)  # beat, bar line: rare frames weigh more; the tracker undoes it (beat_network.py)
+BAR = {"kernel": 3, "blocks": 5, "chunk": 256, "pos_weight": (2.0,)}  # the bar network: a step is a beat
+
+
+def _features(args: tuple[Path, Path, Path]) -> str:
+    audio, truth_path, cache = args
+    if cache.is_file():
+        return str(cache)
+    truth = json.loads(truth_path.read_text())
+    y = load_audio(audio, ANALYSIS_SR)
+    values = beat_features(y, ANALYSIS_SR).values
+    np.savez(cache, features=values, beats=np.asarray(truth["beats"]) * FPS, downbeats=np.asarray(truth["downbeats"]) * FPS)
+    return str(cache)
+
+
+def prepare(corpus: Path, cache_dir: Path, jobs: int) -> list[tuple[str, str]]:
+    """(cache file, source unit) of every dev song, features computed once."""
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    work, origins = [], []
+    for truth in sorted((corpus / "dev").glob("*.json")):
+        audio = next((p for p in (truth.with_suffix(".wav"), truth.with_suffix(".mp3")) if p.is_file()), None)
+        if audio is not None:
+            work.append((audio, truth, cache_dir / f"{truth.stem}.npz"))
+            origins.append(json.loads(truth.read_text())["origin"])
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        files = list(pool.map(_features, work, chunksize=4))
+    return list(zip(files, origins))
+
+
+def targets(frames: int, times: np.ndarray) -> np.ndarray:
+    target = np.zeros(frames, dtype=np.float32)
+    index = np.round(times).astype(int)
+    index = index[(index >= 0) & (index < frames)]
+    for offset, value in ((-1, 0.5), (1, 0.5), (0, 1.0)):
+        near = np.clip(index + offset, 0, frames - 1)
+        target[near] = np.maximum(target[near], value)
+    return target
+
+
+def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel: int = KERNEL, blocks: int = BLOCKS):  # noqa: ANN201 - torch is imported here only
+    import torch
+    from torch import nn
+
+    class Conv(nn.Module):
+        def __init__(self, cin: int, cout: int, kernel: int, dilation: int = 1) -> None:
+            super().__init__()
+            self.conv = nn.Conv1d(cin, cout, kernel, dilation=dilation)
+            self.reach = dilation * (kernel - 1)
+
+        def forward(self, x):  # noqa: ANN001, ANN202
+            left = self.reach if causal else self.reach // 2
+            return self.conv(nn.functional.pad(x, (left, self.reach - left)))
+
+    class Network(nn.Module):
+        def __init__(self) -> None:
+            super().__init__()
+            self.front = Conv(inputs, CHANNELS, 3)
+            self.convs = nn.ModuleList([Conv(CHANNELS, CHANNELS, kernel, 2**i) for i in range(blocks)])
+            self.mixes = nn.ModuleList([Conv(CHANNELS, CHANNELS, 1) for _ in range(blocks)])
+            self.head = Conv(CHANNELS, outputs, 1)
+            self.drop = nn.Dropout1d(0.2)
+
+        def forward(self, x):  # noqa: ANN001, ANN202
+            x = nn.functional.elu(self.front(x))
+            for conv, mix in zip(self.convs, self.mixes):
+                x = x + mix(self.drop(nn.functional.elu(conv(x))))
+            return self.head(nn.functional.elu(x))
+
+    torch.manual_seed(0)
+    return Network()
+
+
+def export(model, mean: np.ndarray, std: np.ndarray, causal: bool, out: Path, info: dict,  # noqa: ANN001
+           pos_weight: tuple[float, ...] = POS_WEIGHT) -> None:
+    arrays = {"mean": mean.astype(np.float32), "std": std.astype(np.float32), "causal": np.array(causal),
+              "n_blocks": np.array(len(model.convs)), "pos_weight": np.array(pos_weight), "front.weight": model.front.conv.weight.detach().numpy(),
+              "front.bias": model.front.conv.bias.detach().numpy(), "head.weight": model.head.conv.weight.detach().numpy(),
+              "head.bias": model.head.conv.bias.detach().numpy(), "info": np.array(json.dumps(info))}
+    for i, (conv, mix) in enumerate(zip(model.convs, model.mixes)):
+        arrays[f"block{i}.conv.weight"] = conv.conv.weight.detach().numpy()
+        arrays[f"block{i}.conv.bias"] = conv.conv.bias.detach().numpy()
+        arrays[f"block{i}.dilation"] = np.array(2**i)
+        arrays[f"block{i}.mix.weight"] = mix.conv.weight.detach().numpy()
+        arrays[f"block{i}.mix.bias"] = mix.conv.bias.detach().numpy()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(out, **{k: (v.astype(np.float32) if v.dtype == np.float64 else v) for k, v in arrays.items()})
+
+
+def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A CHUNK-frame window of one song (features, targets, mask), augmented."""
+    features, beats, downbeats = song["features"], song["beats"], song["downbeats"]
+    if augment and rng.random() < 0.6:
+        stretch = float(np.exp(rng.uniform(np.log(0.75), np.log(1.33))))
+        frames = int(features.shape[1] * stretch)
+        source = np.arange(frames) / stretch
+        lo = np.clip(np.floor(source).astype(int), 0, features.shape[1] - 1)
+        hi = np.clip(lo + 1, 0, features.shape[1] - 1)
+        w = (source - lo)[None, :]
+        features = features[:, lo] * (1 - w) + features[:, hi] * w
+        beats, downbeats = beats * stretch, downbeats * stretch
+    total = features.shape[1]
+    start = int(rng.integers(0, max(1, total - CHUNK)))
+    x = np.zeros((N_FEATURES, CHUNK), dtype=np.float32)
+    mask = np.zeros(CHUNK, dtype=np.float32)
+    piece = features[:, start: start + CHUNK]
+    x[:, : piece.shape[1]] = piece
+    mask[: piece.shape[1]] = 1.0
+    y = np.stack([targets(CHUNK, beats - start), targets(CHUNK, downbeats - start)])
+    if augment:
+        mel, rise, harmony = slice(0, N_MELS), slice(N_MELS, 2 * N_MELS), slice(2 * N_MELS, N_FEATURES)
+        shift = int(rng.integers(-3, 4))
+        if shift:
+            for part in (mel, rise):
+                x[part] = np.roll(x[part], shift, axis=0)
+        transpose = int(rng.integers(-4, 5))  # a key change moves every semitone band alike
+        if transpose:
+            x[harmony] = np.roll(x[harmony], transpose, axis=0)
+        if rng.random() < 0.5:
+            width, at = int(rng.integers(2, 10)), int(rng.integers(0, N_MELS - 10))
+            x[at: at + width] = 0.0
+            x[N_MELS + at: N_MELS + at + width] = 0.0
+    return x, y, mask
+
+
+def bar_data(data: list[dict], beat_model: Path) -> list[dict]:
+    """Each song as beat-synchronous features of its true beats and the bar-line flag of each beat."""
+    from music_analyzer.bar_features import bar_features
+    from music_analyzer.beat_network import BeatNetwork
+
+    network = BeatNetwork.load(beat_model)
+    out = []
+    for d in data:
+        beat, downbeat = network.activations(d["features"])
+        beats = d["beats"][d["beats"] < d["features"].shape[1] - 1]
+        if beats.size < 8:
+            continue
+        flags = np.min(np.abs(beats[:, None] - d["downbeats"][None, :]), axis=1) < 0.5 if d["downbeats"].size else np.zeros(beats.size, bool)
+        out.append({"features": bar_features(d["features"], beat, downbeat, beats), "targets": flags[None, :].astype(np.float32),
+                    "val": d["val"]})
+    return out
+
+
+def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    features, targets = song["features"], song["targets"]
+    start = int(rng.integers(0, max(1, features.shape[1] - chunk))) if augment else 0
+    x = np.zeros((features.shape[0], chunk), dtype=np.float32)
+    y = np.zeros((targets.shape[0], chunk), dtype=np.float32)
+    mask = np.zeros(chunk, dtype=np.float32)
+    piece = features[:, start: start + chunk]
+    x[:, : piece.shape[1]] = piece
+    y[:, : piece.shape[1]] = targets[:, start: start + chunk]
+    mask[: piece.shape[1]] = 1.0
+    if augment:  # a key change moves the chroma and the bass chroma alike
+        k = int(rng.integers(0, 12))
+        x[0:12], x[12:24] = np.roll(x[0:12], k, axis=0), np.roll(x[12:24], k, axis=0)
+    return x, y, mask
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--corpus", type=Path, required=True)
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--network", choices=("beat", "bar"), default="beat")
+    parser.add_argument("--beat-model", type=Path, default=ROOT / "src" / "music_analyzer" / "music_analyzer" / "models" / "beat_tcn.npz",
+                        help="with --network bar: the beat network whose outputs the bar network reads")
+    parser.add_argument("--cache", type=Path, default=Path("/tmp/beat_features"))
+    parser.add_argument("--causal", action="store_true")
+    parser.add_argument("--epochs", type=int, default=60)
+    parser.add_argument("--batch", type=int, default=8)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+
+    import torch
+
+    torch.set_num_threads(2)
+    songs = prepare(args.corpus, args.cache, args.jobs)
+    data = []
+    for path, origin in songs:
+        with np.load(path) as z:
+            data.append({"features": z["features"], "beats": z["beats"], "downbeats": z["downbeats"], "val": is_validation(origin)})
+    bar = args.network == "bar"
+    if bar:
+        data = bar_data(data, args.beat_model)
+    train = [d for d in data if not d["val"]]
+    val = [d for d in data if d["val"]]
+    stacked = np.concatenate([d["features"] for d in train], axis=1)
+    mean, std = stacked.mean(axis=1), stacked.std(axis=1) + 1e-3
+    del stacked
+    for d in data:
+        d["features"] = ((d["features"] - mean[:, None]) / std[:, None]).astype(np.float32)
+    frames = sum(d["features"].shape[1] for d in train)
+    chunk = BAR["chunk"] if bar else CHUNK
+    pos_weight = BAR["pos_weight"] if bar else POS_WEIGHT
+    unit = "beats" if bar else "h"
+    amount = frames if bar else round(frames / FPS / 3600, 2)
+    print(f"{args.network} network: train {len(train)} songs ({amount} {unit}), validation {len(val)}", flush=True)
+
+    if bar:
+        model = build_model(args.causal, inputs=data[0]["features"].shape[0], outputs=1, kernel=BAR["kernel"], blocks=BAR["blocks"])
+
+        def draw(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            return sample_bar(song, rng, augment, chunk)
+    else:
+        model = build_model(args.causal)
+        draw = sample
+    weight_tensor = torch.tensor([[w] for w in pos_weight])
+    optimiser = torch.optim.AdamW(model.parameters(), lr=2e-3, weight_decay=1e-3)
+    steps_per_epoch = max(1, math.ceil(frames / chunk / args.batch))
+    schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, max_lr=2e-3, total_steps=args.epochs * steps_per_epoch, pct_start=0.1)
+    rng = np.random.default_rng(args.seed)
+    weights = np.array([d["features"].shape[1] for d in train], dtype=float)
+    weights /= weights.sum()
+    val_batches = [draw(d, np.random.default_rng(i), False) for i, d in enumerate(val) for _ in range(1 if bar else 2)]
+    best, best_state = math.inf, None
+    for epoch in range(args.epochs):
+        model.train()
+        started, total = time.time(), 0.0
+        for _ in range(steps_per_epoch):
+            batch = [draw(train[int(rng.choice(len(train), p=weights))], rng, True) for _ in range(args.batch)]
+            x = torch.from_numpy(np.stack([b[0] for b in batch]))
+            y = torch.from_numpy(np.stack([b[1] for b in batch]))
+            m = torch.from_numpy(np.stack([b[2] for b in batch]))[:, None, :]
+            logits = model(x)
+            loss = (torch.nn.functional.binary_cross_entropy_with_logits(logits, y, reduction="none",
+                                                                          pos_weight=weight_tensor) * m).sum() / m.sum()
+            optimiser.zero_grad()
+            loss.backward()
+            optimiser.step()
+            schedule.step()
+            total += float(loss)
+        model.eval()
+        with torch.no_grad():
+            vloss = 0.0
+            for x, y, m in val_batches:
+                logits = model(torch.from_numpy(x[None]))
+                vloss += float((torch.nn.functional.binary_cross_entropy_with_logits(
+                    logits, torch.from_numpy(y[None]), reduction="none", pos_weight=weight_tensor)
+                    * torch.from_numpy(m)[None, None]).sum() / m.sum())
+            vloss /= max(len(val_batches), 1)
+        print(f"epoch {epoch + 1}/{args.epochs}: train {total / steps_per_epoch:.4f} validation {vloss:.4f} "
+              f"({time.time() - started:.0f} s)", flush=True)
+        if vloss < best:
+            best = vloss
+            best_state = {k: v.clone() for k, v in model.state_dict().items()}
+    assert best_state is not None
+    model.load_state_dict(best_state)
+    info = {"epochs": args.epochs, "best_validation_loss": round(best, 5), "train_songs": len(train), "validation_songs": len(val),
+            "train_amount": f"{amount} {unit}", "causal": args.causal, "seed": args.seed,
+            "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
+            "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight)}
+    export(model, mean, std, args.causal, args.out, info, pos_weight)
+    print(json.dumps(info))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,138 @@
+"""Folk dance tunes from the music21 corpus (PyPI ``music21``): Ryan's Mammoth Collection (1883),
+O'Neill's Music of Ireland (1850), the Nottingham folk-music database and the Essen folksong
+collection. Jigs in 6/8, slip jigs in 9/8, reels and hornpipes in 2/4 and 2/2, waltzes in 3/4:
+melodies alone, with no drums and no chords, the hard case for a beat tracker.
+
+A tune is read from its ABC or kern source, its repeats expanded, and written as MIDI at a
+tempo drawn for its meter; the truth is its bar lines and the notated beat grid.
+"""
+
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pretty_midi
+
+from music_analyzer.corpus.truth import Truth
+
+COLLECTIONS = ("ryansMammoth", "oneills1850", "nottingham-dataset", "essenFolksong")
+PROGRAMS = (40, 73, 21, 0, 78, 46, 24, 71, 105, 22, 68, 41, 110, 11)  # fiddle, flute, accordion, piano, whistle, harp, ...
+MIN_BARS, MAX_BARS = 12, 64
+
+
+@dataclass(frozen=True)
+class Tune:
+    """One tune of a collection: ``origin`` names the file and its index in it."""
+
+    origin: str
+    collection: str
+    notes: tuple[tuple[float, float, int], ...]  # (offset, duration, MIDI pitch), in quarter notes
+    bars: tuple[tuple[float, float, int], ...]  # (offset, duration, notated beats) of every bar, in quarter notes
+    beat_length: float  # quarter notes in one notated beat
+    beats_per_bar: int
+    meter: str
+
+
+def tune_paths() -> list[Path]:
+    from music21 import corpus
+
+    return sorted(Path(str(p)) for p in corpus.getPaths() if any(f"/{c}/" in str(p) for c in COLLECTIONS))
+
+
+def _beat_length(numerator: int, denominator: int) -> tuple[float, int] | None:
+    """(quarter notes a beat, beats a bar) of a time signature, or None for the ones we skip."""
+    if denominator == 8 and numerator in (6, 9, 12):
+        return 1.5, numerator // 3
+    if denominator == 4 and numerator in (2, 3, 4, 5, 6):
+        return 1.0, numerator
+    if denominator == 2 and numerator in (2, 3, 4):
+        return 2.0, numerator
+    return None
+
+
+def read_tunes(path: Path, limit: int = 8) -> list[Tune]:
+    """Up to ``limit`` tunes of one corpus file (an opus holds many); tunes whose meter changes,
+    or is not one a dancer counts (5/8, 7/8), are left out."""
+    from music21 import converter, meter, note, stream
+
+    try:
+        parsed = converter.parse(str(path))
+    except Exception:  # noqa: BLE001 - a corpus file music21 cannot read is skipped, not fatal
+        return []
+    scores = list(parsed.scores) if isinstance(parsed, stream.Opus) else [parsed]
+    collection = next((c for c in COLLECTIONS if f"/{c}/" in str(path)), "music21")
+    tunes = []
+    for index, score in enumerate(scores[:limit]):
+        signatures = {ts.ratioString for ts in score.recurse().getElementsByClass(meter.TimeSignature)}
+        if len(signatures) != 1:
+            continue
+        numerator, denominator = (int(v) for v in next(iter(signatures)).split("/"))
+        grid = _beat_length(numerator, denominator)
+        if grid is None:
+            continue
+        try:
+            expanded = score.expandRepeats()
+        except Exception:  # noqa: BLE001 - inconsistent repeat marks: the tune as written
+            expanded = score
+        part = expanded.parts[0] if isinstance(expanded, stream.Score) and expanded.parts else expanded
+        measures = list(part.getElementsByClass(stream.Measure))
+        if not MIN_BARS <= len(measures) <= 4 * MAX_BARS:
+            continue
+        bar_length = numerator * 4.0 / denominator
+        bars, notes = [], []
+        for measure in measures:
+            offset, length = float(measure.offset), float(measure.duration.quarterLength)
+            bars.append((offset, length, int(round(length / grid[0]))))
+            for element in measure.notesAndRests:
+                if isinstance(element, note.Note) and element.duration.quarterLength > 0:
+                    notes.append((offset + float(element.offset), float(element.duration.quarterLength), int(element.pitch.midi)))
+        full = [b for b in bars if abs(b[1] - bar_length) < 1e-6]
+        if len(full) < MIN_BARS or len(notes) < 16:
+            continue
+        tunes.append(Tune(origin=f"{collection}/{path.name}#{index}", collection=collection, notes=tuple(notes),
+                          bars=tuple(bars), beat_length=grid[0], beats_per_bar=grid[1], meter=f"{numerator}/{denominator}"))
+    return tunes
+
+
+def beat_tempo_range(tune: Tune) -> tuple[float, float]:
+    """A tempo range (BPM of the notated beat) a dance band would play the tune in."""
+    if tune.beat_length == 1.5:
+        return (95.0, 125.0) if tune.beats_per_bar == 2 else (100.0, 130.0)
+    if tune.beat_length == 2.0:
+        return 80.0, 112.0
+    if tune.beats_per_bar == 3:
+        return 100.0, 180.0
+    if tune.beats_per_bar == 2:
+        return 90.0, 132.0
+    return 80.0, 140.0
+
+
+def to_midi(tune: Tune, rng: random.Random) -> tuple[pretty_midi.PrettyMIDI, Truth]:
+    """The tune at a tempo from its range (up to MAX_BARS bars, whole bars), on one melody instrument."""
+    beat_bpm = rng.uniform(*beat_tempo_range(tune))
+    seconds_per_quarter = 60.0 / beat_bpm / tune.beat_length
+    bars = tune.bars[:MAX_BARS]
+    end_ql = bars[-1][0] + bars[-1][1]
+    midi = pretty_midi.PrettyMIDI(initial_tempo=60.0 / seconds_per_quarter)
+    instrument = pretty_midi.Instrument(program=rng.choice(PROGRAMS), name="melody")
+    for offset, length, pitch in tune.notes:
+        if offset >= end_ql:
+            break
+        start = offset * seconds_per_quarter
+        instrument.notes.append(pretty_midi.Note(velocity=int(np.clip(rng.gauss(88, 6), 60, 120)), pitch=pitch,
+                                                 start=start, end=start + 0.95 * min(length, end_ql - offset) * seconds_per_quarter))
+    midi.instruments = [instrument]
+    first_full = next(i for i, b in enumerate(bars) if b[2] == tune.beats_per_bar)
+    bar_length = max(b[1] for b in bars)
+    # a bar shorter than half a bar is a pickup after a repeat: the bar line is the next one
+    downbeats = np.array([b[0] for b in bars[first_full:] if b[1] >= bar_length / 2]) * seconds_per_quarter
+    beat = tune.beat_length * seconds_per_quarter
+    pickup = bars[first_full][0] * seconds_per_quarter
+    lead_in = np.arange(pickup - beat, -1e-6, -beat)[::-1]
+    grid = [lead_in] + [b[0] * seconds_per_quarter + beat * np.arange(max(b[2], 1)) for b in bars[first_full:]]
+    beats = np.concatenate(grid)
+    return midi, Truth(beats=beats, downbeats=downbeats, beats_per_bar=tune.beats_per_bar,
+                       sections=[(0.0, end_ql * seconds_per_quarter, "A")])

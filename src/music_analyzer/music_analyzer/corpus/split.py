@@ -1,0 +1,33 @@
+"""Which part of the corpus a source unit belongs to (no heavy imports: the training script uses it)."""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Iterable
+
+HELDOUT_SHARE = 0.3
+
+
+def digest(text: str) -> int:
+    return int(hashlib.sha1(text.encode()).hexdigest()[:12], 16)
+
+
+def is_validation(origin: str) -> bool:
+    """A seventh of the development part, by source unit: where training picks its epoch and
+    tuning is judged (the held-out part is never looked at)."""
+    return int(hashlib.sha1(origin.encode()).hexdigest()[:8], 16) % 7 == 0
+
+
+def split(units: Iterable[str], strata: dict[str, str] | None = None) -> dict[str, str]:
+    """Each unit's part: within each stratum, units in hash order, every ~1/HELDOUT_SHARE-th held out
+    (the first of a stratum too, so that a rare meter is on both sides when it has two units)."""
+    groups: dict[str, list[str]] = {}
+    for unit in units:
+        groups.setdefault((strata or {}).get(unit, ""), []).append(unit)
+    parts = {}
+    for members in groups.values():
+        ordered = sorted(members, key=digest)
+        for i, unit in enumerate(ordered):
+            held = int((i + 1) * HELDOUT_SHARE) > int(i * HELDOUT_SHARE) or (i == 0 and len(ordered) <= 2)
+            parts[unit] = "heldout" if held else "dev"
+    return parts

@@ -1,0 +1,106 @@
+"""The tracker on audio whose answer is known: short files, things without a beat, concurrent
+first runs, and held-out corpus songs of every meter."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile as sf
+
+from music_analyzer.analysis import analyze
+from music_analyzer.audio import ANALYSIS_SR
+from music_analyzer.beats import track_beats
+from music_analyzer.corpus.build import make, plan
+from music_analyzer.corpus.score import score
+from music_analyzer.corpus.truth import Truth
+from music_analyzer.errors import AnalysisError
+
+
+def click_track(seconds: float, bpm: float, sr: int = ANALYSIS_SR) -> np.ndarray:
+    """librosa.clicks' clicks (1 kHz, 0.1 s, decaying 10 octaves) from time zero."""
+    n = int(0.1 * sr)
+    click = np.logspace(0, -10, num=n, base=2.0) * np.sin(2 * np.pi * 1000.0 * np.arange(n) / sr)
+    y = np.zeros(int(seconds * sr), dtype=np.float32)
+    for t in np.arange(0.0, seconds, 60.0 / bpm):
+        start = int(round(t * sr))
+        y[start: start + n] += click[: y.size - start].astype(np.float32)
+    return y
+
+
+def test_a_five_second_click_track_gets_beats_and_a_clear_message(tmp_path: Path) -> None:
+    y = click_track(5.0, 120.0)
+    track = track_beats(y, ANALYSIS_SR)
+    assert track.beats.size >= 8
+    assert np.median(np.diff(track.beats)) == pytest.approx(0.5, abs=0.01)
+    path = tmp_path / "click.wav"
+    sf.write(path, y, ANALYSIS_SR)
+    with pytest.raises(AnalysisError, match="fewer than the 16 one segment needs") as error:
+        analyze(path)
+    assert str(path) in str(error.value)
+
+
+def test_speech_has_no_steady_beat(tmp_path: Path) -> None:
+    espeak = shutil.which("espeak-ng")
+    assert espeak, "espeak-ng is installed by the set-up (scripts/debian-packages.txt)"
+    path = tmp_path / "speech.wav"
+    text = ("A robot that dances must not dance to speech. This is a person talking, with pauses and no rhythm, "
+            "for half a minute or so, about the weather, the news and what there is for dinner tonight. ") * 2
+    subprocess.run([espeak, "-w", str(path), "-s", "150", text], check=True, capture_output=True)
+    with pytest.raises(AnalysisError, match="no steady beat"):
+        analyze(path)
+
+
+def test_two_first_analyses_at_once_compile_nothing_into_numbas_cache(tmp_path: Path, default_song: Path) -> None:
+    """A fresh numba cache and two analyses started together: both succeed, and the cache stays
+    empty (the analysis calls no librosa function that numba compiles with a disk cache; two
+    first runs of one corrupted that cache for every later run)."""
+    cache = tmp_path / "numba"
+    cache.mkdir()
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache)}
+    script = ("import sys; from music_analyzer.analysis import analyze; a = analyze(sys.argv[1]); "
+              "print(a.labels, 'librosa.beat' in sys.modules)")
+    runs = [subprocess.Popen([sys.executable, "-c", script, str(default_song)], env=env, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True) for _ in range(2)]
+    for run in runs:
+        out, err = run.communicate(timeout=300)
+        assert run.returncode == 0, err[-2000:]
+        labels, imported_beat = out.split()
+        assert labels == "ABACABB" and imported_beat == "False"
+    assert not any(cache.rglob("*")), sorted(str(p) for p in cache.rglob("*"))
+
+
+def _analysed(part: str, pick, tmp_path: Path, fast_only: bool = True) -> tuple[dict, object]:  # noqa: ANN001 - a predicate
+    item = next(i for i in plan(part, fast_only=fast_only) if pick(i))
+    built = make(item, tmp_path)
+    truth = Truth.from_dict(json.loads((tmp_path / built.truth).read_text()))
+    analysis = analyze(tmp_path / built.audio)
+    return score(truth, np.array(analysis.beats), np.array(analysis.downbeats),
+                 [(s.start, s.end, s.label) for s in analysis.segments], analysis.beats_per_bar), analysis
+
+
+# development songs of the corpus (never the held-out part) of each meter and source, with
+# regression floors a little under what the tracker gets on each (the first blupi song is one of
+# the hard ones: beat F 0.61, AMLt 0.62, bar lines 0.71; the source's validation mean is 0.62)
+CASES = [("mma", "3/4", 0.9, 1.0), ("mma", "6/8", 0.9, 1.0), ("mma", "4/4", 0.9, 1.0), ("blupi", "4/4", 0.55, 0.0)]
+
+
+@pytest.mark.parametrize("source,meter,floor,meter_floor", CASES)
+def test_corpus_songs_of_every_meter(source: str, meter: str, floor: float, meter_floor: float, tmp_path: Path) -> None:
+    result, _ = _analysed("dev", lambda i: i.meter == meter and i.source == source and i.synth == "fluidr3", tmp_path)
+    assert result["beat_f"] >= floor and result["amlt"] >= floor, result
+    assert result["meter"] >= meter_floor and result["starts_on_bars"] >= floor, result
+
+
+@pytest.mark.parametrize("song", ["mma-stdlib-fastswing-0", "mma-stdlib-hymn-0"])
+def test_songs_the_old_tracker_crashed_on_or_refused_get_their_beats(song: str, tmp_path: Path) -> None:
+    """A fast swing the old tracker crashed on (a broadcast error in its downbeat rule) and a hymn
+    it refused ("no steady beat"): both held-out songs, rendered as the corpus renders them."""
+    result, analysis = _analysed("heldout", lambda i: i.id == song, tmp_path, fast_only=False)
+    assert len(analysis.segments) >= 2 and result["amlt"] >= 0.9, result  # type: ignore[attr-defined]

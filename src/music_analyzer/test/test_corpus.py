@@ -1,0 +1,106 @@
+"""The evaluation corpus: sources we did not write, a split that never mixes, exact truth."""
+
+from __future__ import annotations
+
+import json
+import random
+from pathlib import Path
+
+import numpy as np
+import pretty_midi
+import pytest
+
+from music_analyzer.corpus import blupi, folk, mma, render
+from music_analyzer.corpus.build import PARTS, make, plan, split
+from music_analyzer.corpus.truth import Truth
+
+
+def test_mma_catalog_spans_the_meters() -> None:
+    grooves = mma.catalog()
+    assert len(grooves) >= 150
+    assert {g.beats_per_bar for g in grooves} >= {2, 3, 4, 5}
+    waltz = next(g for g in grooves if g.name == "stdlib/waltz")
+    assert waltz.beats_per_bar == 3 and waltz.mma_beats_per_beat == 1
+    jig = next(g for g in grooves if g.name == "stdlib/68swing")
+    assert (jig.beats_per_bar, jig.mma_beats_per_beat, jig.meter) == (2, 3, "6/8"), "6/8 written as Time 6: a beat is 3 MMA beats"
+
+
+def test_split_is_fixed_disjoint_and_holds_out_about_a_third() -> None:
+    dev, held = plan("dev"), plan("heldout")
+    assert plan("heldout") == held, "deterministic"
+    for source in ("mma", "folk", "blupi"):
+        a = {i.origin for i in dev if i.source == source}
+        b = {i.origin for i in held if i.source == source}
+        assert a and b and not a & b, f"{source}: a source unit is on one side only"
+    grooves = {i.origin for i in dev + held if i.source == "mma"}
+    share = len({i.origin for i in held if i.source == "mma"}) / len(grooves)
+    assert 0.25 <= share <= 0.35
+    assert split(["x"]) == {"x": "heldout"}, "a stratum of one is held out"
+    moved = [Path("/elsewhere") / p.parent.name / p.name for p in folk.tune_paths()]
+    assert [i.id for i in plan("heldout", folk_paths=moved) if i.source == "folk"] == \
+        [i.id for i in held if i.source == "folk"], "where music21 is installed does not move a tune across the split"
+    assert set(PARTS) == {"dev", "heldout"}
+
+
+def _onsets_near(truth_times: np.ndarray, notes: list[float], tolerance: float) -> float:
+    notes_a = np.asarray(notes)
+    return float(np.mean(np.min(np.abs(truth_times[:, None] - notes_a[None, :]), axis=1) <= tolerance))
+
+
+def test_mma_truth_is_on_the_groove_grid(tmp_path: Path) -> None:
+    grooves = {g.name: g for g in mma.catalog()}
+    for name in ("stdlib/rock-128", "stdlib/waltz", "stdlib/68swing"):
+        song = mma.compose(grooves[name], random.Random(3), tempo_change=True)
+        truth = mma.render_midi(song, tmp_path / f"{name.replace('/', '-')}.mid")
+        midi = pretty_midi.PrettyMIDI(str(tmp_path / f"{name.replace('/', '-')}.mid"))
+        starts = [n.start for i in midi.instruments for n in i.notes]
+        assert _onsets_near(truth.downbeats, starts, 0.03) > 0.9, f"{name}: notes start on the bar lines"
+        per_bar = np.diff(np.searchsorted(truth.beats, truth.downbeats - 1e-6))
+        assert set(per_bar) == {grooves[name].beats_per_bar}, f"{name}: {grooves[name].beats_per_bar} beats a bar"
+        assert [s[2] for s in song.sections if s[2] in "ABC"] != []
+
+
+def test_folk_tune_truth_counts_the_notated_beat() -> None:
+    paths = [p for p in folk.tune_paths() if "Jig" in p.name][:20]
+    tune = next(t for p in paths for t in folk.read_tunes(p) if t.meter == "6/8")
+    midi, truth = folk.to_midi(tune, random.Random(0))
+    assert truth.beats_per_bar == 2 and tune.beat_length == 1.5
+    period = np.median(np.diff(truth.beats))
+    assert np.median(np.diff(truth.downbeats)) == pytest.approx(2 * period, rel=0.01)
+    starts = [n.start for n in midi.instruments[0].notes]
+    assert _onsets_near(truth.beats, starts, 0.01) > 0.8, "a jig's notes fall on its dotted-quarter beats"
+
+
+def test_blupi_excerpt_starts_off_the_bar_line_with_its_truth() -> None:
+    midi, truth = blupi.excerpt(blupi.songs()[0], random.Random(1), seconds=20.0)
+    assert truth.beats[0] >= 0 and truth.beats[-1] < 20.0
+    assert truth.downbeats[0] > 0.0
+    starts = [n.start for i in midi.instruments if i.is_drum for n in i.notes]
+    assert _onsets_near(truth.downbeats, starts, 0.03) > 0.8
+
+
+@pytest.mark.parametrize("synth", render.FAST_SYNTHS)
+def test_every_synth_and_the_codec_keep_time(synth: str, tmp_path: Path) -> None:
+    midi = pretty_midi.PrettyMIDI(initial_tempo=120)
+    drums = pretty_midi.Instrument(0, is_drum=True)
+    for t in (1.0, 2.0, 3.0):
+        drums.notes.append(pretty_midi.Note(110, 38, t, t + 0.1))
+    midi.instruments = [drums]
+    audio = render.synthesize(midi, tmp_path / "click.wav", synth)
+    first = np.flatnonzero(np.abs(audio) > 0.05 * np.abs(audio).max())[0] / render.SR
+    assert first == pytest.approx(1.0, abs=0.012)
+    from music_analyzer.audio import load_audio
+
+    mp3 = render.degrade(audio, "mp3", tmp_path / "click", np.random.default_rng(0))
+    decoded = load_audio(mp3)
+    first_mp3 = np.flatnonzero(np.abs(decoded) > 0.05 * np.abs(decoded).max())[0] / render.SR
+    assert first_mp3 == pytest.approx(first, abs=0.003), "the decoder removes the encoder's delay"
+
+
+def test_a_corpus_item_builds_with_its_truth_files(tmp_path: Path) -> None:
+    item = next(i for i in plan("heldout", fast_only=True) if i.source == "mma")
+    built = make(item, tmp_path)
+    truth = Truth.from_dict(json.loads((tmp_path / built.truth).read_text()))
+    assert (tmp_path / built.audio).is_file() and truth.beats.size > 16
+    assert truth.beats_per_bar == item.beats_per_bar
+    assert np.all(np.isin(np.round(truth.downbeats, 4), np.round(truth.beats, 4))), "bar lines are beats"
