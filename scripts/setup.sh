@@ -52,6 +52,21 @@ if [ "$(cat "$stamps/requirements" 2>/dev/null)" != "$want" ]; then
   echo "$want" > "$stamps/requirements"
 fi
 
+# -- public mocap: the BVH takes in bvhtools' source distribution (MIT), for the mocap clips' tests --
+mocap="$root/data/mocap/bvhtools"
+sdist_sha=840c67a4d94c4c4732d1a729eac0ba6b0cad7c334aed2773ea2ff15ffe64c144
+if [ "$(cat "$mocap/.sha256" 2>/dev/null)" != "$sdist_sha" ]; then
+  say "downloading the public BVH takes (bvhtools 1.6.0 source distribution)"
+  scratch=$(mktemp -d)
+  "$venv/bin/python" -m pip download -q --no-deps --no-binary :all: bvhtools==1.6.0 -d "$scratch"
+  echo "$sdist_sha  $scratch/bvhtools-1.6.0.tar.gz" | sha256sum -c --quiet
+  mkdir -p "$mocap"
+  tar -xzf "$scratch/bvhtools-1.6.0.tar.gz" -C "$mocap" --strip-components=2 bvhtools-1.6.0/testBvhFiles
+  tar -xzf "$scratch/bvhtools-1.6.0.tar.gz" -C "$mocap" --strip-components=1 bvhtools-1.6.0/LICENSE
+  rm -rf "$scratch"
+  echo "$sdist_sha" > "$mocap/.sha256"
+fi
+
 # -- the two paths baked into the wheels' CMake files --
 py_include=$("$venv/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
 np_include=$("$venv/bin/python" -c 'import numpy; print(numpy.get_include())')

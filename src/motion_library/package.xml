@@ -12,6 +12,7 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
   <exec_depend>dance_interfaces</exec_depend>
+  <exec_depend>dance_nodes</exec_depend>
   <exec_depend>dance_description</exec_depend>
   <exec_depend>servo_driver</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

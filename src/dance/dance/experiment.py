@@ -2,10 +2,14 @@
 
 Over a set of songs (default: the bundled song and the ten MIDI songs of the beat-tracking
 evaluation, rendered with fluidsynth), our plan against the paper's baselines (``lowest``,
-``random``, ``beat-intensity``): the five criteria of each plan and what MuJoCo measures when
+``random``, ``beat-intensity``), and our plan with the composed clips alone
+(``ours-composed``, beside ours with the whole library, motion-capture clips included, and the
+share of segments danced to those, ``mocap_share``): the five criteria of each plan and what MuJoCo measures when
 the robot dances it: bas, beat offsets (calibrated latency), falls, limit violations, and how
 often repeated music got repeated motion (of the pairs of segments with the same label, the
-fraction danced to the same clip).
+fraction danced to the same clip). A song with a truth file beside it (same name, ``.beats``,
+``.txt`` or ``.json``: the bundled song's, the evaluation songs', every corpus song's) is also
+measured against its true beats: bas, its chance level, the median offset and the hit rate.
 """
 
 from __future__ import annotations
@@ -22,11 +26,24 @@ import numpy as np
 from dance.perform import perform_in_sim
 from dance_planner.planner import Plan, plan_dance
 from dance_planner.problem import CRITERIA
-from motion_library.library import MotionLibrary
+from motion_library.library import LibraryPart, MotionLibrary, section_of
 from music_analyzer.analysis import analyze
 
-METHODS = ("ours", "beat-intensity", "random", "lowest")
-MEASURED = ("bas", "beat_offset_median_ms", "beat_offset_p95_ms", "fell", "limit_violations", "repeated_motion")
+METHODS = ("ours", "ours-composed", "beat-intensity", "random", "lowest")
+MEASURED = ("bas", "beat_offset_median_ms", "beat_offset_p95_ms", "fell", "limit_violations", "repeated_motion", "mocap_share",
+            "true_bas", "true_bas_chance", "true_offset_median_ms", "true_hit_rate")
+TRUTH_SUFFIXES = (".beats", ".txt", ".json")
+
+
+def reference_for(song: Path) -> np.ndarray | None:
+    """The true beats of ``song`` from the truth file beside it, if there is one."""
+    from music_analyzer.reference import load_reference_beats
+
+    for suffix in TRUTH_SUFFIXES:
+        path = song.with_suffix(suffix)
+        if path.is_file() and path != song:
+            return load_reference_beats(path).beats
+    return None
 
 
 def repeated_motion(plan: Plan) -> float:
@@ -46,28 +63,56 @@ class Row:
 
 def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: int = 0) -> list[Row]:
     analysis = analyze(song)
+    reference = reference_for(song)
     rows = []
+    sections = {section_of(e.clip.source) for e in library.entries}
     for method in METHODS:
-        plan = plan_dance(analysis, library, None, baseline=None if method == "ours" else method, seed=seed)
-        report = perform_in_sim(analysis, plan, library, latency_offset=latency_offset).report
+        clips: MotionLibrary | LibraryPart = library
+        if method == "ours-composed":
+            if sections <= {"composed"}:
+                continue  # the library is the composed clips alone: the same as ours
+            clips = library.section("composed")
+        baseline = None if method.startswith("ours") else method
+        plan = plan_dance(analysis, clips, None, baseline=baseline, seed=seed)
+        report = perform_in_sim(analysis, plan, library, latency_offset=latency_offset, reference_beats=reference).report
+        mocap = {e.clip.name for e in library.entries if section_of(e.clip.source) == "mocap"}
         offsets = report["beat_offset_ms"]
+        truth = report["reference"] or {}
 
-        def value(x: float | None) -> float:  # None: no accented beat to measure at
+        def value(x: float | None) -> float:  # None: nothing to measure at
             return float("nan") if x is None else float(x)
 
         rows.append(Row(song.name, method, plan.score, dict(plan.criteria), {
             "bas": report["bas"], "beat_offset_median_ms": value(offsets["median"]), "beat_offset_p95_ms": value(offsets["p95"]),
             "fell": float(report["fell"]), "limit_violations": float(report["limit_violations"]),
-            "repeated_motion": repeated_motion(plan)}))
+            "repeated_motion": repeated_motion(plan),
+            "mocap_share": float(np.mean([s.clip.split("~")[0] in mocap for s in plan.segments])),
+            "true_bas": value(truth.get("bas")),
+            "true_bas_chance": value(truth.get("bas_chance")),
+            "true_offset_median_ms": value((truth.get("beat_offset_ms") or {}).get("median")),
+            "true_hit_rate": value(truth.get("hit_rate"))}))
     return rows
 
 
 def evaluation_songs(folder: Path) -> list[Path]:
-    """The MIDI songs of music_analyzer.evaluation, rendered with fluidsynth into ``folder``."""
+    """The MIDI songs of music_analyzer.evaluation, rendered with fluidsynth into ``folder``, each
+    with its truth beside it (``.beats``)."""
     from music_analyzer.evaluation import SONGS, build, render
 
     folder.mkdir(parents=True, exist_ok=True)
-    return [render(build(spec)[0], folder / f"{spec.name}.wav") for spec in SONGS]
+    songs = []
+    for spec in SONGS:
+        midi, truth = build(spec)
+        songs.append(render(midi, folder / f"{spec.name}.wav"))
+        truth.write_beats(folder / f"{spec.name}.beats")
+    return songs
+
+
+def corpus_songs(folder: Path, count: int) -> list[Path]:
+    """The first ``count`` songs of the evaluation corpus's held-out part (their truth is beside them)."""
+    from music_analyzer.corpus.build import load
+
+    return [folder / item.audio for item, _ in load(folder, "heldout")[:count]]
 
 
 def run(songs: list[Path], library: MotionLibrary, latency_offset: float, cache: Path | None = None,
@@ -100,6 +145,8 @@ def summary(rows: list[Row]) -> dict[str, dict[str, float]]:
     ours = {r.song: r.score for r in rows if r.method == "ours"}
     for method in METHODS:
         mine = [r for r in rows if r.method == method]
+        if not mine:
+            continue
         entry = {"score": float(np.mean([r.score for r in mine]))}
         entry.update({c: float(np.mean([r.criteria[c] for r in mine])) for c in CRITERIA})
         entry.update({m: float(np.nanmean([r.measured[m] for r in mine])) for m in MEASURED})
@@ -121,7 +168,7 @@ def markdown(table: dict[str, dict[str, float]]) -> str:
 
 def write(rows: list[Row], folder: Path) -> dict[str, Any]:
     table = summary(rows)
-    result = {"methods": list(METHODS), "criteria": list(CRITERIA), "measured": list(MEASURED),
+    result = {"methods": list(table), "criteria": list(CRITERIA), "measured": list(MEASURED),
               "summary": table, "rows": [r.__dict__ for r in rows]}
     (folder / "experiment.json").write_text(json.dumps(result, indent=1).replace("NaN", "null") + "\n")
     (folder / "experiment.md").write_text(markdown(table))

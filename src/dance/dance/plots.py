@@ -1,4 +1,5 @@
-"""Plots for the CLI: the analysis (onsets, beats, segments) and the plan timeline."""
+"""Plots for the CLI: the analysis (the beat network's activations, beats, bar lines, segments)
+and the plan timeline."""
 
 from __future__ import annotations
 
@@ -11,9 +12,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from dance_planner.planner import Plan  # noqa: E402
-from music_analyzer.analysis import HOP_LENGTH, MusicAnalysis  # noqa: E402
+from music_analyzer.analysis import MusicAnalysis  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
-from music_analyzer.beats import onset_envelope  # noqa: E402
+from music_analyzer.beat_features import FPS  # noqa: E402
+from music_analyzer.beats import activations  # noqa: E402
 
 COLORS = plt.get_cmap("tab10")
 
@@ -25,12 +27,12 @@ def _segments(ax: plt.Axes, analysis: MusicAnalysis) -> None:
 
 
 def plot_analysis(analysis: MusicAnalysis, path: Path) -> None:
-    y = load_audio(analysis.audio, ANALYSIS_SR)
-    env = onset_envelope(y, ANALYSIS_SR, HOP_LENGTH)
-    t = np.arange(env.size) * HOP_LENGTH / ANALYSIS_SR
+    act = activations(load_audio(analysis.audio, ANALYSIS_SR), ANALYSIS_SR)
+    t = np.arange(act.beat.size) / FPS
     fig, ax = plt.subplots(figsize=(14, 3.5))
     _segments(ax, analysis)
-    ax.plot(t, env / (env.max() + 1e-12), color="black", lw=0.6, label="onset envelope")
+    ax.plot(t, act.beat, color="black", lw=0.6, label="beat activation")
+    ax.plot(t, act.downbeat, color="tab:red", lw=0.5, alpha=0.7, label="bar-line activation")
     ax.vlines(analysis.beats, 0, 0.5, color="tab:blue", lw=0.6, label="beats")
     ax.vlines(analysis.downbeats, 0, 0.8, color="tab:red", lw=1.2, label="downbeats")
     ax.set_xlabel("time (s)")

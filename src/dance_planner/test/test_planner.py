@@ -5,8 +5,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from dance_planner.errors import PlanningError
 from dance_planner.planner import plan_dance
-from dance_planner.problem import PlanningError
 from motion_library.kinematics import Kinematics
 from motion_library.library import MotionLibrary
 from music_analyzer.analysis import MusicAnalysis, analyze
@@ -40,14 +40,14 @@ def test_every_clip_beat_lands_on_its_music_beat_within_one_control_period(analy
     period = 1.0 / plan.rate_hz
     danced = np.array([b for b in analysis.beats if analysis.segments[0].start <= b < analysis.segments[-1].end])
     assert np.all(np.min(np.abs(s.motion_beats[:, None] - danced[None, :]), axis=0) < period / 2)
-    # and the motion itself stops there: kinematic beats (joint-point speed minima) near the music beats
+    # and the motion itself stops there: kinematic beats (joint-point speed minima) within 20 ms of the music beats
     kinematics = Kinematics(library.robot)
     points = kinematics.points(s.positions)
     speed = np.linalg.norm(np.diff(points, axis=0), axis=-1).mean(axis=1)
     minima = np.flatnonzero((speed[1:-1] <= speed[:-2]) & (speed[1:-1] <= speed[2:])) + 1
     stop_times = s.times[minima]
     hits = np.min(np.abs(stop_times[:, None] - danced[None, :]), axis=0)
-    assert np.mean(hits <= period) > 0.7
+    assert np.mean(hits <= 2 * period) > 0.85
 
 
 def test_synthesised_trajectory_respects_the_limits(analysis: MusicAnalysis, library: MotionLibrary) -> None:

@@ -26,14 +26,11 @@ import yaml
 from scipy.interpolate import PchipInterpolator
 
 from dance_description import JointTable
+from motion_library.errors import ClipError
 
 # libyaml's parser where PyYAML has it: the library's 46 files load in 0.1 s instead of 1.4 s
 SAFE_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 FIELDS = {"name", "beats", "tempo_bpm", "tags", "mirrorable", "keyframes", "description"}
-
-
-class ClipError(ValueError):
-    """A clip that cannot be used; the message names the file, the field and the problem."""
 
 
 @dataclass
@@ -72,7 +69,13 @@ class Clip:
         return np.asarray(self.curve().derivative()(b))
 
     def sample(self, tempo_bpm: float | None = None, rate_hz: float = 100.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Times (s), positions and velocities (rad/s) at ``rate_hz`` when played at ``tempo_bpm``."""
+        """The clip played at ``tempo_bpm`` (default: its own), sampled at ``rate_hz``.
+
+        Returns
+        -------
+        tuple of np.ndarray
+            Times (s), positions (rad) and velocities (rad/s), one row per sample.
+        """
         tempo = self.tempo_bpm if tempo_bpm is None else float(tempo_bpm)
         if not np.isfinite(tempo) or tempo <= 0:
             raise ClipError(f"clip {self.name}: tempo must be a positive BPM, got {tempo_bpm}")
@@ -183,6 +186,26 @@ def clip_from_dict(raw: Any, joints: JointTable, source: str = "<clip>") -> Clip
 
 
 def load_clip(path: str | Path, joints: JointTable) -> Clip:
+    """The clip in the YAML file at ``path``.
+
+    Parameters
+    ----------
+    path : str or Path
+        A clip file (name, beats, tempo_bpm, keyframes of beat and pose; see the package README).
+    joints : JointTable
+        The robot's joints: pose names are checked against it.
+
+    Returns
+    -------
+    Clip
+
+    Raises
+    ------
+    ClipError
+        The file is missing or not YAML, a field is missing or of the wrong type, a joint is
+        unknown, a position is outside its limits, beats do not increase, or the clip's name is
+        not the file's.
+    """
     path = Path(path)
     try:
         raw = yaml.load(path.read_text(), Loader=SAFE_LOADER)

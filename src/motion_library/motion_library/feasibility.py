@@ -44,11 +44,32 @@ def clip_trajectory(entry: ClipEntry, tempo_bpm: float | None = None, rate_hz: f
     return Trajectory(entry.clip.joint_names, times, positions, velocities)
 
 
-def check_clip(entry: ClipEntry, robot: RobotDescription, backend: MujocoBackend | None = None) -> ClipCheck:
+def check_clip(entry: ClipEntry, robot: RobotDescription, backend: MujocoBackend | None = None,
+               tempo_bpm: float | None = None) -> ClipCheck:
+    """Play a clip in MuJoCo and judge whether the robot can dance it.
+
+    Parameters
+    ----------
+    entry : ClipEntry
+        The clip (or its mirror) and its features.
+    robot : RobotDescription
+        The robot whose MJCF and limits are used.
+    backend : MujocoBackend, optional
+        A simulator to reuse (it is reset to the clip's first pose).
+    tempo_bpm : float, optional
+        Tempo to play at (default: the clip's own).
+
+    Returns
+    -------
+    ClipCheck
+        Passed, and why not: a fall, foot slide above the tolerance, commands outside the joint
+        limits, peak commanded speed >= SPEED_RATIO_LIMIT of the servos' no-load speed; with the
+        tilt (deg), slide (m) and tracking error (rad) measured.
+    """
     sim = backend or MujocoBackend(robot=robot)
     if sim.model is None:
         sim.connect()
-    trajectory = clip_trajectory(entry)
+    trajectory = clip_trajectory(entry, tempo_bpm)
     sim.reset(trajectory.positions[0])
     executor = TrajectoryExecutor(robot.joints, CONTROL_RATE, initial=trajectory.positions[0])
     log = execute(sim, executor, trajectory, settle=0.5)
@@ -57,7 +78,7 @@ def check_clip(entry: ClipEntry, robot: RobotDescription, backend: MujocoBackend
     violations = int(np.sum(~joints.within_limits(commanded)))
     speed = np.abs(np.diff(commanded, axis=0)) * CONTROL_RATE
     ratio = float(speed.max() / robot.no_load_speed) if speed.size else 0.0
-    report = sim.report
+    report = sim.balance()
     problems = []
     if report.fell:
         problems.append(f"fell at t={report.fall_time:.2f} s")

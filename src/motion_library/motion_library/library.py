@@ -1,14 +1,26 @@
-"""The motion library: clips from folders, their features computed once and cached by file."""
+"""The motion library: clips from folders, their features computed once and cached by file.
+
+The bundled library has two sections, the clips composed for the robot (``composed``) and those
+retargeted from public motion capture (``mocap``, see clips_mocap/README.md); a folder list may
+name either section or any folder. Parsed and analysed clips are cached in memory by file
+modification, and on disk (``$XDG_CACHE_HOME/dance/clips``) by the file's bytes, the robot's
+joints and this package's source, so a large library loads in a fraction of its parse time.
+"""
 
 from __future__ import annotations
 
+import functools
+import hashlib
+import os
+import pickle
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from dance_description import RobotDescription, load_robot
-from motion_library.clip import Clip, ClipError, load_clip
+from motion_library.clip import Clip, load_clip
+from motion_library.errors import ClipError
 from motion_library.features import (
     FRAMES_PER_BEAT,
     PROFILE_FRAMES_PER_BEAT,
@@ -20,7 +32,44 @@ from motion_library.features import (
 )
 from motion_library.kinematics import Kinematics
 
-DEFAULT_CLIPS = Path(__file__).resolve().parent / "clips"
+SECTIONS = {"composed": Path(__file__).resolve().parent / "clips", "mocap": Path(__file__).resolve().parent / "clips_mocap"}
+DEFAULT_CLIPS = SECTIONS["composed"]
+DEFAULT_SECTIONS = ("composed", "mocap")
+
+
+def resolve_folders(folders: list[str | Path] | None) -> list[Path]:
+    """Folders of clip files: a section name (``composed``, ``mocap``) is the bundled one; an
+    empty list or None is every bundled section."""
+    names = list(folders) if folders else list(DEFAULT_SECTIONS)
+    return [SECTIONS[str(f)] if str(f) in SECTIONS else Path(f) for f in names]
+
+
+@functools.cache
+def _source_digest() -> str:
+    """What the cached features depend on besides the clip file: this package's code."""
+    digest = hashlib.sha256()
+    for name in ("clip.py", "features.py", "kinematics.py", "library.py"):
+        digest.update((Path(__file__).resolve().parent / name).read_bytes())
+    return digest.hexdigest()
+
+
+def section_of(source: str) -> str:
+    """The section a clip file is in: a bundled section's name, else its folder's name."""
+    folder = Path(source).resolve().parent
+    return next((name for name, path in SECTIONS.items() if path.resolve() == folder), folder.name)
+
+
+@dataclass
+class LibraryPart:
+    """Some entries of a library, with its robot and kinematics (what the planner and perform use)."""
+
+    entries: list[ClipEntry]
+    robot: RobotDescription
+    kinematics: Kinematics
+
+
+def _cache_dir() -> Path:
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "dance" / "clips"
 
 
 @dataclass(frozen=True)
@@ -65,7 +114,7 @@ class MotionLibrary:
 
     def __init__(self, folders: list[str | Path] | None = None, robot: RobotDescription | None = None) -> None:
         self.robot = robot or load_robot()
-        self.folders = [Path(f) for f in (folders or [DEFAULT_CLIPS])]
+        self.folders = resolve_folders(folders)
         self.kinematics = Kinematics(self.robot)
         self._cache: dict[Path, tuple[float, int, list[ClipEntry]]] = {}
         self.entries: list[ClipEntry] = []
@@ -85,7 +134,7 @@ class MotionLibrary:
             stat = path.stat()
             cached = self._cache.get(path)
             if cached is None or cached[:2] != (stat.st_mtime, stat.st_size):
-                self._cache[path] = (stat.st_mtime, stat.st_size, self._entries_of(load_clip(path, self.robot.joints)))
+                self._cache[path] = (stat.st_mtime, stat.st_size, self._load(path))
                 changed = True
         for path in set(self._cache) - set(files):
             del self._cache[path]
@@ -97,6 +146,29 @@ class MotionLibrary:
             seen[entry.key] = entry.clip.source
         self.entries = entries
         return changed
+
+    def _load(self, path: Path) -> list[ClipEntry]:
+        """The entries of the clip file at ``path``, from the disk cache when it has them."""
+        data = path.read_bytes()
+        joints = self.robot.joints
+        table = repr((self.robot.name, joints.names, joints.lower.tolist(), joints.upper.tolist(), joints.rest.tolist()))
+        key = hashlib.sha256(data + table.encode() + _source_digest().encode())
+        cached = _cache_dir() / f"{key.hexdigest()}.pkl"
+        try:
+            entries = pickle.loads(cached.read_bytes())
+            if isinstance(entries, list) and all(isinstance(e, ClipEntry) for e in entries):
+                return [_with_source(e, str(path)) for e in entries]
+        except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError):
+            pass  # no usable cache: parse and analyse
+        entries = self._entries_of(load_clip(path, self.robot.joints))
+        try:
+            cached.parent.mkdir(parents=True, exist_ok=True)
+            scratch = cached.with_suffix(f".{os.getpid()}.tmp")
+            scratch.write_bytes(pickle.dumps(entries))
+            scratch.replace(cached)
+        except OSError:
+            pass  # a read-only home: the cache is only a speed-up
+        return entries
 
     def _entries_of(self, clip: Clip) -> list[ClipEntry]:
         variants = [clip, clip.mirror(self.robot.joints)] if clip.mirrorable else [clip]
@@ -113,3 +185,14 @@ class MotionLibrary:
 
     def __len__(self) -> int:
         return len(self.entries)
+
+    def section(self, *names: str) -> LibraryPart:
+        """The entries of the sections ``names`` (``composed``, ``mocap`` or a folder's name)."""
+        return LibraryPart([e for e in self.entries if section_of(e.clip.source) in names], self.robot, self.kinematics)
+
+
+def _with_source(entry: ClipEntry, source: str) -> ClipEntry:
+    """``entry`` whose clip names ``source`` (the cache may hold a copy of the file from elsewhere)."""
+    from dataclasses import replace
+
+    return entry if entry.clip.source == source else replace(entry, clip=replace(entry.clip, source=source))

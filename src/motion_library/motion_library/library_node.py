@@ -6,17 +6,20 @@ modification times, so an edited clip is served fresh without a restart.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import rclpy
 from builtin_interfaces.msg import Duration
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.node import Node
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
 from dance_description import load_robot
 from dance_interfaces.msg import ClipFeatures
 from dance_interfaces.srv import GetClip, ListClips
-from motion_library.clip import ClipError
-from motion_library.library import DEFAULT_CLIPS, ClipEntry, MotionLibrary
+from dance_nodes.parameters import MOTION_LIBRARY
+from dance_nodes.schema import ParameterError, declare
+from motion_library.errors import ClipError
+from motion_library.library import ClipEntry, MotionLibrary
 
 DEFAULT_RATE_HZ = 100.0
 
@@ -31,13 +34,15 @@ def features_msg(entry: ClipEntry) -> ClipFeatures:
 class MotionLibraryNode(Node):
     def __init__(self) -> None:
         super().__init__("motion_library")
-        self.declare_parameter("clip_folders", [str(DEFAULT_CLIPS)], ParameterDescriptor(description="folders of clip YAML files"))
-        self.declare_parameter("robot", "humanoid20", ParameterDescriptor(description="robot description name or folder"))
-        folders = list(self.get_parameter("clip_folders").value)
-        self.library = MotionLibrary(folders, load_robot(self.get_parameter("robot").value))
+        try:
+            params = declare(self, MOTION_LIBRARY)
+        except ParameterError as error:
+            raise SystemExit(str(error)) from None
+        folders: list[str | Path] = [str(folder) for folder in params["clip_folders"] if str(folder)]
+        self.library = MotionLibrary(folders, load_robot(str(params["robot"])))
         self.create_service(ListClips, "/motion_library/list_clips", self.list_clips)
         self.create_service(GetClip, "/motion_library/get_clip", self.get_clip)
-        self.get_logger().info(f"{len(self.library)} clips from {', '.join(folders)}")
+        self.get_logger().info(f"{len(self.library)} clips from {', '.join(map(str, self.library.folders))}")
 
     def _refresh(self) -> None:
         try:

@@ -1,4 +1,4 @@
-"""The library's feature spread: intensity, span and density of every clip."""
+"""The library's feature spread: intensity, span and density of every clip, by section."""
 
 from __future__ import annotations
 
@@ -9,26 +9,39 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from motion_library.library import MotionLibrary  # noqa: E402
+from motion_library.library import MotionLibrary, section_of  # noqa: E402
+
+MARKERS = {"composed": ("o", "tab:blue"), "mocap": ("^", "tab:red")}
 
 
 def plot_feature_spread(library: MotionLibrary, path: Path) -> None:
+    """Span against intensity (coloured by tempo) and tempo against density, a marker a section."""
     entries = [e for e in library.entries if not e.clip.mirrored]
-    intensity = [e.features.intensity for e in entries]
-    span = [e.features.span for e in entries]
-    density = [e.features.density for e in entries]
-    tempo = [e.clip.tempo_bpm for e in entries]
+    sections = sorted({section_of(e.clip.source) for e in entries})
     fig, axes = plt.subplots(1, 2, figsize=(12, 5))
-    points = axes[0].scatter(span, intensity, c=tempo, cmap="viridis", s=40)
-    for e, x, y in zip(entries, span, intensity):
-        axes[0].annotate(e.clip.name, (x, y), fontsize=6, alpha=0.7)
+    tempi = [e.clip.tempo_bpm for e in entries]
+    points = None
+    for section in sections:
+        chosen = [e for e in entries if section_of(e.clip.source) == section]
+        marker, colour = MARKERS.get(section, ("s", "tab:green"))
+        label = f"{section} ({len(chosen)})"
+        points = axes[0].scatter([e.features.span for e in chosen], [e.features.intensity for e in chosen],
+                                 c=[e.clip.tempo_bpm for e in chosen], cmap="viridis", vmin=min(tempi), vmax=max(tempi),
+                                 marker=marker, s=40, label=label)
+        axes[1].scatter([e.clip.tempo_bpm for e in chosen], [e.features.density for e in chosen], c=colour, marker=marker,
+                        s=40, label=label)
+    if len(entries) <= 60:
+        for e in entries:
+            axes[0].annotate(e.clip.name, (e.features.span, e.features.intensity), fontsize=6, alpha=0.7)
     axes[0].set_xlabel("span S (m)")
     axes[0].set_ylabel("intensity I (m)")
-    fig.colorbar(points, ax=axes[0], label="native tempo (BPM)")
-    axes[1].scatter(tempo, density, c="tab:orange", s=40)
+    axes[0].legend(fontsize=8)
+    if points is not None:
+        fig.colorbar(points, ax=axes[0], label="native tempo (BPM)")
     axes[1].set_xlabel("native tempo (BPM)")
     axes[1].set_ylabel("density D = I / S")
-    fig.suptitle(f"{len(entries)} clips of the default library")
+    axes[1].legend(fontsize=8)
+    fig.suptitle(f"{len(entries)} clips from {', '.join(sections)}")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

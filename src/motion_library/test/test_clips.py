@@ -7,7 +7,8 @@ import pytest
 import yaml
 
 from dance_description import load_robot
-from motion_library.clip import ClipError, clip_from_dict, load_clip
+from motion_library.clip import clip_from_dict, load_clip
+from motion_library.errors import ClipError
 from motion_library.library import DEFAULT_CLIPS, MotionLibrary
 
 JOINTS = load_robot().joints

@@ -1,11 +1,8 @@
-"""BVH import: any skeleton and channel order, retargeted to the robot through a mapping table.
+"""BVH motion capture: the parser (any channel order, End Sites) and forward kinematics.
 
-A BVH joint's local rotation (its channels, in their order, in degrees) is expressed in the
-robot's frame (x forward, y left, z up) through the scheme's axis map, measured from the
-scheme's rest pose (a T-pose: arms out), and decomposed into the robot joints it drives, in the
-order of the robot's kinematic chain (e.g. hip yaw, roll, pitch). Values are clamped to the
-joint limits (counted and reported). Beats come from the motion (kinematic beats: minima of
-the mean joint speed) or from the BPM the user gives; the clip gets a keyframe on every beat.
+A joint's global rotation is its parent's times its local rotation (its rotation channels, in
+their order, intrinsic, in degrees); its position is its parent's plus the parent's rotation of
+its offset (and of its own position channels, the root's usually).
 """
 
 from __future__ import annotations
@@ -17,10 +14,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from dance_description import RobotDescription
-from motion_library.clip import Clip, ClipError
-from motion_library.features import kinematic_beats
-from motion_library.kinematics import Kinematics
+from motion_library.errors import BvhError
 
 
 @dataclass
@@ -41,6 +35,49 @@ class Bvh:
     def index(self, name: str) -> int:
         return next(i for i, j in enumerate(self.joints) if j.name == name)
 
+    @property
+    def frame_rate(self) -> float:
+        return 1.0 / self.frame_time
+
+    def children(self, joint: int) -> list[int]:
+        return [k for k, j in enumerate(self.joints) if j.parent == joint]
+
+    def local_translation(self, joint: int) -> np.ndarray:
+        """(frames, 3) the joint's position channels (zero where it has none), in BVH units."""
+        j = self.joints[joint]
+        out = np.zeros((len(self.frames), 3))
+        for k, channel in enumerate(j.channels):
+            if channel.lower().endswith("position"):
+                out[:, "xyz".index(channel[0].lower())] = self.frames[:, j.first_channel + k]
+        return out
+
+    def global_transforms(self) -> tuple[np.ndarray, list[Rotation]]:
+        """(frames, joints, 3) positions and each joint's global rotation, in BVH units and axes."""
+        n = len(self.frames)
+        positions = np.zeros((n, len(self.joints), 3))
+        rotations: list[Rotation] = []
+        for k, joint in enumerate(self.joints):
+            local = self.local_rotation(k)
+            # position channels give the joint's place in its parent, replacing the offset (as Blender
+            # and MotionBuilder write and read them); a joint without them sits at its offset
+            has_position = any(c.lower().endswith("position") for c in joint.channels)
+            offset = self.local_translation(k) if has_position else np.tile(joint.offset, (n, 1))
+            if joint.parent < 0:
+                positions[:, k] = offset
+                rotations.append(local)
+            else:
+                parent = rotations[joint.parent]
+                positions[:, k] = positions[:, joint.parent] + parent.apply(offset)
+                rotations.append(parent * local)
+        return positions, rotations
+
+    def rest_positions(self) -> np.ndarray:
+        """(joints, 3) positions of the skeleton with every rotation and position channel at zero."""
+        out = np.zeros((len(self.joints), 3))
+        for k, joint in enumerate(self.joints):
+            out[k] = joint.offset + (out[joint.parent] if joint.parent >= 0 else 0.0)
+        return out
+
     def local_rotation(self, joint: int) -> Rotation:
         """Rotation of ``joint`` relative to its parent, every frame (BVH frame)."""
         j = self.joints[joint]
@@ -60,12 +97,12 @@ def parse_bvh(text: str, source: str = "<bvh>") -> Bvh:
     def take() -> str:
         nonlocal position
         if position >= len(tokens):
-            raise ClipError(f"{source}: the BVH ends inside the HIERARCHY")
+            raise BvhError(f"{source}: the BVH ends inside the HIERARCHY")
         position += 1
         return tokens[position - 1]
 
     if not tokens or tokens[0].upper() != "HIERARCHY":
-        raise ClipError(f"{source}: not a BVH file (it must start with HIERARCHY)")
+        raise BvhError(f"{source}: not a BVH file (it must start with HIERARCHY)")
     take()
     try:
         while position < len(tokens) and tokens[position].upper() != "MOTION":
@@ -89,118 +126,41 @@ def parse_bvh(text: str, source: str = "<bvh>") -> Bvh:
                 channel_count += count
         take()  # MOTION
         if take().upper() != "FRAMES:":
-            raise ClipError(f"{source}: expected 'Frames:' after MOTION")
+            raise BvhError(f"{source}: expected 'Frames:' after MOTION")
         n_frames = int(take())
         if take().upper() != "FRAME" or take().upper() != "TIME:":
-            raise ClipError(f"{source}: expected 'Frame Time:'")
+            raise BvhError(f"{source}: expected 'Frame Time:'")
         frame_time = float(take())
         values = np.array([float(t) for t in tokens[position:]])
     except (ValueError, IndexError) as error:
-        raise ClipError(f"{source}: malformed BVH ({error})") from None
-    if n_frames < 2 or values.size != n_frames * channel_count:
-        raise ClipError(f"{source}: {values.size} motion values for {n_frames} frames of {channel_count} channels")
+        raise BvhError(f"{source}: malformed BVH ({error})") from None
+    if n_frames < 2:
+        raise BvhError(f"{source}: {n_frames} frames of motion; a clip needs at least two")
+    if values.size != n_frames * channel_count:
+        raise BvhError(f"{source}: {values.size} motion values for {n_frames} frames of {channel_count} channels")
     if frame_time <= 0:
-        raise ClipError(f"{source}: frame time must be positive, got {frame_time}")
+        raise BvhError(f"{source}: frame time must be positive, got {frame_time}")
     return Bvh(joints, values.reshape(n_frames, channel_count), frame_time)
 
 
-# -- mapping tables ---------------------------------------------------------------------------
-# robot joint groups in chain order: (robot joints with their axis in the robot frame and sign)
-GROUPS: dict[str, list[tuple[str, str, float]]] = {
-    "head": [("head_pan", "z", 1.0), ("head_tilt", "y", -1.0)],
-    "l_arm": [("l_shoulder_pitch", "y", -1.0), ("l_shoulder_roll", "x", 1.0)],
-    "r_arm": [("r_shoulder_pitch", "y", -1.0), ("r_shoulder_roll", "x", 1.0)],
-    "l_forearm": [("l_elbow", "y", -1.0)],
-    "r_forearm": [("r_elbow", "y", -1.0)],
-    "l_thigh": [("l_hip_yaw", "z", 1.0), ("l_hip_roll", "x", 1.0), ("l_hip_pitch", "y", -1.0)],
-    "r_thigh": [("r_hip_yaw", "z", 1.0), ("r_hip_roll", "x", 1.0), ("r_hip_pitch", "y", -1.0)],
-    "l_shin": [("l_knee", "y", 1.0)],
-    "r_shin": [("r_knee", "y", 1.0)],
-    "l_foot": [("l_ankle_pitch", "y", -1.0), ("l_ankle_roll", "x", 1.0)],
-    "r_foot": [("r_ankle_pitch", "y", -1.0), ("r_ankle_roll", "x", 1.0)],
-}
-# T-pose rest: arms straight out sideways (shoulder roll +-90 deg in the robot's convention)
-T_POSE = {"l_shoulder_roll": np.pi / 2, "r_shoulder_roll": -np.pi / 2}
-SCHEMES: dict[str, dict[str, str]] = {
-    "mixamo": {"head": "mixamorig:Head", "l_arm": "mixamorig:LeftArm", "r_arm": "mixamorig:RightArm",
-               "l_forearm": "mixamorig:LeftForeArm", "r_forearm": "mixamorig:RightForeArm",
-               "l_thigh": "mixamorig:LeftUpLeg", "r_thigh": "mixamorig:RightUpLeg", "l_shin": "mixamorig:LeftLeg",
-               "r_shin": "mixamorig:RightLeg", "l_foot": "mixamorig:LeftFoot", "r_foot": "mixamorig:RightFoot"},
-    "cmu": {"head": "Head", "l_arm": "LeftArm", "r_arm": "RightArm", "l_forearm": "LeftForeArm", "r_forearm": "RightForeArm",
-            "l_thigh": "LeftUpLeg", "r_thigh": "RightUpLeg", "l_shin": "LeftLeg", "r_shin": "RightLeg",
-            "l_foot": "LeftFoot", "r_foot": "RightFoot"},
-    "biovision": {"head": "head", "l_arm": "lShldr", "r_arm": "rShldr", "l_forearm": "lForeArm", "r_forearm": "rForeArm",
-                  "l_thigh": "lThigh", "r_thigh": "rThigh", "l_shin": "lShin", "r_shin": "rShin", "l_foot": "lFoot", "r_foot": "rFoot"},
-}
-# BVH is Y-up with the character facing +Z and its left on +X: robot (x, y, z) = BVH (z, x, y)
-BVH_TO_ROBOT = np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+def read_bvh(path: str | Path) -> Bvh:
+    """The skeleton and motion of the BVH file at ``path``.
 
+    Returns
+    -------
+    Bvh
+        Joints (names, offsets, channels, parents), frames (n_frames, n_channels) in the file's
+        units and degrees, and the frame time (s).
 
-def euler_sequence(group: str) -> str:
-    """Intrinsic axes of a group's joints in chain order, padded to three: R = R1(a1) R2(a2) R3(a3)."""
-    axes = [axis.upper() for _, axis, _ in GROUPS[group]]
-    return "".join(axes + [a for a in "XYZ" if a not in axes])[:3]
-
-
-def detect_scheme(bvh: Bvh) -> tuple[str, list[str]]:
-    """The scheme that maps the most groups, and the groups it cannot map."""
-    names = {j.name for j in bvh.joints}
-    best = max(SCHEMES, key=lambda s: sum(n in names for n in SCHEMES[s].values()))
-    return best, [g for g, n in SCHEMES[best].items() if n not in names]
-
-
-def retarget(bvh: Bvh, robot: RobotDescription, scheme: str | None = None, source: str = "<bvh>") -> tuple[np.ndarray, int, str]:
-    """Robot joint positions per frame, the number of clamped values, and the scheme used."""
-    scheme, missing = (scheme, [g for g, n in SCHEMES[scheme].items() if n not in {j.name for j in bvh.joints}]) if scheme else detect_scheme(bvh)
-    if len(missing) == len(GROUPS):
-        known = ", ".join(f"{s} ({SCHEMES[s]['l_arm']}, ...)" for s in SCHEMES)
-        raise ClipError(f"{source}: unknown skeleton: none of its joints ({', '.join(j.name for j in bvh.joints[:8])}, ...) "
-                        f"map to the robot; known naming schemes: {known}")
-    if missing:
-        unmapped = ", ".join(f"{SCHEMES[scheme][g]} ({', '.join(j for j, _, _ in GROUPS[g])})" for g in missing)
-        raise ClipError(f"{source}: scheme {scheme}: could not map {unmapped}")
-    joints = robot.joints
-    poses = np.tile(joints.rest, (len(bvh.frames), 1))
-    convert = Rotation.from_matrix(BVH_TO_ROBOT)
-    for group, members in GROUPS.items():
-        local = bvh.local_rotation(bvh.index(SCHEMES[scheme][group]))
-        in_robot = convert * local * convert.inv()
-        angles = in_robot.as_euler(euler_sequence(group), degrees=False)
-        for k, (name, _, sign) in enumerate(members):
-            poses[:, joints.index(name)] = sign * angles[:, k] + T_POSE.get(name, 0.0)
-    clamped = np.clip(poses, joints.lower, joints.upper)
-    return clamped, int(np.sum(np.abs(clamped - poses) > 1e-9)), scheme
-
-
-def import_bvh(path: str | Path, robot: RobotDescription, name: str | None = None, bpm: float | None = None,
-               beats: int = 16, scheme: str | None = None) -> tuple[Clip, dict[str, object]]:
+    Raises
+    ------
+    BvhError
+        The file is missing or unreadable, not a BVH, malformed, has fewer than two frames, or its
+        motion values do not match its channels.
+    """
     path = Path(path)
     try:
-        text = path.read_text()
-    except (OSError, UnicodeDecodeError) as error:
-        raise ClipError(f"{path}: cannot read: {error}") from None
-    bvh = parse_bvh(text, str(path))
-    poses, clamped, used = retarget(bvh, robot, scheme, str(path))
-    rate = 1.0 / bvh.frame_time
-    bpm_from = "user" if bpm is not None else "motion"
-    if bpm is None:
-        points = Kinematics(robot).points(poses)
-        motion = kinematic_beats(points, rate, smoothing_frames=max(1.0, rate / 30))
-        if motion.size < 3:
-            raise ClipError(f"{path}: found {motion.size} motion beats, too few to tell the tempo; give --bpm")
-        bpm = 60.0 / float(np.median(np.diff(motion)) / rate)
-        bpm = float(np.clip(bpm, 40, 240))
-    seconds_per_beat = 60.0 / bpm
-    available = int((len(poses) - 1) * bvh.frame_time / seconds_per_beat)
-    count = min(beats, available)
-    if count < 1:
-        raise ClipError(f"{path}: {len(poses) * bvh.frame_time:.2f} s of motion is shorter than one beat at {bpm:.0f} BPM")
-    times = np.arange(len(poses)) * bvh.frame_time
-    beat_times = np.arange(count + 1) * seconds_per_beat
-    keyframes = np.column_stack([np.interp(beat_times, times, poses[:, j]) for j in range(poses.shape[1])])
-    clip = Clip(name=name or re.sub(r"[^A-Za-z0-9_]+", "_", path.stem), beats=count, tempo_bpm=round(bpm, 2),
-                keyframe_beats=np.arange(count + 1, dtype=float), keyframe_poses=keyframes,
-                joint_names=robot.joints.names, tags=("imported", "bvh"), mirrorable=True,
-                description=f"imported from {path.name} ({used} skeleton)")
-    return clip, {"scheme": used, "clamped_values": clamped, "tempo_bpm": clip.tempo_bpm, "beats": count,
-                  "frames": len(poses), "bpm_from": bpm_from}
+        text = path.read_text(errors="replace")
+    except OSError as error:
+        raise BvhError(f"{path}: cannot read: {error}") from None
+    return parse_bvh(text, str(path))
