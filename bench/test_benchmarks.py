@@ -12,7 +12,8 @@ import pytest
 BENCH = Path(__file__).resolve().parent
 
 
-@pytest.mark.parametrize("script", ["bench_analysis.py", "bench_planner.py", "bench_mujoco.py", "bench_bus.py", "bench_clip_check.py"])
+@pytest.mark.parametrize("script", ["bench_analysis.py", "bench_planner.py", "bench_mujoco.py", "bench_bus.py", "bench_clip_check.py",
+                                    "bench_live.py"])
 def test_benchmark_prints_json(script: str) -> None:
     result = subprocess.run([sys.executable, str(BENCH / script), "--quick"], capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr

@@ -17,7 +17,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src" / "dance"))
-from dance.graph import CONFIG, LAUNCH_ARGUMENTS, NodeSpec, nodes  # noqa: E402
+from dance.graph import CONFIG, NodeSpec, nodes, started  # noqa: E402
+from dance_nodes.schema import Value  # noqa: E402
 
 PREFIX = Path(sys.prefix)
 
@@ -29,14 +30,19 @@ def ros_environment(domain_id: int) -> dict[str, str]:
     return env
 
 
-def command_line(spec: NodeSpec, arguments: dict[str, str]) -> list[str]:
-    """The command ros2 launch runs for ``spec`` given the launch ``arguments``."""
+def ros_value(value: Value) -> str:
+    """A parameter value as ``-p name:=value`` spells it (YAML)."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+def command_line(spec: NodeSpec, overrides: dict[str, Value]) -> list[str]:
+    """The command ros2 launch runs for ``spec`` with its parameter ``overrides``."""
     executable = PREFIX / "lib" / spec.package / spec.executable
     line = [str(executable), "--ros-args", "-r", f"__node:={spec.name}", "--params-file", str(CONFIG / spec.config)]
-    for parameter, argument in spec.arguments.items():
-        value = arguments.get(argument, LAUNCH_ARGUMENTS[argument][0])
-        if value != "":
-            line += ["-p", f"{parameter}:={value}"]
+    for parameter, value in overrides.items():
+        line += ["-p", f"{parameter}:={ros_value(value)}"]
     return line
 
 
@@ -47,10 +53,13 @@ class Graph:
     processes: dict[str, subprocess.Popen] = field(default_factory=dict)
 
     def start(self, specs: list[NodeSpec], arguments: dict[str, str]) -> None:
+        """Start ``specs`` (of dance.graph) with the overrides the launch ``arguments`` give them."""
         env = ros_environment(self.domain_id)
+        sim = all(spec.only != "hardware" for spec in specs)
+        overrides = {spec.name: o for spec, o in started({"sim": "true" if sim else "false", **arguments})}
         for spec in specs:
             log = open(self.logs / f"{spec.name}.log", "w")
-            self.processes[spec.name] = subprocess.Popen(command_line(spec, arguments), env=env, stdout=log,
+            self.processes[spec.name] = subprocess.Popen(command_line(spec, overrides[spec.name]), env=env, stdout=log,
                                                          stderr=subprocess.STDOUT, start_new_session=True)
 
     def alive(self) -> dict[str, bool]:
@@ -72,8 +81,8 @@ class Graph:
                 p.wait()
 
 
-def select(names: list[str], sim: bool = True) -> list[NodeSpec]:
-    chosen = [n for n in nodes(sim) if n.name in names]
+def select(names: list[str], sim: bool = True, live: bool = False) -> list[NodeSpec]:
+    chosen = [n for n in nodes(sim, live) if n.name in names]
     missing = set(names) - {n.name for n in chosen}
     assert not missing, f"not in the bringup graph: {missing}"
     return chosen

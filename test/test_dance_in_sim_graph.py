@@ -69,6 +69,7 @@ def test_the_same_dance_on_dynamixel_servos_through_the_bus_emulator(ros_graph: 
     from dance_interfaces.msg import DancePlan
     from servo_driver.dynamixel.config import load_bus_config
     from servo_driver.dynamixel.emulator import BusEmulator
+    from servo_driver.dynamixel.models import model
     from servo_driver.dynamixel.units import ticks_to_rad
 
     config = load_bus_config("humanoid20_dynamixel")
@@ -93,7 +94,8 @@ def test_the_same_dance_on_dynamixel_servos_through_the_bus_emulator(ros_graph: 
         for servo in config.servos:
             goals = [(t + offset, g) for t, g in bus.goals(servo.id) if music_start + 1.0 <= t + offset <= until]
             assert len(goals) > 200, f"{servo.joint}: goals reach the bus at the control rate: {ros_graph.log('dynamixel_driver')[-2000:]}"
-            goal_rad = ticks_to_rad(np.array([g for _, g in goals]), 1.0, 0.0)
+            x = model("XM430-W350")
+            goal_rad = ticks_to_rad(np.array([g for _, g in goals]), 1.0, 0.0, x.rad_per_tick, x.center_tick)
             expected = np.interp([t for t, _ in goals], times, planned[:, names.index(servo.joint)])
             errors.append(np.sqrt(np.mean((goal_rad - expected) ** 2)))
         worst = config.servos[int(np.argmax(errors))].joint

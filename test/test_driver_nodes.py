@@ -145,7 +145,7 @@ def test_diagnostics_report_faults_and_recovery_on_the_bus(ros_graph: Any, ros_n
     from diagnostic_msgs.msg import DiagnosticStatus
 
     from dance_interfaces.action import ExecuteTrajectory
-    from servo_driver.dynamixel import control_table as ct
+    from servo_driver.dynamixel.models import model
 
     client = Client(ros_node)
     with driver(ros_graph, "dynamixel_driver") as bus:
@@ -161,13 +161,27 @@ def test_diagnostics_report_faults_and_recovery_on_the_bus(ros_graph: Any, ros_n
         assert wait_for(ros_node, lambda: client.robot_status()[-1].level == DiagnosticStatus.WARN, 10.0), [(s.level, s.message) for s in client.robot_status()[-4:]]
         assert "the bus is back" in ros_graph.log("dynamixel_driver")
 
-        bus.set_hardware_error(13, ct.OVERHEATING_ERROR)
+        bus.set_hardware_error(13, "overheating")
 
         def knee_reported() -> bool:
             return any(s.hardware_id == "r_knee" and s.level == DiagnosticStatus.ERROR
-                       and {v.key: v.value for v in s.values}["error_bits"] == str(ct.OVERHEATING_ERROR)
+                       and {v.key: v.value for v in s.values}["error_bits"] == str(model("XM430-W350").error_bits("overheating"))
                        for d in client.diagnostics[-2:] for s in d.status)
 
         assert wait_for(ros_node, knee_reported, 10.0), "the overheating servo is on /diagnostics"
         assert client.robot_status()[-1].level == DiagnosticStatus.ERROR, "stop_all: commanding stops"
         assert all(ros_graph.alive().values())
+
+
+def test_the_hardware_graph_drives_the_bus_at_the_driver_configs_rate(ros_graph: Any, ros_node: Any) -> None:
+    """sim:=false config:=robotis_op3 and no baud rate given: the config's 2 Mbps, not a launch default."""
+    from servo_driver.dynamixel.config import load_bus_config
+    from servo_driver.dynamixel.emulator import BusEmulator
+
+    config = load_bus_config("robotis_op3")
+    assert config.baudrate == 2_000_000
+    client = Client(ros_node)
+    with BusEmulator({s.id: s.model for s in config.servos}, baudrate=config.baudrate) as bus:
+        ros_graph.start(select(["dynamixel_driver"], sim=False), {"config": "robotis_op3", "port": bus.device})
+        assert wait_for(ros_node, lambda: len(client.states) > 5, 60.0), ros_graph.log("dynamixel_driver")[-2000:]
+        assert bus.port_baudrate() == 2_000_000, "the serial port was opened at the config's rate"

@@ -14,9 +14,9 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from ros_graph import CONFIG, ROOT, command_line
+from ros_graph import CONFIG, ROOT, command_line, ros_value
 
-from dance.graph import LAUNCH_ARGUMENTS, nodes
+from dance.graph import LAUNCH_ARGUMENTS, LaunchArgumentError, started
 
 LAUNCH_FILE = ROOT / "src" / "dance" / "launch" / "bringup.launch.py"
 
@@ -26,35 +26,36 @@ class Recorded:
         self.args, self.kwargs = args, kwargs
 
 
-class Substitution(Recorded):
-    pass
+class Context:
+    def __init__(self, arguments: dict[str, str]) -> None:
+        self.arguments = arguments
+
+
+class LaunchConfiguration(Recorded):
+    def perform(self, context: Context) -> str:
+        return context.arguments[self.args[0]]
 
 
 def _stub_modules(share: Path) -> dict[str, types.ModuleType]:
     modules = {name: types.ModuleType(name) for name in
-               ("launch", "launch.actions", "launch.conditions", "launch.substitutions", "launch_ros", "launch_ros.actions",
+               ("launch", "launch.actions", "launch.substitutions", "launch_ros", "launch_ros.actions",
                 "ament_index_python", "ament_index_python.packages")}
     modules["launch"].LaunchDescription = lambda actions: list(actions)  # type: ignore[attr-defined]
-    modules["launch.actions"].DeclareLaunchArgument = Recorded  # type: ignore[attr-defined]
-    for name in ("IfCondition", "UnlessCondition"):
-        setattr(modules["launch.conditions"], name, type(name, (Recorded,), {}))
-    for name in ("LaunchConfiguration", "PythonExpression"):
-        setattr(modules["launch.substitutions"], name, type(name, (Substitution,), {}))
+    modules["launch.actions"].DeclareLaunchArgument = type("DeclareLaunchArgument", (Recorded,), {})  # type: ignore[attr-defined]
+    modules["launch.actions"].OpaqueFunction = type("OpaqueFunction", (Recorded,), {})  # type: ignore[attr-defined]
+    modules["launch.substitutions"].LaunchConfiguration = LaunchConfiguration  # type: ignore[attr-defined]
     modules["launch_ros.actions"].Node = type("Node", (Recorded,), {})  # type: ignore[attr-defined]
     modules["ament_index_python.packages"].get_package_share_directory = lambda package: str(share)  # type: ignore[attr-defined]
     return modules
 
 
-def _evaluate(value: Any, arguments: dict[str, str]) -> str:
-    if type(value).__name__ == "LaunchConfiguration":
-        return arguments[value.args[0]]
-    if type(value).__name__ == "PythonExpression":
-        return str(eval("".join(_evaluate(v, arguments) for v in value.args[0])))  # noqa: S307 - our own expression
-    return str(value)
+CASES = [{"sim": "true"}, {"sim": "false"}, {"sim": "false", "config": "robotis_op3"},
+         {"sim": "true", "music": "/songs/x.ogg", "robot": "humanoid20", "n_clusters": "3", "solver": "exact"},
+         {"live": "true"}, {"live": "true", "sim": "false", "input": "USB Audio"}]
 
 
-@pytest.mark.parametrize("sim", [True, False])
-def test_launch_file_starts_the_fixture_graph(sim: bool, monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize("given", CASES)
+def test_launch_file_starts_the_fixture_graph(given: dict[str, str], monkeypatch: pytest.MonkeyPatch) -> None:
     for name, module in _stub_modules(CONFIG.parent).items():
         monkeypatch.setitem(sys.modules, name, module)
     spec = importlib.util.spec_from_file_location("bringup_launch", LAUNCH_FILE)
@@ -62,25 +63,45 @@ def test_launch_file_starts_the_fixture_graph(sim: bool, monkeypatch: pytest.Mon
     launch = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(launch)
     actions = launch.generate_launch_description()
-    declared = {a.args[0]: a.kwargs for a in actions if type(a).__name__ == "Recorded" and a.args}
+    declared = {a.args[0]: a.kwargs for a in actions if type(a).__name__ == "DeclareLaunchArgument"}
     assert set(declared) == set(LAUNCH_ARGUMENTS)
     assert all(kw["description"] for kw in declared.values())
-    arguments = {k: kw["default_value"] for k, kw in declared.items()}
-    arguments["sim"] = "true" if sim else "false"
-    started = []
-    for node in (a for a in actions if type(a).__name__ == "Node"):
-        condition = node.kwargs["condition"]
-        if condition is not None:
-            flag = _evaluate(condition.args[0], arguments) == "true"
-            if flag != (type(condition).__name__ == "IfCondition"):
-                continue
+    arguments = {k: kw["default_value"] for k, kw in declared.items()} | given
+    (opaque,) = [a for a in actions if type(a).__name__ == "OpaqueFunction"]
+    launched = opaque.kwargs["function"](Context(arguments), *opaque.kwargs["args"])
+    started_by_launch = []
+    for node in launched:
         params_file, overrides = node.kwargs["parameters"]
-        line = [node.kwargs["package"], node.kwargs["executable"], node.kwargs["name"], Path(params_file).name]
-        line += sorted(f"{k}:={_evaluate(v, arguments)}" for k, v in overrides.items())
-        started.append(line)
+        started_by_launch.append([node.kwargs["package"], node.kwargs["executable"], node.kwargs["name"], Path(params_file).name]
+                                 + sorted(f"{k}:={ros_value(v)}" for k, v in overrides.items()))
+    if not given.get("music"):
+        given = {**given, "music": str(CONFIG.parent / "songs" / "default.ogg")}
     expected = []
-    for spec_ in nodes(sim):
-        command = command_line(spec_, arguments)
-        overrides = sorted(command[i + 1] for i, part in enumerate(command) if part == "-p")
-        expected.append([spec_.package, spec_.executable, spec_.name, Path(command[command.index("--params-file") + 1]).name] + overrides)
-    assert started == expected
+    for spec_, overrides in started(given):
+        command = command_line(spec_, overrides)
+        expected.append([spec_.package, spec_.executable, spec_.name, Path(command[command.index("--params-file") + 1]).name]
+                        + sorted(command[i + 1] for i, part in enumerate(command) if part == "-p"))
+    assert started_by_launch == expected
+
+
+def test_live_mode_swaps_the_file_nodes_for_the_listening_ones() -> None:
+    file_mode = {s.name for s, _ in started({})}
+    live = {s.name: o for s, o in started({"live": "true", "input": "hw:1"})}
+    assert {"music_analyzer", "music_player", "dance_planner"} <= file_mode
+    assert not {"music_listener", "online_planner"} & file_mode
+    assert set(live) == file_mode - {"music_analyzer", "music_player", "dance_planner"} | {"music_listener", "online_planner"}
+    assert live["music_listener"] == {"input": "hw:1"}
+
+
+def test_empty_arguments_pass_nothing_so_the_config_files_apply() -> None:
+    (driver,) = [o for s, o in started({"sim": "false"}) if s.name == "dynamixel_driver"]
+    assert driver == {}, "port, baud rate and config come from dynamixel_driver.yaml and the driver config"
+    (driver,) = [o for s, o in started({"sim": "false", "config": "robotis_op3", "baudrate": "2000000"}) if s.name == "dynamixel_driver"]
+    assert driver == {"config": "robotis_op3", "baudrate": 2000000}
+
+
+@pytest.mark.parametrize("arguments,message", [({"solver": "fastest"}, "not one of auto"), ({"n_clusters": "many"}, "takes an integer"),
+                                              ({"sim": "true", "nope": "1"}, "unknown launch arguments nope")])
+def test_bad_launch_arguments_are_named(arguments: dict[str, str], message: str) -> None:
+    with pytest.raises(LaunchArgumentError, match=message):
+        started(arguments)

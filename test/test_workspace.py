@@ -1,4 +1,4 @@
-"""The workspace itself: seven valid packages, the generated interfaces, the set-up's promises."""
+"""The workspace itself: eight valid packages, the generated interfaces, the set-up's promises."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import pytest
 from catkin_pkg.package import parse_package
 
 ROOT = Path(__file__).resolve().parent.parent
-PACKAGES = ["dance", "dance_description", "dance_interfaces", "dance_planner", "motion_library", "music_analyzer", "servo_driver"]
+PACKAGES = ["dance", "dance_description", "dance_interfaces", "dance_nodes", "dance_planner", "motion_library", "music_analyzer", "servo_driver"]
 VENV_BIN = Path(sys.prefix) / "bin"
 
 
@@ -26,7 +26,7 @@ def test_package_xml_is_valid_format_3(name: str) -> None:
         assert f"$base/lib/{name}" in (ROOT / "src" / name / "setup.cfg").read_text()
 
 
-def test_colcon_lists_the_seven_packages() -> None:
+def test_colcon_lists_the_eight_packages() -> None:
     listed = subprocess.run([str(VENV_BIN / "colcon"), "list", "--names-only", "--base-paths", "src"], cwd=ROOT,
                             capture_output=True, text=True, check=True).stdout.split()
     assert sorted(listed) == PACKAGES

@@ -14,6 +14,7 @@
   <exec_depend>dance_planner</exec_depend>
   <exec_depend>servo_driver</exec_depend>
   <exec_depend>dance_description</exec_depend>
+  <exec_depend>dance_nodes</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>

@@ -10,8 +10,10 @@ find_package(action_msgs REQUIRED)
 
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/Beat.msg"
+  "msg/BeatPrediction.msg"
   "msg/ClipFeatures.msg"
   "msg/DancePlan.msg"
+  "msg/LiveBar.msg"
   "msg/MusicAnalysis.msg"
   "msg/MusicSegment.msg"
   "msg/PlannedSegment.msg"

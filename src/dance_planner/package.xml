@@ -11,10 +11,13 @@
   <exec_depend>builtin_interfaces</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>trajectory_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>dance_interfaces</exec_depend>
+  <exec_depend>dance_nodes</exec_depend>
   <exec_depend>dance_description</exec_depend>
   <exec_depend>motion_library</exec_depend>
   <exec_depend>music_analyzer</exec_depend>
+  <exec_depend>servo_driver</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
 

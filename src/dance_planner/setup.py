@@ -17,5 +17,6 @@ setup(
     maintainer_email="dance@example.org",
     description="The mapping criteria, exact and fast solvers, baselines, trajectory synthesis; node dance_planner.",
     license="Apache-2.0",
-    entry_points={"console_scripts": ["dance_planner = dance_planner.planner_node:main"]},
+    entry_points={"console_scripts": ["dance_planner = dance_planner.planner_node:main",
+                                      "online_planner = dance_planner.online_planner_node:main"]},
 )

@@ -6,7 +6,7 @@ setup(
     name=package_name,
     version="0.1.0",
     packages=find_packages(exclude=["test"]),
-    package_data={},
+    package_data={"music_analyzer": ["models/*.npz"]},
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
@@ -17,5 +17,6 @@ setup(
     maintainer_email="dance@example.org",
     description="Audio loading, beat and downbeat tracking, the thirty GTZAN features, k-means structure; nodes music_analyzer and music_player.",
     license="Apache-2.0",
-    entry_points={"console_scripts": ["music_analyzer = music_analyzer.analyzer_node:main", "music_player = music_analyzer.player_node:main"]},
+    entry_points={"console_scripts": ["music_analyzer = music_analyzer.analyzer_node:main", "music_player = music_analyzer.player_node:main",
+                                    "music_listener = music_analyzer.listener_node:main"]},
 )

@@ -1,6 +1,4 @@
+# mujoco_sim's parameters: their types, defaults and ranges are its schema (dance_nodes/parameters.py;
+# ros2 param describe /mujoco_sim <name> on a running graph). Set here only what you change.
 mujoco_sim:
-  ros__parameters:
-    robot: humanoid20
-    control_rate: 100.0
-    publish_clock: false      # true: the simulated time on /clock, for nodes run with use_sim_time:=true
-    viewer: false             # MuJoCo's interactive viewer (needs a display)
+  ros__parameters: {}

@@ -12,14 +12,11 @@ from pathlib import Path
 
 import yaml
 
+from dance.errors import CalibrationError
 from dance.graph import CONFIG
 
 CONFIG_FILE = CONFIG / "music_player.yaml"
 LINE = re.compile(r"^(\s*latency_offset:\s*)([^\s#]+)(.*)$", re.MULTILINE)
-
-
-class CalibrationError(RuntimeError):
-    pass
 
 
 def read_latency_offset(path: Path = CONFIG_FILE) -> float:

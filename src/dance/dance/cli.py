@@ -12,12 +12,10 @@ from pathlib import Path
 from typing import Any
 
 from dance import DEFAULT_SONG
+from dance.errors import CliError
+from dance_nodes.parameters import DANCE_PLANNER, DYNAMIXEL_DRIVER, MUSIC_ANALYZER, ROBOT
 
 EXIT_OK, EXIT_ERROR, EXIT_USAGE = 0, 1, 2
-
-
-class CliError(Exception):
-    pass
 
 
 def _progress(label: str) -> Callable[[float], None]:
@@ -124,23 +122,29 @@ def cmd_clips(args: argparse.Namespace) -> int:
 
 
 def cmd_import_bvh(args: argparse.Namespace) -> int:
-    import yaml
+    import numpy as np
 
     from dance_description import load_robot
-    from motion_library.bvh import import_bvh
-    from motion_library.clip import clip_to_dict
+    from motion_library.mocap.importer import Importer
 
-    robot = load_robot(args.robot)
-    out = Path(args.out)
-    name = out.stem if out.suffix == ".yaml" else None
-    clip, info = import_bvh(args.file, robot, name=name, bpm=args.bpm, beats=args.beats, scheme=args.scheme)
-    path = out if out.suffix == ".yaml" else out / f"{clip.name}.yaml"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(f"# imported by dance import-bvh from {Path(args.file).name}\n"
-                    + yaml.safe_dump(clip_to_dict(clip, robot.joints), sort_keys=False, default_flow_style=None, width=200))
-    print(f"{path}: {info['beats']} beats at {info['tempo_bpm']} BPM (tempo from the {info['bpm_from']}), "
-          f"{info['scheme']} skeleton, {info['clamped_values']} values clamped to the joint limits")
-    return EXIT_OK
+    if args.name and len(args.files) > 1:
+        raise CliError("--name names the clips of one file; give one FILE or leave --name out")
+    importer = Importer(load_robot(args.robot))
+    reports = []
+    for file in args.files:
+        _, report = importer.run(file, Path(args.out), bpm=args.bpm, mapping=args.map, bars_per_clip=args.bars,
+                                 name=args.name, progress=print)
+        reports.append(report.to_dict())
+        kept = report.written
+        print(f"{file}: {len(kept)} of {len(report.clips)} clips written to {args.out}, "
+              f"{sum(c.bars[1] - c.bars[0] + 1 for c in kept)} of {report.bars} bars; "
+              + (f"mean direction error {np.mean([c.direction_error_deg for c in kept]):.1f} deg "
+                 f"({np.mean([c.first_direction_error_deg for c in kept]):.1f} deg before the physics retries, "
+                 f"{np.mean([c.rest_direction_error_deg for c in kept]):.1f} deg standing still)" if kept else "none passed"))
+    if args.json:
+        Path(args.json).write_text(json.dumps({"imports": reports}, indent=1) + "\n")
+        print(f"report JSON: {args.json}")
+    return EXIT_OK if all(r["clips_written"] for r in reports) else EXIT_ERROR
 
 
 def cmd_plan(args: argparse.Namespace) -> int:
@@ -171,24 +175,21 @@ def cmd_plan(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _backend(args: argparse.Namespace, library: Any) -> Any:
-    """MuJoCo, or with --port the Dynamixel servos (connected and set up; the port's errors are CliErrors)."""
+def _backend(args: argparse.Namespace, library: Any, realtime: bool = False) -> Any:
+    """MuJoCo (paced to the wall clock when ``realtime``), or with --port the Dynamixel servos
+    (connected and set up)."""
     if not args.port:
         from servo_driver.mujoco_backend import MujocoBackend
 
-        sim = MujocoBackend(robot=library.robot)
+        sim = MujocoBackend(robot=library.robot, realtime=realtime)
         sim.connect()
         return sim
-    from servo_driver.backend import BackendError
-    from servo_driver.dynamixel.backend_p1 import make_backend
+    from servo_driver.dynamixel.backend import DynamixelBackend
     from servo_driver.dynamixel.config import load_bus_config
 
-    try:
-        backend = make_backend(library.robot, load_bus_config(args.config, port=args.port, baudrate=args.baudrate))
-        backend.connect()
-        backend.configure()
-    except BackendError as error:
-        raise CliError(str(error)) from None
+    backend = DynamixelBackend(library.robot, load_bus_config(args.config, port=args.port, baudrate=args.baudrate))
+    backend.connect()
+    backend.configure()
     for warning in backend.warnings:
         _say(f"warning: {warning}")
     return backend
@@ -219,8 +220,17 @@ def _analysis_and_library(args: argparse.Namespace) -> tuple[Any, Any]:
         return analysis, library.result()
 
 
+def _reference_beats(args: argparse.Namespace) -> Any:
+    if not getattr(args, "reference_beats", None):
+        return None
+    from music_analyzer.reference import load_reference_beats
+
+    return load_reference_beats(args.reference_beats).beats
+
+
 def cmd_perform(args: argparse.Namespace) -> int:
     started = time.perf_counter()
+    reference = _reference_beats(args)
     analysis, library = _analysis_and_library(args)
     from dance.perform import perform, write_report
     plan = _plan(args, analysis, library)
@@ -230,7 +240,8 @@ def cmd_perform(args: argparse.Namespace) -> int:
     _say(f"plan: {plan.solver}, E = {plan.score:.3f}; performing {seconds:.0f} s {where}")
     try:
         performance = perform(analysis, plan, library, backend, Path(args.video) if args.video else None,
-                              _progress("dancing"), _latency_offset(args), args.duration)
+                              _progress("dancing"), _latency_offset(args), args.duration, reference,
+                              torque_off_at_rest=bool(args.port))
     finally:
         backend.close()
     report = performance.report
@@ -239,6 +250,11 @@ def cmd_perform(args: argparse.Namespace) -> int:
           f"{offsets['median']} ms p95 {offsets['p95']} ms, "
           f"limit violations {report['limit_violations']}, peak speed {report['peak_speed_ratio']:.0%} of no-load, "
           f"tracking RMSE {report['tracking_rmse_rad']:.3f} rad ({time.perf_counter() - started:.1f} s)")
+    truth = report["reference"]
+    if truth is not None:
+        median = "n/a" if truth["beat_offset_ms"]["median"] is None else f"{truth['beat_offset_ms']['median']:.0f}"
+        print(f"against the reference beats ({truth['beats']}): bas {truth['bas']:.3f} (chance {truth['bas_chance']:.3f}), "
+              f"beat offset median {median} ms, hit rate {truth['hit_rate']:.0%}")
     for fault in report["faults"]:
         print(f"fault: {fault}", file=sys.stderr)
     if args.report:
@@ -259,6 +275,52 @@ def cmd_perform(args: argparse.Namespace) -> int:
     return EXIT_ERROR if performance.stopped else EXIT_OK
 
 
+def cmd_live(args: argparse.Namespace) -> int:
+    reference = _reference_beats(args)
+    library = _library(args)
+    from dance.live import dance_live, live_report
+    from music_analyzer.live.audio_input import open_input
+
+    backend = _backend(args, library, realtime=True)  # the music plays in real time
+    try:
+        audio = open_input(args.input, clock=backend.now)
+        where = f"on the servos at {args.port}" if args.port else "in MuJoCo"
+        _say(f"listening to {audio.name}, dancing {where}")
+        run = dance_live(audio, library, backend, args.duration)
+        if args.port:
+            from servo_driver.controller import ControlLoop, rest_and_torque_off
+            from servo_driver.executor import TrajectoryExecutor
+
+            executor = TrajectoryExecutor(library.robot.joints, initial=backend.read_states().position)
+            rest_and_torque_off(ControlLoop(backend, executor), library.robot, backend.now,
+                                lambda dt: backend.wait_until(backend.now() + dt))
+    finally:
+        backend.close()
+    report = live_report(run, library, reference)
+    lead = report["lead_ms"]
+    print(f"{audio.name}: fell {report['fell']}, {report['predicted_beats']} beats predicted"
+          + (f", lead median {lead['median']:.0f} ms (min {lead['min']:.0f} ms)" if lead["median"] is not None else "")
+          + f", {report['bars_heard']} bars heard, clips: {', '.join(report['clips']) or 'none'}")
+    truth = report["reference"]
+    if truth is not None:
+        motion = (truth.get("motion_offset_ms") or {}).get("median")
+        print(f"against the reference beats: locked in at {truth['lock_in_s']} s, beat F {truth['f_measure']:.3f} after it, "
+              f"motion beat offset median {'n/a' if motion is None else f'{motion:.0f} ms'}")
+    for fault in report["faults"]:
+        print(f"fault: {fault}", file=sys.stderr)
+    if report["input_error"]:
+        print(f"input: {report['input_error']}", file=sys.stderr)
+    if args.report:
+        Path(args.report).write_text(json.dumps(report, indent=1) + "\n")
+        print(f"report: {args.report}")
+    if args.bag:
+        from dance.bag import write_live_bag
+
+        write_live_bag(Path(args.bag), run, library.robot.joints.names)
+        print(f"bag: {args.bag}")
+    return EXIT_ERROR if run.fell or report["input_error"] else EXIT_OK
+
+
 def cmd_calibrate(args: argparse.Namespace) -> int:
     from dance.calibration import CONFIG_FILE, write_latency_offset
     from dance.perform import perform
@@ -271,7 +333,8 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
     _say(f"calibrating {where}: dancing the first {args.duration:.0f} s of {Path(analysis.audio).name} and "
          "comparing commanded with measured motion beats")
     try:
-        report = perform(analysis, plan, library, backend, progress=_progress("calibrating"), duration=args.duration).report
+        report = perform(analysis, plan, library, backend, progress=_progress("calibrating"), duration=args.duration,
+                         torque_off_at_rest=bool(args.port)).report
     finally:
         backend.close()
     if report["lag_ms"] is None:
@@ -296,11 +359,16 @@ def cmd_demo(args: argparse.Namespace) -> int:
 
 
 def cmd_experiment(args: argparse.Namespace) -> int:
-    from dance.experiment import evaluation_songs, markdown, run, write
+    from dance.experiment import corpus_songs, evaluation_songs, markdown, run, write
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     songs = [Path(s) for s in args.songs] if args.songs else [DEFAULT_SONG, *evaluation_songs(out / "songs")]
+    if args.corpus:
+        try:
+            songs += corpus_songs(Path(args.corpus), args.corpus_songs)
+        except FileNotFoundError as error:
+            raise CliError(str(error)) from None
     for song in songs:
         if not song.is_file():
             raise CliError(f"{song}: no such song")
@@ -342,16 +410,17 @@ def parser() -> argparse.ArgumentParser:
     def song_args(p: argparse.ArgumentParser, song: bool = True) -> None:
         if song:
             p.add_argument("song", nargs="?", default=str(DEFAULT_SONG), help="audio file (default: the bundled song)")
-        p.add_argument("--clusters", type=int, default=0, metavar="N", help="structure clusters (0: automatic)")
+        p.add_argument("--clusters", type=int, default=MUSIC_ANALYZER["n_clusters"].default, metavar="N",
+                       help="structure clusters (0: automatic)")
 
     def plan_args(p: argparse.ArgumentParser) -> None:
         p.add_argument("--analysis", metavar="A.json", help="reuse an analysis JSON instead of analysing the song")
-        p.add_argument("--solver", default="auto", choices=["auto", "exact", "exhaustive", "genetic"])
+        p.add_argument("--solver", default=DANCE_PLANNER["solver"].default, choices=DANCE_PLANNER["solver"].choices)
         p.add_argument("--baseline", choices=["lowest", "random", "beat-intensity"], help="plan a baseline instead")
         p.add_argument("--weights", metavar="W", help="criterion weights, e.g. beat=1,repetition=1,intensity=1,transition=1,connectivity=1")
         p.add_argument("--seed", type=int, default=0, help="seed of the random baseline and the genetic solver")
-        p.add_argument("--robot", default="humanoid20", help="robot description name or folder")
-        p.add_argument("--clips", action="append", metavar="DIR", help="clip library folder (repeatable; default: the bundled library)")
+        p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
+        p.add_argument("--clips", action="append", metavar="DIR", help="clip folder, or a bundled section: composed, mocap (repeatable; default: both sections)")
         p.add_argument("--motion-graph", type=int, default=0, metavar="N",
                        help="also offer N clips composed on the motion graph (bar-long pieces joined where poses and velocities meet)")
 
@@ -366,17 +435,20 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--plot", metavar="OUT.png", help="the intensity/span/density spread")
     p.add_argument("--check", action="store_true", help="physical feasibility of every clip in MuJoCo")
     p.add_argument("--only", action="append", metavar="CLIP", help="check only these clips (repeatable)")
-    p.add_argument("--robot", default="humanoid20")
+    p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
     p.add_argument("--clips", action="append", metavar="DIR")
     p.set_defaults(func=cmd_clips)
 
-    p = sub.add_parser("import-bvh", help="retarget a BVH motion to the robot and write a clip")
-    p.add_argument("file", help="the BVH file")
-    p.add_argument("--out", required=True, metavar="CLIP", help="the clip file (.yaml) or a folder for it")
+    p = sub.add_parser("import-bvh", help="retarget BVH dance takes to the robot: clips of whole bars that pass the physics check")
+    p.add_argument("files", nargs="+", metavar="FILE", help="BVH takes")
+    p.add_argument("--out", required=True, metavar="FOLDER", help="the folder the clips (.yaml) are written to")
+    p.add_argument("--map", metavar="MAP.yaml", help="landmark: joint name, for a skeleton whose names and shape are not recognised")
     p.add_argument("--bpm", type=float, help="the motion's tempo (default: from its kinematic beats)")
-    p.add_argument("--beats", type=int, default=16, help="beats to keep (default 16)")
-    p.add_argument("--scheme", choices=["mixamo", "cmu", "biovision"], help="skeleton naming (default: detected)")
-    p.add_argument("--robot", default="humanoid20")
+    p.add_argument("--bars", type=int, default=4, choices=range(1, 9), metavar="1..8",
+                   help="bars of four beats per clip (default 4: sixteen beats)")
+    p.add_argument("--name", help="the clips' name stem (default: the file's stem)")
+    p.add_argument("--json", metavar="REPORT", help="write the import report (per clip: attempt, direction error) as JSON")
+    p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
     p.set_defaults(func=cmd_import_bvh)
 
     p = sub.add_parser("plan", help="choose clips for every segment and synthesise the trajectory")
@@ -387,9 +459,10 @@ def parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_plan)
 
     def backend_args(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--sim", action="store_true", default=True, help="perform in MuJoCo (default)")
-        p.add_argument("--port", metavar="DEV", help="perform on Dynamixel servos at this serial port")
-        p.add_argument("--config", default="humanoid20_dynamixel", help="driver config with --port: a file or a shipped name")
+        where = p.add_mutually_exclusive_group()
+        where.add_argument("--sim", dest="port", action="store_const", const=None, help="perform in MuJoCo (the default)")
+        where.add_argument("--port", metavar="DEV", help="perform on Dynamixel servos at this serial port")
+        p.add_argument("--config", default=DYNAMIXEL_DRIVER["config"].default, help="driver config with --port: a file or a shipped name")
         p.add_argument("--baudrate", type=int, help="with --port: override the config's baud rate")
 
     def perform_args(p: argparse.ArgumentParser) -> None:
@@ -401,12 +474,27 @@ def parser() -> argparse.ArgumentParser:
         p.add_argument("--duration", type=float, metavar="S", help="dance only the first S seconds of the song")
         p.add_argument("--latency-offset", type=float, metavar="S",
                        help="s the audio lags behind the servos (default: music_player.yaml's, written by dance calibrate)")
+        p.add_argument("--reference-beats", metavar="FILE",
+                       help="the song's true beats (.beats/.txt: time [bar position] a line; or a corpus .json): "
+                            "the report measures the dance against them too")
 
     p = sub.add_parser("perform", help="analyse, plan and dance a song in MuJoCo or on Dynamixel servos")
     song_args(p)
     perform_args(p)
     p.add_argument("--video", metavar="OUT.mp4", help="render the simulated robot with the song as audio")
     p.set_defaults(func=cmd_perform)
+
+    p = sub.add_parser("live", help="dance to music as it is heard: a sound device, or a file played at real-time speed")
+    p.add_argument("--input", default="default", metavar="DEV|FILE",
+                   help="a sound device (name or index; default: the default input) or an audio file played in real time")
+    p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
+    p.add_argument("--clips", action="append", metavar="DIR", help="clip folder, or a bundled section: composed, mocap (repeatable)")
+    backend_args(p)
+    p.add_argument("--duration", type=float, metavar="S", help="stop listening after S seconds")
+    p.add_argument("--report", metavar="OUT.json")
+    p.add_argument("--bag", metavar="OUT", help="a rosbag2 (MCAP) folder: /joint_states and /music/beat_prediction")
+    p.add_argument("--reference-beats", metavar="FILE", help="the input file's true beats: the report scores the dance against them")
+    p.set_defaults(func=cmd_live)
 
     p = sub.add_parser("calibrate", help="measure the backend's motion lag and write latency_offset into the config")
     song_args(p)
@@ -420,15 +508,17 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("songs", nargs="*", help="songs (default: the bundled song and the ten rendered MIDI evaluation songs)")
     p.add_argument("--out", default="experiment-output", help="output folder (default: experiment-output)")
     p.add_argument("--fresh", action="store_true", help="dance every song again (default: reuse OUT/rows of unchanged songs)")
+    p.add_argument("--corpus", metavar="DIR", help="also dance held-out songs of the evaluation corpus built here")
+    p.add_argument("--corpus-songs", type=int, default=12, metavar="N", help="how many of them (default 12)")
     p.add_argument("--latency-offset", type=float, metavar="S", help="default: music_player.yaml's, written by dance calibrate")
-    p.add_argument("--robot", default="humanoid20")
+    p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
     p.add_argument("--clips", action="append", metavar="DIR")
     p.set_defaults(func=cmd_experiment)
 
     p = sub.add_parser("emulate-bus", help="a Dynamixel bus emulator on a pseudo-terminal; prints its device path")
-    p.add_argument("--config", default="humanoid20_dynamixel", help="driver config: a file or a shipped name")
+    p.add_argument("--config", default=DYNAMIXEL_DRIVER["config"].default, help="driver config: a file or a shipped name")
     p.add_argument("--baudrate", type=int, help="override the config's baud rate")
-    p.add_argument("--robot", default="humanoid20")
+    p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
     p.set_defaults(func=cmd_emulate_bus)
 
     p = sub.add_parser("demo", help="perform the bundled song in MuJoCo: video, timeline and report")
@@ -441,17 +531,16 @@ def parser() -> argparse.ArgumentParser:
 
 
 def _user_errors() -> tuple[type[Exception], ...]:
-    """The errors that are the user's input, said in one line. Imported when one is raised (their
-    modules are loaded by then), so that a command starts without importing every package."""
-    from dance.bag import BagError
-    from dance.calibration import CalibrationError
-    from dance.video import VideoError
-    from dance_description import RobotError
-    from dance_planner.problem import PlanningError
-    from motion_library.clip import ClipError
+    """The errors that are the user's input, said in one line: every package's base class, from
+    modules that import nothing, so a command starts without loading the others."""
+    from dance.errors import DanceError
+    from dance_description.errors import RobotError
+    from dance_planner.errors import PlanningError
+    from motion_library.errors import MotionLibraryError
     from music_analyzer.errors import AnalysisError
+    from servo_driver.errors import ServoDriverError, TrajectoryRejected
 
-    return (AnalysisError, ClipError, PlanningError, RobotError, CliError, CalibrationError, VideoError, BagError)
+    return (DanceError, RobotError, PlanningError, MotionLibraryError, AnalysisError, ServoDriverError, TrajectoryRejected)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -461,20 +550,18 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser().print_help()
         return EXIT_USAGE
+    user_errors = _user_errors()
     try:
         return int(args.func(args))
-    except Exception as error:
-        if not isinstance(error, _user_errors()):
-            raise
+    except BrokenPipeError:  # the reader went away (dance plan | head): stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
+    except user_errors as error:
         print(f"dance {args.command}: error: {error}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:
         print(f"dance {args.command}: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:  # the reader went away (dance plan | head): stop quietly
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return EXIT_OK
-
 
 if __name__ == "__main__":
     raise SystemExit(main())

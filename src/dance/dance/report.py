@@ -11,9 +11,16 @@ sweeps across two beats accents only one of them), as the distance from the musi
 nearest measured motion beat. The fraction of accented beats is reported beside it. The lag is
 the median of measured minus commanded motion beat over the accented beats: what `dance
 calibrate` compensates.
+
+Against reference beats (the truth of the song, ``against_reference``), every reference beat of
+the danced span counts: bas, the offset to the nearest measured motion beat (median, p95), the
+hit rate (a motion beat within HIT_WINDOW), and bas's chance level: the same motion beats
+shifted by a random fraction of a beat, the mean over CHANCE_DRAWS shifts.
 """
 
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 
@@ -45,3 +52,24 @@ def sync_offsets(music_beats: np.ndarray, commanded_beats: np.ndarray, measured_
     beats, commanded = music_beats[accented], commanded[accented]
     measured = _nearest(beats, measured_beats)
     return measured - beats, measured - commanded
+
+
+HIT_WINDOW = 0.07  # s, mir_eval's F-measure window
+CHANCE_DRAWS = 200
+
+
+def against_reference(reference: np.ndarray, start: float, end: float, measured_beats: np.ndarray,
+                      seed: int = 0) -> dict[str, Any]:
+    """bas, offsets, hit rate and bas's chance level of the measured motion against the reference
+    beats in [start, end) (s, music time)."""
+    beats = reference[(reference >= start) & (reference < end)]
+    bas, offsets = beat_alignment(beats, measured_beats)
+    abs_ms = np.abs(offsets) * 1000.0
+    period = float(np.median(np.diff(reference))) if reference.size > 1 else 0.5
+    rng = np.random.default_rng(seed)
+    chance = [beat_alignment(beats, measured_beats + rng.uniform(-period / 2, period / 2))[0] for _ in range(CHANCE_DRAWS)]
+    finite = abs_ms[np.isfinite(abs_ms)]
+    return {"beats": int(beats.size), "bas": float(bas), "bas_chance": float(np.mean(chance)) if beats.size else 0.0,
+            "beat_offset_ms": {"median": float(np.median(finite)) if finite.size else None,
+                               "p95": float(np.percentile(finite, 95)) if finite.size else None},
+            "hit_rate": float(np.mean(abs_ms <= HIT_WINDOW * 1000.0)) if beats.size else 0.0}

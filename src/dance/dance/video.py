@@ -5,28 +5,31 @@ from __future__ import annotations
 import shutil
 import subprocess
 from pathlib import Path
+from typing import Any
 
-from servo_driver.mujoco_backend import MujocoBackend
+from dance.errors import VideoError
+from servo_driver.backend import Backend
 
 VIDEO_FPS = 30
 VIDEO_SIZE = (640, 360)
 
 
-class VideoError(RuntimeError):
-    pass
-
-
 class VideoWriter:
     """Call with the backend's time every control tick; frames are taken at VIDEO_FPS."""
 
-    def __init__(self, path: Path, backend: MujocoBackend, audio: str, audio_offset: float) -> None:
+    def __init__(self, path: Path, backend: Backend, audio: str, audio_offset: float) -> None:
         import mujoco
 
+        scene = backend.scene()
+        if scene is None:
+            raise VideoError("--video renders the simulated robot: the backend has no scene (perform without --port)")
+        parts: Any = scene  # MuJoCo's (MjModel, MjData)
+        model, self.data = parts[0], parts[1]
         ffmpeg = shutil.which("ffmpeg")
         if ffmpeg is None:
             raise VideoError("--video needs ffmpeg (Debian package ffmpeg)")
         width, height = VIDEO_SIZE
-        self.renderer = mujoco.Renderer(backend.model, height=height, width=width)
+        self.renderer = mujoco.Renderer(model, height=height, width=width)
         self.backend = backend
         self.next_frame = backend.now()
         command = [ffmpeg, "-v", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{width}x{height}",
@@ -39,7 +42,7 @@ class VideoWriter:
         import mujoco
 
         while t >= self.next_frame:
-            self.renderer.update_scene(self.backend.data, camera="front")
+            self.renderer.update_scene(self.data, camera="front")
             for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION, mujoco.mjtRndFlag.mjRND_SKYBOX):
                 self.renderer.scene.flags[flag] = False  # 3.5x faster in software (OSMesa) rendering
             assert self.process.stdin is not None

@@ -24,7 +24,7 @@ def test_calibration_brings_the_beat_offsets_within_target(tmp_path: Path) -> No
     assert result.returncode == 0, result.stderr
     offset = read_latency_offset(config)
     assert -0.08 < offset < -0.005, f"MuJoCo's position actuators lag their command: {result.stdout}"
-    assert "audio_output" in config.read_text() and "written by dance calibrate" in config.read_text(), "comments kept"
+    assert "ros2 param describe" in config.read_text() and "written by dance calibrate" in config.read_text(), "comments kept"
 
     before, after = tmp_path / "before.json", tmp_path / "after.json"
     assert run("perform", str(SONG), "--latency-offset", "0", "--report", str(before)).returncode == 0
@@ -37,7 +37,6 @@ def test_calibration_brings_the_beat_offsets_within_target(tmp_path: Path) -> No
 
 
 def test_perform_on_dynamixel_servos_through_the_bus_emulator(tmp_path: Path) -> None:
-    from servo_driver.dynamixel import control_table as ct
     from servo_driver.dynamixel.config import load_bus_config
     from servo_driver.dynamixel.emulator import BusEmulator
 
@@ -46,7 +45,7 @@ def test_perform_on_dynamixel_servos_through_the_bus_emulator(tmp_path: Path) ->
     with BusEmulator({s.id: s.model for s in config.servos}, baudrate=config.baudrate) as bus:
         result = run("perform", str(SONG), "--port", bus.device, "--duration", "5", "--report", str(report))
         goals = bus.goals(1)
-        torque = bus.register(1, ct.TORQUE_ENABLE)
+        torque = bus.register(1, "torque_enable")
     assert result.returncode == 0, result.stderr
     data = json.loads(report.read_text())
     assert data["backend"] == "dynamixel" and data["faults"] == [] and data["limit_violations"] == 0

@@ -16,6 +16,7 @@ from dance_planner.problem import CRITERIA
 from motion_library.clip import Clip
 from motion_library.features import MotionFeatures
 from motion_library.library import ClipEntry
+from servo_driver.trajectory import Trajectory
 
 SAMPLES_PER_BEAT = 8
 
@@ -53,6 +54,17 @@ def trajectory_msg(plan: Plan, music_start: float, rate_hz: float) -> JointTraje
     t0 = s.times[0]
     for t, q, v in zip(s.times[::step], s.positions[::step], s.velocities[::step]):
         msg.points.append(JointTrajectoryPoint(positions=q.tolist(), velocities=v.tolist(), time_from_start=duration(t - t0)))
+    return msg
+
+
+def joint_trajectory_msg(trajectory: Trajectory) -> JointTrajectory:
+    """``trajectory`` as a message; header stamp = its start time."""
+    msg = JointTrajectory(joint_names=list(trajectory.joint_names))
+    msg.header.stamp = stamp(trajectory.start_time)
+    velocities = trajectory.velocities
+    for i, (t, q) in enumerate(zip(trajectory.times, trajectory.positions)):
+        v = velocities[i].tolist() if velocities is not None else []
+        msg.points.append(JointTrajectoryPoint(positions=q.tolist(), velocities=v, time_from_start=duration(float(t))))
     return msg
 
 

@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from dance_interfaces.msg import BeatPrediction as BeatPredictionMsg
+from dance_interfaces.msg import LiveBar as LiveBarMsg
 from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
 from dance_interfaces.msg import MusicSegment
 from music_analyzer.analysis import MusicAnalysis, Segment
+from music_analyzer.live.tracker import BeatPrediction, LiveBar
 
 
 def to_msg(analysis: MusicAnalysis) -> MusicAnalysisMsg:
@@ -50,3 +53,26 @@ def from_msg(msg: MusicAnalysisMsg) -> MusicAnalysis:
             for s in msg.segments
         ],
     )
+
+
+def prediction_msg(prediction: BeatPrediction, stamp_ns: int, issued_ns: int) -> BeatPredictionMsg:
+    """/music/beat_prediction: ``prediction`` with its beat time and issue time on a clock (ns)."""
+    from rclpy.time import Time
+
+    msg = BeatPredictionMsg(index=prediction.index, bar_position=prediction.bar_position,
+                            beats_per_bar=prediction.beats_per_bar, tempo_bpm=prediction.tempo_bpm,
+                            confidence=prediction.confidence, has_beat=prediction.has_beat)
+    msg.header.stamp = Time(nanoseconds=stamp_ns).to_msg()
+    msg.issued = Time(nanoseconds=issued_ns).to_msg()
+    return msg
+
+
+def bar_msg(bar: LiveBar, start_ns: int, end_ns: int) -> LiveBarMsg:
+    """/music/live_bar: ``bar`` with its bar lines on a clock (ns)."""
+    from rclpy.time import Time
+
+    msg = LiveBarMsg(beats=bar.beats, tempo_bpm=bar.tempo_bpm, features=[float(v) for v in bar.features],
+                     loudness_db=bar.loudness_db, onsets_per_second=bar.onsets_per_second)
+    msg.header.stamp = Time(nanoseconds=start_ns).to_msg()
+    msg.end = Time(nanoseconds=end_ns).to_msg()
+    return msg

@@ -1,0 +1,133 @@
+"""The online tracker on the evaluation corpus (music this project did not write), each song
+streamed through it block by block (unpaced: the tracker sees exactly what it would in real
+time, only sooner). Per song: lock-in (the first final prediction within 50 ms of a true beat,
+s after the music starts) and beat F-measure of the predictions after lock-in. Beside it:
+madmom's online beat tracker (RNN online + forward DBN) when installed, and chance (a beat
+grid at the true median tempo with a random phase). Prints a Markdown table and one JSON line.
+
+    .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom] [--limit N] [--json OUT]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from peers import load_madmom  # noqa: E402
+
+from music_analyzer.audio import load_audio  # noqa: E402
+from music_analyzer.beat_features import SR  # noqa: E402
+from music_analyzer.corpus.build import load  # noqa: E402
+from music_analyzer.corpus.split import is_validation  # noqa: E402
+from music_analyzer.live.audio_input import BLOCK  # noqa: E402
+from music_analyzer.live.tracker import BeatPrediction, OnlineBeatTracker  # noqa: E402
+
+LOCK_WINDOW = 0.05
+TARGETS = {"lock_in_s_median": 5.0, "f_after_lock": 0.80, "lead_ms_min": 100.0}
+
+
+def scored(predicted: np.ndarray, truth: np.ndarray) -> dict:
+    import mir_eval
+
+    near = [t for t in predicted if np.min(np.abs(truth - t)) <= LOCK_WINDOW]
+    if not near:
+        return {"lock_in_s": None, "f_after_lock": 0.0}
+    lock = float(near[0])
+    after = truth[truth >= lock - LOCK_WINDOW]
+    f = float(mir_eval.beat.f_measure(after, predicted[predicted >= lock - LOCK_WINDOW])) if after.size else 0.0
+    return {"lock_in_s": round(lock, 3), "f_after_lock": round(f, 3)}
+
+
+def ours(y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The final predictions' times and their leads."""
+    tracker = OnlineBeatTracker()
+    last: dict[int, BeatPrediction] = {}
+    for first in range(0, y.size, BLOCK):
+        for event in tracker.push(y[first: first + BLOCK]):
+            if isinstance(event, BeatPrediction):
+                last[event.index] = event
+    beats = [last[i] for i in sorted(last) if last[i].has_beat]
+    return np.array([b.time for b in beats]), np.array([b.time - b.issued for b in beats])
+
+
+def madmom_online(path: Path) -> np.ndarray:
+    load_madmom()
+    from madmom.features.beats import DBNBeatTrackingProcessor, RNNBeatProcessor
+
+    activations = RNNBeatProcessor(online=True)(str(path))
+    return np.asarray(DBNBeatTrackingProcessor(fps=100, online=True)(activations))
+
+
+def chance(truth: np.ndarray, rng: np.random.Generator, end: float) -> np.ndarray:
+    period = float(np.median(np.diff(truth)))
+    return np.arange(rng.uniform(0, period), end, period)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
+    parser.add_argument("--part", choices=("dev", "heldout"), default="heldout")
+    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
+    parser.add_argument("--peers", default="", help="madmom (empty: none)")
+    parser.add_argument("--limit", type=int)
+    parser.add_argument("--json", type=Path)
+    args = parser.parse_args()
+    peers = [p for p in args.peers.split(",") if p]
+    if "madmom" in peers and load_madmom() is None:
+        parser.error("--peers madmom: madmom is not installed (pip install -r bench/requirements-peers.txt)")
+    items = [(item, truth) for item, truth in load(args.corpus, args.part)
+             if truth.beats.size >= 8 and (not args.validation or is_validation(item.origin))][: args.limit]
+    rng = np.random.default_rng(0)
+    rows, leads, seconds, cpu = [], [], 0.0, 0.0
+    for item, truth in items:
+        path = args.corpus / item.audio
+        y = load_audio(path, SR)
+        started = time.process_time()
+        predicted, lead = ours(y)
+        cpu += time.process_time() - started
+        seconds += y.size / SR
+        leads.append(lead.min() if lead.size else np.nan)
+        row = {"song": item.id, "source": item.source, "ours": scored(predicted, truth.beats),
+               "chance": scored(chance(truth.beats, rng, y.size / SR), truth.beats)}
+        for p in peers:
+            row[p] = scored(madmom_online(path), truth.beats)
+        rows.append(row)
+        print(f"{item.id}: " + " ".join(f"{w} lock {row[w]['lock_in_s']} F {row[w]['f_after_lock']:.2f}"
+                                        for w in ["ours", *peers, "chance"]), file=sys.stderr, flush=True)
+    who = ["ours", *peers, "chance"]
+
+    def summary(selected: list[dict], w: str) -> dict:
+        locks = [r[w]["lock_in_s"] for r in selected]
+        found = [t for t in locks if t is not None]
+        return {"lock_in_s_median": round(float(np.median([t if t is not None else np.inf for t in locks])), 2) if locks else None,
+                "locked_share": round(len(found) / max(len(locks), 1), 3),
+                "f_after_lock": round(float(np.mean([r[w]["f_after_lock"] for r in selected])), 3) if selected else None}
+
+    sources = sorted({r["source"] for r in rows})
+    result = {"benchmark": "live_beat_evaluation", "part": args.part, "songs": len(rows), "targets": TARGETS,
+              "mean": {w: summary(rows, w) for w in who},
+              "by_source": {s: {w: summary([r for r in rows if r["source"] == s], w) for w in who} for s in sources},
+              "lead_ms_min": round(float(np.nanmin(leads)) * 1000, 1) if leads else None,
+              "cpu_share_of_one_core": round(cpu / max(seconds, 1e-9), 3), "rows": rows}
+    lines = ["| tracker | songs | lock-in median (s) | locked | beat F after lock-in |", "|---|---|---|---|---|"]
+    for w in who:
+        for s in [*sources, "all"]:
+            m = result["mean"][w] if s == "all" else result["by_source"][s][w]
+            n = len(rows) if s == "all" else sum(1 for r in rows if r["source"] == s)
+            lines.append(f"| {w} ({s}) | {n} | {m['lock_in_s_median']} | {m['locked_share']:.2f} | {m['f_after_lock']:.2f} |")
+    print("\n".join(lines))
+    text = json.dumps(result)
+    if args.json:
+        args.json.write_text(text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()

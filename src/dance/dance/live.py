@@ -1,0 +1,210 @@
+"""``dance live``: dance to music as it is heard, without ROS.
+
+Three threads: the input's (blocks of samples, stamped on the backend's clock), a worker (the
+online tracker and the online choreographer: it hears each block, and hands each new
+trajectory to the executor), and the control loop (this thread: the executor's safe goal to the
+backend every period). The worker and the control loop share the executor under a lock held
+only to submit or to step, so a slow block or a slow choice delays the dance's next bar, never
+a control tick. Music time is the backend's clock less the instant the input's first sample
+played (a file's time zero).
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from dance_planner.online import OnlineChoreographer
+from motion_library.features import motion_beat_times
+from motion_library.library import MotionLibrary
+from music_analyzer.beat_features import SR
+from music_analyzer.live.audio_input import AudioInput
+from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker
+from servo_driver.backend import Backend
+from servo_driver.controller import ControlLoop, execute, slow_move
+from servo_driver.executor import TrajectoryExecutor
+
+CONTROL_RATE = 100.0
+AT_REST = 0.05  # rad: further than this from rest, the robot first moves there slowly
+SETTLE = 1.0  # s danced on after the input ends (the last bar's move to rest)
+LOCK_WINDOW = 0.05  # s: a prediction within this of a true beat has locked in
+
+
+@dataclass
+class LiveRun:
+    """What happened: every prediction, the bars heard, the commands and measurements."""
+
+    input_name: str
+    start: float  # the backend clock's time of the input's first sample
+    predictions: list[BeatPrediction] = field(default_factory=list)  # times in music time
+    bars: list[LiveBar] = field(default_factory=list)
+    times: np.ndarray = field(default_factory=lambda: np.zeros(0))  # music time of each control tick
+    commanded: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    measured: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    faults: list[str] = field(default_factory=list)
+    fell: bool = False
+    late_blocks: int = 0  # blocks the worker took longer than their own duration to handle
+    choices: list[tuple[float, str]] = field(default_factory=list)  # (bar line, clip) in music time
+    input_error: str = ""
+
+
+def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, duration: float | None = None,
+               progress: Any = None) -> LiveRun:
+    """Dance to ``audio`` on a connected, configured ``backend`` until the input ends (plus
+    SETTLE) or ``duration`` s of it have played; the robot ends at rest."""
+    robot = library.robot
+    executor = TrajectoryExecutor(robot.joints, CONTROL_RATE, initial=backend.read_states().position)
+    backend.set_torque(True)
+    if np.max(np.abs(executor.command - robot.joints.rest)) > AT_REST:
+        execute(backend, executor, slow_move(robot.joints.names, executor.command, robot.joints.rest), settle=0.2)
+    tracker = OnlineBeatTracker()
+    choreographer = OnlineChoreographer(library.entries, robot)
+    lock = threading.Lock()
+    blocks: queue.Queue[tuple[np.ndarray, float] | None] = queue.Queue()
+    run = LiveRun(audio.name, start=0.0)
+    started = threading.Event()
+
+    def on_block(samples: np.ndarray, stamp: float) -> None:
+        if not started.is_set():
+            run.start = stamp
+            started.set()
+        blocks.put((samples, stamp))
+
+    def worker() -> None:
+        heard = 0
+        try:
+            while (item := blocks.get()) is not None:
+                samples, stamp = item
+                begun = backend.now()
+                stream_start = stamp - heard / SR  # the clock's time of stream sample 0, by this block's stamp
+                heard += samples.size
+                for event in tracker.push(samples):
+                    _handle(event, stream_start)
+                if backend.now() - begun > samples.size / SR:
+                    run.late_blocks += 1
+        except Exception as error:  # noqa: BLE001 - the dance stops safely and says why
+            run.faults.append(f"live tracking stopped: {type(error).__name__}: {error}")
+            audio.stop()
+
+    def _handle(event: BeatPrediction | LiveBar, stream_start: float) -> None:
+        if isinstance(event, LiveBar):
+            run.bars.append(_shifted(event, stream_start - run.start))
+            choreographer.hear_bar(event.start + stream_start, event.tempo_bpm, event.features, event.loudness_db,
+                                   event.onsets_per_second)
+            return
+        run.predictions.append(_shifted(event, stream_start - run.start))
+        now = backend.now()
+        with lock:
+            current = executor.command
+        trajectory = choreographer.on_beat(event.time + stream_start, event.index, event.bar_position, event.beats_per_bar,
+                                           event.tempo_bpm, event.has_beat, now, current)
+        if trajectory is not None:
+            with lock:
+                executor.submit(trajectory, backend.now())
+
+    thread = threading.Thread(target=worker, name="live-worker", daemon=True)
+    thread.start()
+    audio.start(on_block, lambda: blocks.put(None))
+    loop = ControlLoop(backend, executor)
+    times, commanded, measured = [], [], []
+    tick = backend.now()
+    end_at: float | None = None
+    try:
+        while True:
+            with lock:
+                state, faults = loop.tick(tick)
+            run.faults += [f.message for f in faults]
+            if state is not None and loop.last_goal is not None:
+                times.append(tick)
+                commanded.append(loop.last_goal)
+                measured.append(state.position)
+            if loop.stopped:
+                break
+            if duration is not None and started.is_set() and tick - run.start >= duration:
+                audio.stop()
+            if audio.finished.is_set() and end_at is None:
+                end_at = tick + SETTLE + 2 * 4 * 60.0 / choreographer.last_tempo
+                with lock:
+                    trajectory = choreographer.on_beat(0.0, 0, 0, choreographer.meter, choreographer.last_tempo, False,
+                                                       tick, executor.command)
+                    if trajectory is not None:
+                        executor.submit(trajectory, tick)
+            if end_at is not None and tick >= end_at:
+                break
+            if progress is not None and started.is_set():
+                progress(tick - run.start)
+            tick += executor.dt
+            backend.wait_until(tick)
+    finally:
+        audio.stop()
+        blocks.put(None)
+        thread.join(timeout=5.0)
+    balance = backend.balance()
+    run.fell = bool(balance.fell) if balance else False
+    run.times = np.array(times) - run.start
+    run.commanded, run.measured = np.array(commanded), np.array(measured)
+    run.choices = [(t - run.start, clip) for t, clip in choreographer.choices]
+    run.input_error = audio.error
+    return run
+
+
+def _shifted(event: Any, offset: float) -> Any:
+    """``event`` with its times moved by ``offset`` s (stream time to music time)."""
+    from dataclasses import replace
+
+    if isinstance(event, LiveBar):
+        return replace(event, start=event.start + offset, end=event.end + offset)
+    return replace(event, time=event.time + offset, issued=event.issued + offset)
+
+
+def final_predictions(predictions: list[BeatPrediction]) -> list[BeatPrediction]:
+    """The last prediction of each beat (an update replaces the earlier ones)."""
+    last: dict[int, BeatPrediction] = {}
+    for p in predictions:
+        last[p.index] = p
+    return [last[i] for i in sorted(last)]
+
+
+def live_report(run: LiveRun, library: MotionLibrary, reference: np.ndarray | None = None) -> dict[str, Any]:
+    """The figures of a live run; against the true beats (music time) when given."""
+    beats = [p for p in final_predictions(run.predictions) if p.has_beat]
+    predicted = np.array([p.time for p in beats])
+    leads = np.array([p.time - p.issued for p in beats])
+    motion = motion_beat_times(run.times, run.measured, library.kinematics) if run.times.size > 1 else np.zeros(0)
+    report: dict[str, Any] = {
+        "input": run.input_name, "fell": run.fell, "faults": run.faults, "late_blocks": run.late_blocks,
+        "input_error": run.input_error,
+        "predicted_beats": int(predicted.size),
+        "lead_ms": {"median": float(np.median(leads) * 1000) if leads.size else None,
+                    "min": float(leads.min() * 1000) if leads.size else None},
+        "first_beat_s": float(predicted[0]) if predicted.size else None,
+        "bars_heard": len(run.bars), "clips": sorted({c for _, c in run.choices}),
+        "reference": None,
+    }
+    if reference is not None:
+        report["reference"] = against_truth(predicted, motion, np.asarray(reference, dtype=float))
+    return report
+
+
+def against_truth(predicted: np.ndarray, motion: np.ndarray, truth: np.ndarray) -> dict[str, Any]:
+    """Lock-in (the first predicted beat within LOCK_WINDOW of a true beat), beat F-measure of
+    the predictions after it, and the motion beats' offsets from the true beats after it."""
+    import mir_eval
+
+    near = [t for t in predicted if truth.size and np.min(np.abs(truth - t)) <= LOCK_WINDOW]
+    lock = float(near[0]) if near else None
+    out: dict[str, Any] = {"lock_in_s": lock}
+    if lock is None:
+        return {**out, "f_measure": 0.0, "motion_offset_ms": None}
+    after_truth = truth[truth >= lock]
+    after_predicted = predicted[predicted >= lock]
+    out["f_measure"] = float(mir_eval.beat.f_measure(after_truth, after_predicted)) if after_truth.size else 0.0
+    moving = motion[motion >= lock]
+    offsets = np.array([np.min(np.abs(moving - b)) for b in after_truth]) * 1000 if moving.size else np.zeros(0)
+    out["motion_offset_ms"] = {"median": float(np.median(offsets)) if offsets.size else None,
+                               "p95": float(np.percentile(offsets, 95)) if offsets.size else None}
+    return out

@@ -1,0 +1,81 @@
+"""``dance live`` in real MuJoCo physics, the song streamed at real-time speed: a development
+corpus groove with a tempo ramp, stopped in the middle and started again."""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import numpy as np
+import pytest
+import soundfile as sf
+
+from dance.live import against_truth, dance_live, final_predictions
+from motion_library.features import motion_beat_times
+from motion_library.library import MotionLibrary
+from music_analyzer.beat_features import SR
+from music_analyzer.corpus import mma, render
+from music_analyzer.corpus.split import split
+from music_analyzer.live.audio_input import FileInput
+from servo_driver.mujoco_backend import MujocoBackend
+
+FIRST = (36.0, 56.0)  # s of the rendered song: 105 BPM ramping to 118 BPM from about 45.7 s
+SECOND = (56.0, 68.0)
+STOP = 4.0  # s of silence between them
+
+
+@pytest.fixture(scope="module")
+def stopped_song(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, np.ndarray, float, float]:
+    """The spliced song, its true beats (s, in the file's time), the stop and the restart."""
+    folder = tmp_path_factory.mktemp("live")
+    grooves = mma.catalog()
+    parts = split([g.name for g in grooves], {g.name: g.meter for g in grooves})
+    groove = next(g for g in grooves if parts[g.name] == "dev" and g.name == "stdlib/60srock")
+    song = mma.compose(groove, random.Random(7), tempo_change=True)
+    truth = mma.render_midi(song, folder / "song.mid")
+    audio = render.synthesize(folder / "song.mid", folder / "song.render.wav", "fluidr3", sr=SR)
+    ibi = np.diff(truth.beats)
+    assert 60 / ibi[0] < 110 and 60 / ibi[-1] > 114, "the groove ramps its tempo up"
+    a, b = (int(t * SR) for t in FIRST)
+    c, d = (int(t * SR) for t in SECOND)
+    spliced = np.concatenate([audio[a:b], np.zeros(int(STOP * SR), dtype=np.float32), audio[c:d]])
+    stop, restart = FIRST[1] - FIRST[0], FIRST[1] - FIRST[0] + STOP
+    beats = np.concatenate([truth.beats[(truth.beats >= FIRST[0]) & (truth.beats < FIRST[1])] - FIRST[0],
+                            truth.beats[(truth.beats >= SECOND[0]) & (truth.beats < SECOND[1])] - SECOND[0] + restart])
+    path = folder / "stopped.wav"
+    sf.write(path, spliced, SR)
+    return path, beats, stop, restart
+
+
+def test_it_dances_on_the_beat_rests_in_the_stop_and_starts_again(stopped_song: tuple[Path, np.ndarray, float, float]) -> None:
+    path, true_beats, stop, restart = stopped_song
+    library = MotionLibrary()
+    backend = MujocoBackend(robot=library.robot, realtime=True)
+    backend.connect()
+    try:
+        audio = FileInput(path, clock=backend.now)
+        run = dance_live(audio, library, backend)
+    finally:
+        backend.close()
+    assert not run.fell and not run.faults, run.faults
+    assert run.late_blocks == 0 or run.late_blocks < 0.05 * audio.duration * SR / 1024
+
+    beats = [p for p in final_predictions(run.predictions) if p.has_beat]
+    predicted = np.array([p.time for p in beats])
+    assert all(p.time - p.issued >= 0.1 for p in beats), "every beat published at least 100 ms ahead"
+    motion = motion_beat_times(run.times, run.measured, library.kinematics)
+
+    first = true_beats[true_beats < stop]
+    before = against_truth(predicted[predicted < stop], motion[motion < stop], first)
+    assert before["lock_in_s"] is not None and before["lock_in_s"] <= 5.0, before
+    assert before["f_measure"] >= 0.8, before
+    assert before["motion_offset_ms"]["median"] <= 50.0, before
+
+    rest = library.robot.joints.rest
+    away = np.abs(run.measured - rest[None, :]).max(axis=1)
+    tempo = 60.0 / np.median(np.diff(first[-8:]))
+    two_bars = 2 * 4 * 60.0 / tempo
+    resting = (run.times >= stop + two_bars) & (run.times < restart)
+    assert resting.any() and away[resting].max() < 0.05, f"at rest within two bars of the stop: {away[resting].max():.3f} rad"
+    moving = (run.times >= restart) & (run.times < restart + 5.0)
+    assert away[moving].max() > 0.15, "moving again within 5 s of the restart"

@@ -1,0 +1,220 @@
+"""Beats and bars of music as it is heard, each next beat published before it sounds.
+
+Blocks of samples go in (``push``); out come BeatPredictions and, at each bar line, the bar
+just heard (LiveBar). The causal beat network (models/beat_tcn_causal.npz) reads the streamed
+features (stream_features.py); the beat filter (filters.py) runs the offline tracker's tempo
+model forward, frame by frame; when the beat it expected has passed, the causal bar network
+reads that beat's beat-synchronous features (bar_features.py) and the bar filter steps. Times
+are stream seconds: sample n sounds at n / sr.
+
+Publishing: the next beat at least MIN_LEAD after the last sample heard; again when the
+prediction moves by more than UPDATE_SECONDS. No beat (``has_beat`` false): fewer than
+LOCK_BEATS beats found yet, or the network's evidence at the last beats below MIN_STRENGTH
+(speech, applause, noise), or silence for SILENCE_SECONDS, which also resets both filters so
+the music that follows is tracked afresh.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from music_analyzer.bar_features import bar_features
+from music_analyzer.beat_features import FPS, N_FEATURES, SR
+from music_analyzer.beat_network import StreamingNetwork, load_network
+from music_analyzer.features import frame_features, segment_energy, segment_features
+from music_analyzer.live.filters import BarFilter, BeatFilter
+from music_analyzer.live.stream_features import StreamingBeatFeatures
+
+MIN_LEAD = 0.12  # s
+UPDATE_SECONDS = 0.015
+LOCK_BEATS = 4
+STRENGTH_BEATS = 8
+MIN_STRENGTH = 0.2
+SILENCE_DB = -60.0
+SILENCE_SECONDS = 0.5
+HISTORY_SECONDS = 6.0  # of frames kept for the bar features (three beats at the slowest tempo)
+AUDIO_SECONDS = 12.0  # of samples kept for the bar summaries (a bar at the slowest tempo, twice)
+
+
+@dataclass(frozen=True)
+class BeatPrediction:
+    time: float  # s (stream time) the beat will sound
+    index: int  # beats since the stream started; an update of a prediction keeps its index
+    bar_position: int  # 0: a bar line
+    beats_per_bar: int
+    tempo_bpm: float
+    confidence: float  # 0..1: the tempo model's probability of the beat at that time, to a frame
+    has_beat: bool
+    issued: float  # s (stream time) of the last sample heard when it was made
+
+
+@dataclass(frozen=True)
+class LiveBar:
+    start: float  # s, its bar line
+    end: float  # s, the next bar line
+    beats: int
+    tempo_bpm: float
+    features: np.ndarray  # (30,) in FEATURE_NAMES order, as the offline segments'
+    loudness_db: float
+    onsets_per_second: float
+
+
+class OnlineBeatTracker:
+    """Causal beat, bar and bar-feature tracking of one stream of mono audio at SR."""
+
+    def __init__(self, sr: int = SR) -> None:
+        self.sr = sr
+        self.features = StreamingBeatFeatures(sr)
+        self.beat_network = StreamingNetwork(load_network("beat", causal=True))
+        self.bar_network = StreamingNetwork(load_network("bar", causal=True))
+        self.beat_filter = BeatFilter(fps=FPS)
+        self.bar_filter = BarFilter()
+        keep = int(HISTORY_SECONDS * FPS)
+        self._values = np.zeros((N_FEATURES, 0), dtype=np.float32)
+        self._evidence = np.zeros((2, 0), dtype=np.float32)
+        self._first_frame = 0  # the frame of _values[:, 0]
+        self._keep = keep
+        self._audio: deque[np.ndarray] = deque()
+        self._audio_start = 0  # the sample of the first kept block
+        self._audio_kept = 0
+        self.beats: list[float] = []  # beat times found (s), the last HISTORY_SECONDS of them
+        self.beat_count = 0
+        self.bar_positions: deque[int] = deque(maxlen=16)
+        self._stepped = -1  # beat_count of the last beat the bar filter has read
+        self._expected: float | None = None
+        self._period = 0.5
+        self._strength: deque[float] = deque(maxlen=STRENGTH_BEATS)
+        self._quiet_frames = 0
+        self._last_bar_line: float | None = None
+        self.published: BeatPrediction | None = None
+
+    @property
+    def now(self) -> float:
+        """Stream time of the last sample heard."""
+        return self.features.samples_seen / self.sr
+
+    @property
+    def strength(self) -> float:
+        return float(np.median(self._strength)) if self._strength else 0.0
+
+    @property
+    def has_beat(self) -> bool:
+        return (len(self._strength) >= LOCK_BEATS and self.strength >= MIN_STRENGTH
+                and self._quiet_frames < SILENCE_SECONDS * FPS)
+
+    def push(self, block: np.ndarray) -> list[BeatPrediction | LiveBar]:
+        """Hear ``block`` (mono samples at SR); the predictions and bars it gives."""
+        block = np.asarray(block, dtype=np.float32).reshape(-1)
+        self._keep_audio(block)
+        values, level_db, first = self.features.push(block)
+        if values.shape[1] == 0:
+            return []
+        activations = self.beat_network.push(values)
+        self._values = np.concatenate([self._values, values], axis=1)
+        self._evidence = np.concatenate([self._evidence, activations], axis=1)
+        drop = self._values.shape[1] - self._keep
+        if drop > 0:
+            self._values, self._evidence = self._values[:, drop:], self._evidence[:, drop:]
+            self._first_frame += drop
+        events: list[BeatPrediction | LiveBar] = []
+        for k in range(values.shape[1]):
+            frame = first + k
+            self._quiet_frames = self._quiet_frames + 1 if level_db[k] < SILENCE_DB else 0
+            if self._quiet_frames == int(SILENCE_SECONDS * FPS):
+                self._restart()
+            self.beat_filter.step(float(max(activations[0, k], activations[1, k])))
+            events += self._on_frame(frame)
+        return events
+
+    def _restart(self) -> None:
+        self.beat_filter.reset()
+        self.bar_filter.reset()
+        self._strength.clear()
+        self._expected = None
+        self._last_bar_line = None
+
+    def _on_frame(self, frame: int) -> list[BeatPrediction | LiveBar]:
+        ahead, confidence, period_frames = self.beat_filter.next_beat()
+        upcoming = (frame + ahead) / FPS
+        events: list[BeatPrediction | LiveBar] = []
+        if self._expected is not None and upcoming > self._expected + 0.5 * self._period:
+            events += self._beat_passed(self._expected, frame)
+        self._expected, self._period = upcoming, period_frames / FPS
+        target, later = upcoming, 0
+        while target < self.now + MIN_LEAD:
+            target, later = target + self._period, later + 1
+        last = self.published
+        if last is not None and abs(target - last.time) < UPDATE_SECONDS and last.has_beat == self.has_beat:
+            return events
+        index = self.beat_count + later
+        if last is not None and index <= last.index and abs(target - last.time) > 0.5 * self._period:
+            index = last.index + 1
+        position, meter, _ = self.bar_filter.ahead(max(index - self._stepped, 0))
+        self.published = BeatPrediction(time=target, index=index, bar_position=position, beats_per_bar=meter,
+                                        tempo_bpm=60.0 / self._period, confidence=confidence, has_beat=self.has_beat,
+                                        issued=self.now)
+        return [*events, self.published]
+
+    def _beat_passed(self, expected: float, frame: int) -> list[BeatPrediction | LiveBar]:
+        """The beat expected at ``expected`` s has passed (the filter now expects the next)."""
+        centre = int(round(expected * FPS))
+        lo = max(centre - 2, self._first_frame)
+        hi = min(centre + 3, frame + 1, self._first_frame + self._values.shape[1])
+        if hi <= lo:
+            return []
+        evidence = self._evidence[:, lo - self._first_frame: hi - self._first_frame].max(axis=0)
+        peak = lo + int(np.argmax(evidence))
+        self._strength.append(float(evidence.max()))
+        self.beats.append(peak / FPS)
+        self.beats = [b for b in self.beats if b > peak / FPS - HISTORY_SECONDS]
+        self.beat_count += 1
+        return self._step_bars()
+
+    def _step_bars(self) -> list[BeatPrediction | LiveBar]:
+        """The bar filter reads the beat before the last one found (its span is now complete)."""
+        if len(self.beats) < 2:
+            return []
+        frames = np.array(self.beats[-3:]) * FPS - self._first_frame
+        if frames[0] < 0:
+            frames = frames[1:]
+        column = frames.size - 2  # the beat whose span ends at the last beat found
+        features = bar_features(self._values, self._evidence[0], self._evidence[1], frames)[:, column: column + 1]
+        downbeat = float(self.bar_network.push(features)[0, 0])
+        self.bar_filter.step(downbeat)
+        self._stepped = self.beat_count - 1
+        position, _, _ = self.bar_filter.ahead(0)
+        self.bar_positions.append(position)
+        beat_time = self.beats[-2]
+        if position != 0:
+            return []
+        bar, self._last_bar_line = self._last_bar_line, beat_time
+        if bar is None or not self.has_beat:
+            return []
+        return [self._summary(bar, beat_time)]
+
+    def _keep_audio(self, block: np.ndarray) -> None:
+        self._audio.append(block)
+        self._audio_kept += block.size
+        while self._audio and self._audio_kept - self._audio[0].size > AUDIO_SECONDS * self.sr:
+            old = self._audio.popleft()
+            self._audio_kept -= old.size
+            self._audio_start += old.size
+
+    def _summary(self, start: float, end: float) -> LiveBar:
+        """The bar from ``start`` to ``end`` s, summarised as the offline segments are."""
+        samples = np.concatenate(self._audio)
+        a = max(0, int(start * self.sr) - self._audio_start)
+        b = max(a + 1, int(end * self.sr) - self._audio_start)
+        y = samples[a:b]
+        frames = frame_features(y, self.sr)
+        span = [(0.0, y.size / self.sr)]
+        features = segment_features(frames, span)[0]
+        loudness, activity = segment_energy(frames, span)
+        beats = int(sum(1 for t in self.beats if start - 1e-6 <= t < end - 1e-6)) or 1
+        return LiveBar(start=start, end=end, beats=beats, tempo_bpm=60.0 * beats / max(end - start, 1e-3),
+                       features=np.nan_to_num(features), loudness_db=float(loudness[0]), onsets_per_second=float(activity[0]))
+
+

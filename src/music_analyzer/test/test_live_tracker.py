@@ -1,0 +1,82 @@
+"""The online tracker on rendered corpus songs (development part): it locks in, predicts each
+beat ahead of time, summarises bars, and says there is no beat in silence and noise."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from music_analyzer.audio import load_audio
+from music_analyzer.beat_features import SR
+from music_analyzer.corpus.build import make, plan
+from music_analyzer.corpus.truth import Truth
+from music_analyzer.live.tracker import MIN_LEAD, BeatPrediction, LiveBar, OnlineBeatTracker
+
+BLOCK = 1024
+
+
+def _hear(y: np.ndarray) -> tuple[list[BeatPrediction], list[LiveBar]]:
+    tracker = OnlineBeatTracker()
+    predictions: list[BeatPrediction] = []
+    bars: list[LiveBar] = []
+    for i in range(0, y.size, BLOCK):
+        for event in tracker.push(y[i:i + BLOCK]):
+            (bars if isinstance(event, LiveBar) else predictions).append(event)  # type: ignore[arg-type]
+    return predictions, bars
+
+
+def _final(predictions: list[BeatPrediction]) -> np.ndarray:
+    last: dict[int, BeatPrediction] = {}
+    for p in predictions:
+        if p.has_beat:
+            last[p.index] = p
+    return np.array([last[i].time for i in sorted(last)])
+
+
+@pytest.fixture(scope="module")
+def song(tmp_path_factory: pytest.TempPathFactory) -> tuple[np.ndarray, Truth]:
+    folder = tmp_path_factory.mktemp("corpus")
+    item = next(i for i in plan("dev", fast_only=True) if i.source == "mma" and i.meter == "4/4" and i.synth == "fluidr3")
+    built = make(item, folder)
+    truth = Truth.from_dict(json.loads((folder / built.truth).read_text()))
+    y = load_audio(Path(folder / built.audio), sr=SR)
+    return y[: int(40 * SR)], truth
+
+
+def test_it_locks_in_and_predicts_every_beat_ahead(song: tuple[np.ndarray, Truth]) -> None:
+    import mir_eval
+
+    y, truth = song
+    predictions, bars = _hear(y)
+    beats = [p for p in predictions if p.has_beat]
+    assert beats, "a steady 4/4 song has a beat"
+    leads = np.array([p.time - p.issued for p in beats])
+    assert leads.min() >= MIN_LEAD - 1e-6, "each prediction is made at least MIN_LEAD s before its beat"
+    predicted = _final(predictions)
+    true = truth.beats[truth.beats < y.size / SR - 1.0]
+    near = [t for t in predicted if np.min(np.abs(true - t)) <= 0.05]
+    assert near and near[0] <= 8.0, f"locked in by 8 s, got {near[:1]}"
+    after = predicted[predicted >= near[0]]
+    f = mir_eval.beat.f_measure(true[true >= near[0]], after, f_measure_threshold=0.07)
+    assert f >= 0.8, f"beat F after lock-in {f:.2f}"
+    assert len(bars) >= 5 and all(b.features.shape == (30,) and np.isfinite(b.features).all() for b in bars)
+    assert all(abs(b.tempo_bpm - 60 / np.median(np.diff(true))) < 0.15 * b.tempo_bpm for b in bars[2:])
+
+
+def test_silence_after_music_ends_the_beat_within_a_second(song: tuple[np.ndarray, Truth]) -> None:
+    y, _ = song
+    music = y[: int(20 * SR)]
+    predictions, _ = _hear(np.concatenate([music, np.zeros(int(6 * SR), dtype=np.float32)]))
+    end = music.size / SR
+    after = [p for p in predictions if p.issued >= end + 1.0]
+    assert any(p.has_beat for p in predictions if p.issued < end)
+    assert after and not any(p.has_beat for p in after)
+
+
+def test_noise_has_no_beat() -> None:
+    rng = np.random.default_rng(1)
+    predictions, bars = _hear((0.1 * rng.standard_normal(int(15 * SR))).astype(np.float32))
+    assert not any(p.has_beat for p in predictions) and not bars

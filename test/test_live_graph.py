@@ -1,0 +1,57 @@
+"""live:=true on real rclpy over DDS: music_listener hears a file played in real time,
+online_planner dances it on mujoco_sim; a missing sound device is one line, and the node stays up."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+from rclpy.time import Time
+from ros_graph import select
+from test_graph import SONG, wait_for
+
+LIVE = ["music_listener", "motion_library", "online_planner", "mujoco_sim"]
+
+
+def _seconds(stamp: Any) -> float:
+    return Time.from_msg(stamp).nanoseconds * 1e-9
+
+
+def test_the_listener_and_the_online_planner_dance_the_heard_song(ros_graph: Any, ros_node: Any) -> None:
+    from sensor_msgs.msg import JointState
+
+    from dance_interfaces.msg import BeatPrediction, LiveBar
+
+    predictions: list[BeatPrediction] = []
+    bars: list[LiveBar] = []
+    states: list[np.ndarray] = []
+    ros_node.create_subscription(BeatPrediction, "/music/beat_prediction", predictions.append, 50)
+    ros_node.create_subscription(LiveBar, "/music/live_bar", bars.append, 10)
+    ros_node.create_subscription(JointState, "/joint_states", lambda m: states.append(np.array(m.position)), 50)
+    ros_graph.start(select(LIVE, live=True), {"live": "true", "input": SONG})
+    logs = lambda: {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}  # noqa: E731
+    assert wait_for(ros_node, lambda: sum(p.has_beat for p in predictions) >= 8 and len(bars) >= 2, 60.0), logs()
+    moving_from = len(states)
+    wait_for(ros_node, lambda: False, 6.0)
+    beats = [p for p in predictions if p.has_beat]
+    assert all(_seconds(p.header.stamp) - _seconds(p.issued) >= 0.1 for p in beats), "each beat is published ahead"
+    assert all(len(b.features) == 30 for b in bars)
+    tempo = np.median([p.tempo_bpm for p in beats[-8:]])
+    assert abs(tempo - 112.0) < 3.0, f"the bundled song's tempo, 112 BPM (got {tempo:.1f})"
+    dance = np.array(states[moving_from:])
+    assert dance.shape[0] > 200 and float(np.ptp(dance, axis=0).max()) > 0.15, logs()
+    assert all(ros_graph.alive().values()), logs()
+
+
+def test_a_missing_sound_device_is_one_line_and_the_node_stays_up(ros_graph: Any, ros_node: Any) -> None:
+    ros_graph.start(select(["music_listener"], live=True), {"live": "true", "input": "no such sound card"})
+    deadline = time.monotonic() + 20.0
+    while time.monotonic() < deadline and "no such sound card" not in ros_graph.log("music_listener"):
+        time.sleep(0.2)
+    time.sleep(3.0)  # past a reopen attempt
+    log = ros_graph.log("music_listener")
+    errors = [line for line in log.splitlines() if "ERROR" in line]
+    assert len(errors) == 1 and "no such sound card" in errors[0], log
+    assert "Traceback" not in log
+    assert ros_graph.alive() == {"music_listener": True}
