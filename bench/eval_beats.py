@@ -4,7 +4,7 @@ music_analyzer.corpus), and on the project's own ten songs as a regression set. 
 overall; prints a Markdown table and one JSON line.
 
     .venv/bin/python -m music_analyzer.corpus build --out corpus          # once (12 min)
-    .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom] [--limit N]
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom] [--limit N] [--every K]
     .venv/bin/python bench/eval_beats.py --part own
 """
 
@@ -77,7 +77,7 @@ def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path
             out.append((spec.name, "own", render(midi, scratch / f"{spec.name}.wav"), truth))
         return out
     items = [(item, truth) for item, truth in load(args.corpus, args.part)
-             if not args.validation or is_validation(item.origin)][: args.limit]
+             if not args.validation or is_validation(item.origin)][:: args.every][: args.limit]
     return [(item.id, item.source, args.corpus / item.audio, truth) for item, truth in items]
 
 
@@ -91,6 +91,7 @@ def main() -> None:
     parser.add_argument("--part", choices=("dev", "heldout", "own"), default="heldout")
     parser.add_argument("--peers", default="librosa", help="comma-separated: librosa, madmom (empty: none)")
     parser.add_argument("--limit", type=int)
+    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()

@@ -3,7 +3,9 @@ streamed through it block by block (unpaced: the tracker sees exactly what it wo
 time, only sooner). Per song: lock-in (the first final prediction within 50 ms of a true beat,
 s after the music starts) and beat F-measure of the predictions after lock-in. Beside it:
 madmom's online beat tracker (RNN online + forward DBN) when installed, and chance (a beat
-grid at the true median tempo with a random phase). Prints a Markdown table and one JSON line.
+grid at the true median tempo with a random phase). The part's no-beat sounds (speech, applause,
+noise) are streamed too: the beats the tracker says they have. Prints a Markdown table and one
+JSON line.
 
     .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom] [--limit N] [--json OUT]
 """
@@ -27,7 +29,7 @@ from music_analyzer.beat_features import SR  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
 from music_analyzer.corpus.split import is_validation  # noqa: E402
 from music_analyzer.live.audio_input import BLOCK  # noqa: E402
-from music_analyzer.live.tracker import BeatPrediction, OnlineBeatTracker  # noqa: E402
+from music_analyzer.live.tracker import BeatPrediction, OnlineBeatTracker, final_predictions  # noqa: E402
 
 LOCK_WINDOW = 0.05
 TARGETS = {"lock_in_s_median": 5.0, "f_after_lock": 0.80, "lead_ms_min": 100.0}
@@ -46,15 +48,19 @@ def scored(predicted: np.ndarray, truth: np.ndarray) -> dict:
 
 
 def ours(y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The final predictions' times and their leads."""
+    """The final predictions' times and their leads (of the beats it says there are)."""
     tracker = OnlineBeatTracker()
-    last: dict[int, BeatPrediction] = {}
+    predictions: list[BeatPrediction] = []
     for first in range(0, y.size, BLOCK):
-        for event in tracker.push(y[first: first + BLOCK]):
-            if isinstance(event, BeatPrediction):
-                last[event.index] = event
-    beats = [last[i] for i in sorted(last) if last[i].has_beat]
+        predictions += [e for e in tracker.push(y[first: first + BLOCK]) if isinstance(e, BeatPrediction)]
+    beats = [b for b in final_predictions(predictions) if b.has_beat]
     return np.array([b.time for b in beats]), np.array([b.time - b.issued for b in beats])
+
+
+def false_beats(y: np.ndarray) -> float:
+    """Beats a second the tracker says there are in sound without a beat."""
+    predicted, _ = ours(y)
+    return predicted.size / (y.size / SR)
 
 
 def madmom_online(path: Path) -> np.ndarray:
@@ -77,13 +83,16 @@ def main() -> None:
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--peers", default="", help="madmom (empty: none)")
     parser.add_argument("--limit", type=int)
+    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     peers = [p for p in args.peers.split(",") if p]
     if "madmom" in peers and load_madmom() is None:
         parser.error("--peers madmom: madmom is not installed (pip install -r bench/requirements-peers.txt)")
-    items = [(item, truth) for item, truth in load(args.corpus, args.part)
-             if truth.beats.size >= 8 and (not args.validation or is_validation(item.origin))][: args.limit]
+    everything = load(args.corpus, args.part)
+    items = [(item, truth) for item, truth in everything
+             if truth.beats.size >= 8 and (not args.validation or is_validation(item.origin))][:: args.every][: args.limit]
+    no_beat = [item for item, truth in everything if item.source == "nobeat"][:: args.every][: args.limit]
     rng = np.random.default_rng(0)
     rows, leads, seconds, cpu = [], [], 0.0, 0.0
     for item, truth in items:
@@ -102,6 +111,7 @@ def main() -> None:
         print(f"{item.id}: " + " ".join(f"{w} lock {row[w]['lock_in_s']} F {row[w]['f_after_lock']:.2f}"
                                         for w in ["ours", *peers, "chance"]), file=sys.stderr, flush=True)
     who = ["ours", *peers, "chance"]
+    false = {item.id: false_beats(load_audio(args.corpus / item.audio, SR)) for item in no_beat}
 
     def summary(selected: list[dict], w: str) -> dict:
         locks = [r[w]["lock_in_s"] for r in selected]
@@ -115,6 +125,8 @@ def main() -> None:
               "mean": {w: summary(rows, w) for w in who},
               "by_source": {s: {w: summary([r for r in rows if r["source"] == s], w) for w in who} for s in sources},
               "lead_ms_min": round(float(np.nanmin(leads)) * 1000, 1) if leads else None,
+              "no_beat": {"songs": len(false), "with_any_beat": sum(1 for v in false.values() if v > 0),
+                          "beats_per_second_mean": round(float(np.mean(list(false.values()))), 3) if false else None},
               "cpu_share_of_one_core": round(cpu / max(seconds, 1e-9), 3), "rows": rows}
     lines = ["| tracker | songs | lock-in median (s) | locked | beat F after lock-in |", "|---|---|---|---|---|"]
     for w in who:
@@ -122,6 +134,9 @@ def main() -> None:
             m = result["mean"][w] if s == "all" else result["by_source"][s][w]
             n = len(rows) if s == "all" else sum(1 for r in rows if r["source"] == s)
             lines.append(f"| {w} ({s}) | {n} | {m['lock_in_s_median']} | {m['locked_share']:.2f} | {m['f_after_lock']:.2f} |")
+    nb = result["no_beat"]
+    lines.append(f"\nno-beat sound (speech, applause, noise): {nb['with_any_beat']} of {nb['songs']} get any beat "
+                 f"({nb['beats_per_second_mean']} beats a second on average)")
     print("\n".join(lines))
     text = json.dumps(result)
     if args.json:

@@ -65,7 +65,14 @@ def _plan(args: argparse.Namespace, analysis: Any, library: Any) -> Any:
             raise CliError(f"--motion-graph: expected a count of composed clips >= 0, got {args.motion_graph}")
         library = with_compositions(library.entries, library.robot, args.motion_graph, seed=args.seed)
         _say(f"motion graph: {len(library.graph.pieces)} pieces, {library.graph.edge_count} edges, {library.composed} composed clips")
-    return plan_dance(analysis, library, weights, solver=args.solver, baseline=args.baseline, seed=args.seed)
+    if getattr(args, "no_physics_check", False):
+        return plan_dance(analysis, library, weights, solver=args.solver, baseline=args.baseline, seed=args.seed)
+    from dance_planner.physics_check import plan_standing
+
+    standing = plan_standing(analysis, library, weights, solver=args.solver, baseline=args.baseline, seed=args.seed)
+    if standing.summary():
+        _say(standing.summary())
+    return standing.plan
 
 
 def cmd_analyze(args: argparse.Namespace) -> int:
@@ -286,7 +293,24 @@ def cmd_live(args: argparse.Namespace) -> int:
         audio = open_input(args.input, clock=backend.now)
         where = f"on the servos at {args.port}" if args.port else "in MuJoCo"
         _say(f"listening to {audio.name}, dancing {where}")
-        run = dance_live(audio, library, backend, args.duration)
+        states: list[Any] = []  # MuJoCo qpos at VIDEO_FPS, for --video
+        if args.video:
+            from dance.errors import VideoError
+            from dance.video import VIDEO_FPS
+
+            scene = backend.scene()
+            if scene is None:
+                raise VideoError("--video renders the simulated robot: dance live without --port")
+            next_frame = [0.0]
+
+            def on_tick(t: float) -> None:
+                while t >= next_frame[0]:  # music time: frame k shows the robot at k / VIDEO_FPS
+                    states.append(scene[1].qpos.copy())
+                    next_frame[0] += 1.0 / VIDEO_FPS
+        run = dance_live(audio, library, backend, args.duration, on_tick=on_tick if args.video else None,
+                         keep_audio=bool(args.video), latency_offset=_latency_offset(args))
+        if args.video:
+            _live_video(Path(args.video), backend, run, states)
         if args.port:
             from servo_driver.controller import ControlLoop, rest_and_torque_off
             from servo_driver.executor import TrajectoryExecutor
@@ -319,6 +343,22 @@ def cmd_live(args: argparse.Namespace) -> int:
         write_live_bag(Path(args.bag), run, library.robot.joints.names)
         print(f"bag: {args.bag}")
     return EXIT_ERROR if run.fell or report["input_error"] else EXIT_OK
+
+
+def _live_video(path: Path, backend: Any, run: Any, states: list[Any]) -> None:
+    """The simulated robot as it danced, with what it heard as the audio track."""
+    import tempfile
+
+    import soundfile as sf
+
+    from dance.video import VideoWriter
+    from music_analyzer.beat_features import SR
+
+    with tempfile.TemporaryDirectory() as scratch:
+        heard = Path(scratch) / "heard.wav"
+        sf.write(heard, run.heard, SR)
+        VideoWriter(path, backend, str(heard), 0.0).replay(states)
+    print(f"video: {path}")
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
@@ -420,9 +460,11 @@ def parser() -> argparse.ArgumentParser:
         p.add_argument("--weights", metavar="W", help="criterion weights, e.g. beat=1,repetition=1,intensity=1,transition=1,connectivity=1")
         p.add_argument("--seed", type=int, default=0, help="seed of the random baseline and the genetic solver")
         p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
-        p.add_argument("--clips", action="append", metavar="DIR", help="clip folder, or a bundled section: composed, mocap (repeatable; default: both sections)")
+        p.add_argument("--clips", action="append", metavar="DIR", help="clip folder, or a bundled section: composed, mocap (repeatable; default: composed)")
         p.add_argument("--motion-graph", type=int, default=0, metavar="N",
                        help="also offer N clips composed on the motion graph (bar-long pieces joined where poses and velocities meet)")
+        p.add_argument("--no-physics-check", action="store_true",
+                       help="skip playing the plan in MuJoCo first (by default a clip the robot falls in is replanned)")
 
     p = sub.add_parser("analyze", help="beats, segments, features and structure of a song")
     song_args(p)
@@ -492,6 +534,8 @@ def parser() -> argparse.ArgumentParser:
     backend_args(p)
     p.add_argument("--duration", type=float, metavar="S", help="stop listening after S seconds")
     p.add_argument("--report", metavar="OUT.json")
+    p.add_argument("--video", metavar="OUT.mp4", help="the simulated robot, rendered after the dance, with what it heard")
+    p.add_argument("--latency-offset", type=float, metavar="S", help="default: music_player.yaml's, written by dance calibrate")
     p.add_argument("--bag", metavar="OUT", help="a rosbag2 (MCAP) folder: /joint_states and /music/beat_prediction")
     p.add_argument("--reference-beats", metavar="FILE", help="the input file's true beats: the report scores the dance against them")
     p.set_defaults(func=cmd_live)

@@ -2,9 +2,9 @@
 
 Over a set of songs (default: the bundled song and the ten MIDI songs of the beat-tracking
 evaluation, rendered with fluidsynth), our plan against the paper's baselines (``lowest``,
-``random``, ``beat-intensity``), and our plan with the composed clips alone
-(``ours-composed``, beside ours with the whole library, motion-capture clips included, and the
-share of segments danced to those, ``mocap_share``): the five criteria of each plan and what MuJoCo measures when
+``random``, ``beat-intensity``), and our plan with the motion-capture section offered beside the
+library (``ours-with-mocap``; ``mocap_share``: the segments danced to mocap clips): the five criteria of each plan (each
+physics-checked: ``replans`` counts the plans a fall sent back) and what MuJoCo measures when
 the robot dances it: bas, beat offsets (calibrated latency), falls, limit violations, and how
 often repeated music got repeated motion (of the pairs of segments with the same label, the
 fraction danced to the same clip). A song with a truth file beside it (same name, ``.beats``,
@@ -24,13 +24,15 @@ from typing import Any
 import numpy as np
 
 from dance.perform import perform_in_sim
-from dance_planner.planner import Plan, plan_dance
+from dance_planner.physics_check import plan_standing
+from dance_planner.planner import Plan
 from dance_planner.problem import CRITERIA
 from motion_library.library import LibraryPart, MotionLibrary, section_of
 from music_analyzer.analysis import analyze
 
-METHODS = ("ours", "ours-composed", "beat-intensity", "random", "lowest")
-MEASURED = ("bas", "beat_offset_median_ms", "beat_offset_p95_ms", "fell", "limit_violations", "repeated_motion", "mocap_share",
+METHODS = ("ours", "ours-with-mocap", "beat-intensity", "random", "lowest")
+MEASURED = ("bas", "beat_offset_median_ms", "beat_offset_p95_ms", "fell", "replans", "limit_violations", "repeated_motion",
+            "mocap_share",
             "true_bas", "true_bas_chance", "true_offset_median_ms", "true_hit_rate")
 TRUTH_SUFFIXES = (".beats", ".txt", ".json")
 
@@ -61,6 +63,16 @@ class Row:
     measured: dict[str, float]
 
 
+_WITH_MOCAP: dict[int, MotionLibrary] = {}
+
+
+def _with_mocap(library: MotionLibrary) -> MotionLibrary:
+    """``library`` and the bundled mocap section beside it (built once per library)."""
+    if id(library) not in _WITH_MOCAP:
+        _WITH_MOCAP[id(library)] = MotionLibrary([*library.folders, "mocap"], robot=library.robot)
+    return _WITH_MOCAP[id(library)]
+
+
 def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: int = 0) -> list[Row]:
     analysis = analyze(song)
     reference = reference_for(song)
@@ -68,14 +80,15 @@ def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: in
     sections = {section_of(e.clip.source) for e in library.entries}
     for method in METHODS:
         clips: MotionLibrary | LibraryPart = library
-        if method == "ours-composed":
-            if sections <= {"composed"}:
-                continue  # the library is the composed clips alone: the same as ours
-            clips = library.section("composed")
+        if method == "ours-with-mocap":
+            if "mocap" in sections:
+                continue  # the library holds the mocap clips already: the same as ours
+            clips = _with_mocap(library)
         baseline = None if method.startswith("ours") else method
-        plan = plan_dance(analysis, clips, None, baseline=baseline, seed=seed)
+        standing = plan_standing(analysis, clips, None, baseline=baseline, seed=seed)
+        plan = standing.plan
         report = perform_in_sim(analysis, plan, library, latency_offset=latency_offset, reference_beats=reference).report
-        mocap = {e.clip.name for e in library.entries if section_of(e.clip.source) == "mocap"}
+        mocap = {e.clip.name for e in clips.entries if section_of(e.clip.source) == "mocap"}
         offsets = report["beat_offset_ms"]
         truth = report["reference"] or {}
 
@@ -85,7 +98,7 @@ def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: in
         rows.append(Row(song.name, method, plan.score, dict(plan.criteria), {
             "bas": report["bas"], "beat_offset_median_ms": value(offsets["median"]), "beat_offset_p95_ms": value(offsets["p95"]),
             "fell": float(report["fell"]), "limit_violations": float(report["limit_violations"]),
-            "repeated_motion": repeated_motion(plan),
+            "repeated_motion": repeated_motion(plan), "replans": float(standing.rounds - 1),
             "mocap_share": float(np.mean([s.clip.split("~")[0] in mocap for s in plan.segments])),
             "true_bas": value(truth.get("bas")),
             "true_bas_chance": value(truth.get("bas_chance")),

@@ -40,7 +40,7 @@ GRAPH = (
     NodeSpec("dance_planner", "dance_planner", "dance_planner", "dance_planner.yaml", live=False,
              arguments={"robot": "robot", "solver": "solver", "execution": "execution"}),
     NodeSpec("dance_planner", "online_planner", "online_planner", "online_planner.yaml", live=True,
-             arguments={"robot": "robot"}),
+             arguments={"robot": "robot", "latency_offset": "latency_offset"}),
     NodeSpec("servo_driver", "mujoco_sim", "mujoco_sim", "mujoco_sim.yaml", only="sim", arguments={"robot": "robot"}),
     NodeSpec("servo_driver", "dynamixel_driver", "dynamixel_driver", "dynamixel_driver.yaml", only="hardware",
              arguments={"robot": "robot", "config": "config", "port": "port", "baudrate": "baudrate"}),

@@ -23,7 +23,7 @@ from motion_library.features import motion_beat_times
 from motion_library.library import MotionLibrary
 from music_analyzer.beat_features import SR
 from music_analyzer.live.audio_input import AudioInput
-from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker
+from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker, final_predictions
 from servo_driver.backend import Backend
 from servo_driver.controller import ControlLoop, execute, slow_move
 from servo_driver.executor import TrajectoryExecutor
@@ -50,12 +50,16 @@ class LiveRun:
     late_blocks: int = 0  # blocks the worker took longer than their own duration to handle
     choices: list[tuple[float, str]] = field(default_factory=list)  # (bar line, clip) in music time
     input_error: str = ""
+    heard: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.float32))  # with keep_audio: the samples, at SR
 
 
 def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, duration: float | None = None,
-               progress: Any = None) -> LiveRun:
+               progress: Any = None, on_tick: Any = None, keep_audio: bool = False, latency_offset: float = 0.0) -> LiveRun:
     """Dance to ``audio`` on a connected, configured ``backend`` until the input ends (plus
-    SETTLE) or ``duration`` s of it have played; the robot ends at rest."""
+    SETTLE) or ``duration`` s of it have played; the robot ends at rest. ``on_tick(t)`` is called
+    after every control tick once the music has started (t in music time); ``keep_audio`` keeps what was heard in
+    ``LiveRun.heard``. ``latency_offset`` (s, dance calibrate's) is added to every predicted beat
+    time, so that the robot's motion, which lags its command, lands on the beat."""
     robot = library.robot
     executor = TrajectoryExecutor(robot.joints, CONTROL_RATE, initial=backend.read_states().position)
     backend.set_torque(True)
@@ -68,10 +72,14 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
     run = LiveRun(audio.name, start=0.0)
     started = threading.Event()
 
+    heard: list[np.ndarray] = []
+
     def on_block(samples: np.ndarray, stamp: float) -> None:
         if not started.is_set():
             run.start = stamp
             started.set()
+        if keep_audio:
+            heard.append(samples)
         blocks.put((samples, stamp))
 
     def worker() -> None:
@@ -100,8 +108,8 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
         now = backend.now()
         with lock:
             current = executor.command
-        trajectory = choreographer.on_beat(event.time + stream_start, event.index, event.bar_position, event.beats_per_bar,
-                                           event.tempo_bpm, event.has_beat, now, current)
+        trajectory = choreographer.on_beat(event.time + stream_start + latency_offset, event.index, event.bar_position,
+                                           event.beats_per_bar, event.tempo_bpm, event.has_beat, now, current)
         if trajectory is not None:
             with lock:
                 executor.submit(trajectory, backend.now())
@@ -137,6 +145,8 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
                 break
             if progress is not None and started.is_set():
                 progress(tick - run.start)
+            if on_tick is not None and started.is_set():
+                on_tick(tick - run.start)
             tick += executor.dt
             backend.wait_until(tick)
     finally:
@@ -149,6 +159,7 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
     run.commanded, run.measured = np.array(commanded), np.array(measured)
     run.choices = [(t - run.start, clip) for t, clip in choreographer.choices]
     run.input_error = audio.error
+    run.heard = np.concatenate(heard) if heard else np.zeros(0, dtype=np.float32)
     return run
 
 
@@ -161,20 +172,13 @@ def _shifted(event: Any, offset: float) -> Any:
     return replace(event, time=event.time + offset, issued=event.issued + offset)
 
 
-def final_predictions(predictions: list[BeatPrediction]) -> list[BeatPrediction]:
-    """The last prediction of each beat (an update replaces the earlier ones)."""
-    last: dict[int, BeatPrediction] = {}
-    for p in predictions:
-        last[p.index] = p
-    return [last[i] for i in sorted(last)]
-
-
 def live_report(run: LiveRun, library: MotionLibrary, reference: np.ndarray | None = None) -> dict[str, Any]:
     """The figures of a live run; against the true beats (music time) when given."""
     beats = [p for p in final_predictions(run.predictions) if p.has_beat]
     predicted = np.array([p.time for p in beats])
     leads = np.array([p.time - p.issued for p in beats])
     motion = motion_beat_times(run.times, run.measured, library.kinematics) if run.times.size > 1 else np.zeros(0)
+    commanded = motion_beat_times(run.times, run.commanded, library.kinematics) if run.times.size > 1 else np.zeros(0)
     report: dict[str, Any] = {
         "input": run.input_name, "fell": run.fell, "faults": run.faults, "late_blocks": run.late_blocks,
         "input_error": run.input_error,
@@ -186,14 +190,19 @@ def live_report(run: LiveRun, library: MotionLibrary, reference: np.ndarray | No
         "reference": None,
     }
     if reference is not None:
-        report["reference"] = against_truth(predicted, motion, np.asarray(reference, dtype=float))
+        report["reference"] = against_truth(predicted, motion, np.asarray(reference, dtype=float), commanded)
     return report
 
 
-def against_truth(predicted: np.ndarray, motion: np.ndarray, truth: np.ndarray) -> dict[str, Any]:
+def against_truth(predicted: np.ndarray, motion: np.ndarray, truth: np.ndarray,
+                  commanded: np.ndarray | None = None) -> dict[str, Any]:
     """Lock-in (the first predicted beat within LOCK_WINDOW of a true beat), beat F-measure of
-    the predictions after it, and the motion beats' offsets from the true beats after it."""
+    the predictions after it, and after it the measured motion beats' offsets from the true beats
+    the dance accents (as the offline report measures sync: the true beats with a commanded
+    motion beat within 100 ms; all true beats when ``commanded`` motion beats are not given)."""
     import mir_eval
+
+    from dance.report import sync_offsets
 
     near = [t for t in predicted if truth.size and np.min(np.abs(truth - t)) <= LOCK_WINDOW]
     lock = float(near[0]) if near else None
@@ -203,8 +212,13 @@ def against_truth(predicted: np.ndarray, motion: np.ndarray, truth: np.ndarray) 
     after_truth = truth[truth >= lock]
     after_predicted = predicted[predicted >= lock]
     out["f_measure"] = float(mir_eval.beat.f_measure(after_truth, after_predicted)) if after_truth.size else 0.0
-    moving = motion[motion >= lock]
-    offsets = np.array([np.min(np.abs(moving - b)) for b in after_truth]) * 1000 if moving.size else np.zeros(0)
-    out["motion_offset_ms"] = {"median": float(np.median(offsets)) if offsets.size else None,
-                               "p95": float(np.percentile(offsets, 95)) if offsets.size else None}
+    moving = motion[motion >= lock - 0.1]
+    if not moving.size or not after_truth.size:
+        return {**out, "motion_offset_ms": None}
+    accents = commanded[commanded >= lock - 0.1] if commanded is not None else after_truth
+    offsets, _ = sync_offsets(after_truth, accents, moving)
+    offsets_ms = np.abs(offsets) * 1000
+    out["motion_offset_ms"] = {"median": float(np.median(offsets_ms)) if offsets_ms.size else None,
+                               "p95": float(np.percentile(offsets_ms, 95)) if offsets_ms.size else None,
+                               "accented_beats": float(offsets_ms.size / after_truth.size)}
     return out

@@ -21,7 +21,7 @@ import numpy as np
 
 from dance.report import against_reference, beat_alignment, sync_offsets
 from dance.video import VideoWriter
-from dance_planner.planner import Plan
+from dance_planner.planner import Plan, plan_trajectory
 from motion_library.features import motion_beat_times
 from motion_library.library import MotionLibrary
 from music_analyzer.analysis import MusicAnalysis
@@ -29,23 +29,10 @@ from servo_driver.backend import Backend
 from servo_driver.controller import ControlLoop, execute, rest_and_torque_off, slow_move
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.mujoco_backend import MujocoBackend
-from servo_driver.trajectory import Trajectory
 
 AT_POSE = 0.01  # rad: nearer than this to the first pose, there is no slow move to it
 
 SETTLE = 0.5  # s recorded after the dance
-
-
-def plan_trajectory(plan: Plan, start_time: float = 0.0, duration: float | None = None) -> Trajectory:
-    """The plan's trajectory; its start (the first point) is ``preroll`` before the music starts.
-    ``duration``: only the first seconds of music (a short try on hardware, a calibration)."""
-    s = plan.synthesis
-    times = s.times - s.times[0]
-    keep = times <= s.preroll + duration if duration is not None else np.ones(times.size, dtype=bool)
-    velocities = s.velocities[keep] if s.velocities is not None else None
-    if duration is not None and velocities is not None:
-        velocities[-1] = 0.0  # a cut trajectory ends at rest, not mid-swing
-    return Trajectory(plan.joint_names, times[keep], s.positions[keep], velocities, start_time)
 
 
 @dataclass

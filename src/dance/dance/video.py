@@ -7,6 +7,8 @@ import subprocess
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from dance.errors import VideoError
 from servo_driver.backend import Backend
 
@@ -39,15 +41,30 @@ class VideoWriter:
         self.process = subprocess.Popen(command, stdin=subprocess.PIPE)
 
     def __call__(self, t: float) -> None:
+        while t >= self.next_frame:
+            self.frame()
+            self.next_frame += 1.0 / VIDEO_FPS
+
+    def frame(self) -> None:
+        """One frame of the scene as it is now."""
         import mujoco
 
-        while t >= self.next_frame:
-            self.renderer.update_scene(self.data, camera="front")
-            for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION, mujoco.mjtRndFlag.mjRND_SKYBOX):
-                self.renderer.scene.flags[flag] = False  # 3.5x faster in software (OSMesa) rendering
-            assert self.process.stdin is not None
-            self.process.stdin.write(self.renderer.render().tobytes())
-            self.next_frame += 1.0 / VIDEO_FPS
+        self.renderer.update_scene(self.data, camera="front")
+        for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION, mujoco.mjtRndFlag.mjRND_SKYBOX):
+            self.renderer.scene.flags[flag] = False  # 3.5x faster in software (OSMesa) rendering
+        assert self.process.stdin is not None
+        self.process.stdin.write(self.renderer.render().tobytes())
+
+    def replay(self, states: list[np.ndarray]) -> None:
+        """A frame for each of ``states`` (MuJoCo qpos, taken VIDEO_FPS a second), then close."""
+        import mujoco
+
+        model = self.renderer.model
+        for qpos in states:
+            self.data.qpos[:] = qpos
+            mujoco.mj_forward(model, self.data)
+            self.frame()
+        self.close()
 
     def close(self) -> None:
         assert self.process.stdin is not None

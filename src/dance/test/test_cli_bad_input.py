@@ -27,6 +27,10 @@ CASES = {
     "experiment missing song": (["experiment", "/no/such/song.wav"], "no such song"),
     "experiment missing corpus": (["experiment", str(SONG), "--corpus", "/no/such/corpus"], "no corpus here"),
     "import-bvh missing file": (["import-bvh", "/no/such/take.bvh", "--out", "clips"], "/no/such/take.bvh"),
+    "live missing file": (["live", "--input", "/no/such/song.wav"], "/no/such/song.wav"),
+    "live no such sound device": (["live", "--input", "no such sound card"], "no such sound card"),
+    "live unknown robot": (["live", "--input", str(SONG), "--robot", "no_such_robot"], "known robots"),
+    "live video on servos": (["live", "--input", str(SONG), "--port", "/dev/ttyNOPE9", "--video", "v.mp4"], "/dev/ttyNOPE9"),
     "emulate-bus unknown config": (["emulate-bus", "--config", "nosuch"], "no such driver config"),
     "emulate-bus unknown robot": (["emulate-bus", "--robot", "no_such_robot"], "known robots"),
 }

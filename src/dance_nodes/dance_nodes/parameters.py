@@ -28,7 +28,7 @@ MUSIC_PLAYER = Schema("music_player", (
 ))
 
 MOTION_LIBRARY = Schema("motion_library", (
-    Parameter("clip_folders", ["composed", "mocap"], "folders of clip YAML files, or the bundled sections composed and mocap",
+    Parameter("clip_folders", ["composed"], "folders of clip YAML files, or the bundled sections composed and mocap",
               read_only=True),
     ROBOT,
 ))
@@ -43,6 +43,7 @@ DANCE_PLANNER = Schema("dance_planner", (
               range=(0, 2000)),
     Parameter("execution", "topic", "how the trajectory reaches the driver: topic (latched) or action (ExecuteTrajectory)",
               choices=EXECUTIONS),
+    Parameter("physics_check", True, "play the plan in MuJoCo first and plan again without a clip the robot falls in"),
 ))
 
 MUJOCO_SIM = Schema("mujoco_sim", (
@@ -74,6 +75,8 @@ ONLINE_PLANNER = Schema("online_planner", (
     *(Parameter(f"weights.{c}", 1.0, f"weight of the {c} criterion", range=(0.0, 100.0)) for c in CRITERIA),
     Parameter("trajectory_rate_hz", 50.0, "points per second of the published trajectories", range=(10.0, 200.0),
               read_only=True),
+    Parameter("latency_offset", 0.0, "s added to every predicted beat time: minus the lag of the robot's motion behind "
+              "its command (dance calibrate measures it)", range=(-1.0, 1.0)),
     ROBOT,
 ))
 

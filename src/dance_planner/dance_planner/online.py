@@ -11,6 +11,10 @@ LiveSections finds, is expected to go on as that section did, and the piece danc
 favoured), transition and connectivity (from the piece danced now: the next piece of the
 same clip joins exactly).
 
+Live, the beat is predicted, not known, and a prediction can move by a frame or two; so the
+pieces are those of clips whose leg joints move less than LEG_RANGE in every bar (arms, head,
+torso and gentle knee bends), the footwork left to the planned dance of a file.
+
 The pieces are laid onto the predicted beats: clip beat u is a piecewise-linear function of
 time through the beats, and every new prediction re-times the rest of the current bar and the
 next from a moment just ahead (the executor replaces only the tail), so the dance keeps phase
@@ -30,6 +34,7 @@ from dance_description import RobotDescription
 from dance_planner.objective import Objective
 from dance_planner.problem import Candidates, Problem, Segments
 from motion_library.clip import Clip
+from motion_library.features import PROFILE_FRAMES_PER_BEAT
 from motion_library.library import ClipEntry
 from music_analyzer.features import intensity_of
 from servo_driver.trajectory import Trajectory
@@ -40,6 +45,7 @@ SAME_SECTION = 1.2  # RMS distance (in the bars' standard deviations) within whi
 LOSE_BARS = 1.25  # bars from a lost beat to rest
 LEAD_IN = 0.06  # s from now a new trajectory starts: the running one is danced until then
 RATE_HZ = 50.0
+LEG_RANGE = 0.15  # rad: live, only pieces whose leg joints move less than this (see OnlineChoreographer)
 
 
 @dataclass(frozen=True)
@@ -60,8 +66,12 @@ class Piece:
 def pieces_of(entries: Sequence[ClipEntry], beats_per_bar: int) -> tuple[list[Piece], Candidates]:
     """Every bar-long piece of every clip, and the planner's view of them."""
     pieces = [Piece(e, b * beats_per_bar, beats_per_bar) for e in entries for b in range(e.clip.beats // beats_per_bar)]
-    start, end, v0, v1, peak = [], [], [], [], []
+    start, end, v0, v1, peak, profiles = [], [], [], [], [], []
     for piece in pieces:
+        profile = piece.entry.speed_profile
+        if profile is not None:  # the piece's stretch of its clip's speed profile (PROFILE_FRAMES_PER_BEAT a beat)
+            first = piece.first_beat * PROFILE_FRAMES_PER_BEAT
+            profiles.append(profile[first: first + piece.beats * PROFILE_FRAMES_PER_BEAT + 1])
         clip = piece.clip
         a, b = float(piece.first_beat), float(piece.first_beat + piece.beats)
         start.append(clip.pose_at(a))
@@ -75,7 +85,8 @@ def pieces_of(entries: Sequence[ClipEntry], beats_per_bar: int) -> tuple[list[Pi
         tempo_bpm=np.array([p.clip.tempo_bpm for p in pieces]),
         features=np.array([[p.entry.features.intensity, p.entry.features.span, p.entry.features.density] for p in pieces]),
         peak_speed=np.array(peak), start_pose=np.array(start), end_pose=np.array(end),
-        start_velocity=np.array(v0), end_velocity=np.array(v1), base=[p.entry.key for p in pieces])
+        start_velocity=np.array(v0), end_velocity=np.array(v1), base=[p.entry.key for p in pieces],
+        speed_profile=profiles if len(profiles) == len(pieces) else None)
     return pieces, candidates
 
 
@@ -150,7 +161,7 @@ class OnlineChoreographer:
     """Chooses and times the pieces; ``on_beat`` returns the trajectory to hand the executor."""
 
     def __init__(self, entries: Sequence[ClipEntry], robot: RobotDescription, weights: dict[str, float] | None = None,
-                 rate_hz: float = RATE_HZ) -> None:
+                 rate_hz: float = RATE_HZ, leg_range: float = LEG_RANGE) -> None:
         if not entries:
             raise ValueError("the motion library is empty")
         self.entries = list(entries)
@@ -158,6 +169,7 @@ class OnlineChoreographer:
         self.joints = robot.joints
         self.weights = weights or {}
         self.rate_hz = rate_hz
+        self.leg_range = leg_range
         self.sections = LiveSections()
         self.heard: list[HeardBar] = []
         self._by_meter: dict[int, tuple[list[Piece], Candidates]] = {}
@@ -169,10 +181,13 @@ class OnlineChoreographer:
         self.resting = True
         self.last_tempo = 100.0
         self.choices: list[tuple[float, str]] = []  # (bar line time, piece key), for the report
+        self.pieces(self.meter)  # before the music: the first beat must not wait for them
 
     def pieces(self, meter: int) -> tuple[list[Piece], Candidates]:
         if meter not in self._by_meter:
-            self._by_meter[meter] = pieces_of(self.entries, meter)
+            legs = leg_joints(self.robot)
+            calm = [e for e in self.entries if _leg_range(e, legs, meter) <= self.leg_range]
+            self._by_meter[meter] = pieces_of(calm or self.entries, meter)
         return self._by_meter[meter]
 
     # -- what is heard --
@@ -212,8 +227,8 @@ class OnlineChoreographer:
         values[problem.level[-1] != 1.0] = -np.inf  # a bar's beats are a piece's beats
         if np.isfinite(values).any():
             return int(np.argmax(values))
-        warp = np.where(problem.level[-1] == 1.0, problem.warp[-1], np.inf)
-        return int(np.argmin(warp))  # no piece within the warp: the nearest tempo
+        # no piece within the warp at this tempo: the one that moves least at it
+        return int(np.argmin(candidates.peak_speed * tempo_bpm / candidates.tempo_bpm))
 
     def gentlest(self, meter: int) -> int:
         pieces, candidates = self.pieces(meter)
@@ -322,6 +337,41 @@ class OnlineChoreographer:
         poses = (1 - rest)[:, None] * poses + rest[:, None] * self.joints.rest[None, :]
         self.bar_piece, self.bar_first_beat, self.knots = {}, {}, []
         return _trajectory(self.joints.names, times, np.clip(poses, self.joints.lower, self.joints.upper))
+
+
+def leg_joints(robot: RobotDescription) -> np.ndarray:
+    """Indices (joint table order) of the joints between the torso and the feet."""
+    import mujoco
+
+    model = mujoco.MjModel.from_xml_path(str(robot.mjcf_path))
+    chain: set[int] = set()
+    for foot in robot.feet:  # a body, or a geom or site on one
+        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, foot)
+        if body < 0:
+            geom = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, foot)
+            site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, foot)
+            body = int(model.geom_bodyid[geom]) if geom >= 0 else int(model.site_bodyid[site]) if site >= 0 else -1
+        while body > 0:
+            chain.add(body)
+            body = int(model.body_parentid[body])
+    torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, robot.torso_body)
+    chain.discard(torso)
+    out = []
+    for i, name in enumerate(robot.joints.names):
+        joint = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+        if joint >= 0 and int(model.jnt_bodyid[joint]) in chain:
+            out.append(i)
+    return np.array(out, dtype=int)
+
+
+def _leg_range(entry: ClipEntry, legs: np.ndarray, meter: int) -> float:
+    """The largest range a leg joint moves through in any bar of ``entry``'s clip (rad)."""
+    if legs.size == 0:
+        return 0.0
+    u = np.linspace(0.0, float(entry.clip.beats), entry.clip.beats * 8 + 1)
+    q = entry.clip.pose_at(u)[:, legs]
+    bars = max(entry.clip.beats // meter, 1)
+    return max(float(np.ptp(part, axis=0).max()) for part in np.array_split(q, bars))
 
 
 def _continues(a: Piece, b: Piece) -> bool:

@@ -89,7 +89,8 @@ class OnlinePlannerNode(Node):
         with self.lock:
             if self.choreographer is None:
                 return
-            trajectory = self.choreographer.on_beat(_seconds(msg.header.stamp), msg.index, msg.bar_position,
+            beat = _seconds(msg.header.stamp) + float(self.get_parameter("latency_offset").value)
+            trajectory = self.choreographer.on_beat(beat, msg.index, msg.bar_position,
                                                     msg.beats_per_bar, msg.tempo_bpm, msg.has_beat, self.now(),
                                                     self.current.copy())
         if trajectory is not None and trajectory.times.size > 1:

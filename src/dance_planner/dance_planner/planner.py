@@ -23,6 +23,7 @@ from dance_planner.synthesis import Placement, Synthesis, synthesize
 from motion_library.kinematics import Kinematics
 from motion_library.library import ClipEntry, speed_profile_of
 from music_analyzer.analysis import MusicAnalysis
+from servo_driver.trajectory import Trajectory
 
 BASELINES = ("lowest", "random", "beat-intensity")
 
@@ -156,6 +157,9 @@ def solve(problem: Problem, solver: str = "auto", baseline: str | None = None, s
         ``lowest``, ``random`` or ``beat-intensity`` instead of a solver.
     seed : int
         Seed of the stochastic solvers and baselines.
+    exclude : dict, optional
+        Segment index to the clip keys it must not get (physics_check.plan_standing's
+        exclusions after a fall).
 
     Returns
     -------
@@ -203,6 +207,7 @@ def plan_dance(
     baseline: str | None = None,
     rate_hz: float = 100.0,
     seed: int = 0,
+    exclude: dict[int, set[str]] | None = None,
 ) -> Plan:
     """The clip sequence that best fits the music, and its joint trajectory.
 
@@ -223,6 +228,9 @@ def plan_dance(
         Sample rate of the synthesised trajectory, Hz.
     seed : int
         Seed of the stochastic solvers and baselines.
+    exclude : dict, optional
+        Segment index to the clip keys it must not get (physics_check.plan_standing's
+        exclusions after a fall).
 
     Returns
     -------
@@ -246,6 +254,9 @@ def plan_dance(
     kinematics = getattr(library, "kinematics", None) or Kinematics(library.robot)
     problem = Problem(segments_of(analysis), candidates_of(entries, kinematics), check_weights(weights or {}),
                       float(joints.velocity_limit.min()))
+    keys = [e.key for e in entries]
+    for segment, excluded in (exclude or {}).items():
+        problem.feasible[segment, [c for c, key in enumerate(keys) if key in excluded]] = False
     _check_warp(problem, analysis)
     result = solve(problem, solver, baseline, seed)
     x = result.assignment
@@ -303,3 +314,15 @@ def parse_weights(text: str) -> dict[str, float]:
         except ValueError:
             raise PlanningError(f"weight {part!r}: {value!r} is not a number") from None
     return check_weights(out)
+
+
+def plan_trajectory(plan: Plan, start_time: float = 0.0, duration: float | None = None) -> Trajectory:
+    """The plan's trajectory; its start (the first point) is ``preroll`` before the music starts.
+    ``duration``: only the first seconds of music (a short try on hardware, a calibration)."""
+    s = plan.synthesis
+    times = s.times - s.times[0]
+    keep = times <= s.preroll + duration if duration is not None else np.ones(times.size, dtype=bool)
+    velocities = s.velocities[keep] if s.velocities is not None else None
+    if duration is not None and velocities is not None:
+        velocities[-1] = 0.0  # a cut trajectory ends at rest, not mid-swing
+    return Trajectory(plan.joint_names, times[keep], s.positions[keep], velocities, start_time)

@@ -28,6 +28,7 @@ from dance_nodes.schema import ParameterError, declare
 from dance_planner.clips_client import ClipsClient
 from dance_planner.errors import PlanningError
 from dance_planner.messages import plan_msg, trajectory_msg
+from dance_planner.physics_check import plan_standing
 from dance_planner.planner import ClipSource, plan_dance
 from dance_planner.problem import CRITERIA
 from motion_library.motion_graph import with_compositions
@@ -67,7 +68,14 @@ class DancePlannerNode(Node):
                 composed = int(self.get_parameter("motion_graph_clips").value)
                 if composed:
                     clips = with_compositions(clips.entries, clips.robot, composed)
-                plan = plan_dance(analysis, clips, weights, solver=str(self.get_parameter("solver").value))
+                solver = str(self.get_parameter("solver").value)
+                if bool(self.get_parameter("physics_check").value):
+                    standing = plan_standing(analysis, clips, weights, solver=solver)
+                    plan = standing.plan
+                    if standing.summary():
+                        self.get_logger().warning(standing.summary())
+                else:
+                    plan = plan_dance(analysis, clips, weights, solver=solver)
             except PlanningError as error:
                 self.get_logger().error(f"cannot plan {msg.audio}: {error}")
                 return

@@ -34,12 +34,12 @@ from motion_library.kinematics import Kinematics
 
 SECTIONS = {"composed": Path(__file__).resolve().parent / "clips", "mocap": Path(__file__).resolve().parent / "clips_mocap"}
 DEFAULT_CLIPS = SECTIONS["composed"]
-DEFAULT_SECTIONS = ("composed", "mocap")
+DEFAULT_SECTIONS = ("composed",)  # the mocap section is offered beside it on request (see the README's figures)
 
 
 def resolve_folders(folders: list[str | Path] | None) -> list[Path]:
     """Folders of clip files: a section name (``composed``, ``mocap``) is the bundled one; an
-    empty list or None is every bundled section."""
+    empty list or None is DEFAULT_SECTIONS."""
     names = list(folders) if folders else list(DEFAULT_SECTIONS)
     return [SECTIONS[str(f)] if str(f) in SECTIONS else Path(f) for f in names]
 

@@ -1,5 +1,5 @@
-"""A representative subset of the default library played in real MuJoCo physics (the full check
-is ``dance clips --check``, run by bench/bench_clip_check.py)."""
+"""A representative subset of the default library, composed and mocap clips, played in real
+MuJoCo physics (the full check is ``dance clips --check``, run by bench/bench_clip_check.py)."""
 
 from __future__ import annotations
 
@@ -12,12 +12,13 @@ from motion_library.features import MotionFeatures
 from motion_library.library import ClipEntry, MotionLibrary
 from servo_driver.mujoco_backend import MujocoBackend
 
-SUBSET = ["hype_mix", "star_jump", "weight_shift~mirrored", "disco_twist"]
+SUBSET = ["hype_mix", "star_jump", "weight_shift~mirrored", "disco_twist",
+          "bvhtools_test_bars_061_064", "bvhtools_test3_bars_001_004~mirrored"]  # composed and mocap
 
 
 @pytest.fixture(scope="module")
 def library() -> MotionLibrary:
-    return MotionLibrary()
+    return MotionLibrary(["composed", "mocap"])
 
 
 @pytest.mark.parametrize("key", SUBSET)

@@ -18,7 +18,7 @@ from music_analyzer.segments import cut_segments
 from music_analyzer.structure import SegmentClusterer
 
 HOP_LENGTH = WINDOW
-MIN_BEAT_STRENGTH = 0.2  # the network's median beat probability at the beats found; below it: noise or speech
+MIN_STEADINESS = 0.1  # beats.steadiness of the beats found; below it: noise, applause or speech
 
 
 @dataclass
@@ -134,9 +134,9 @@ def analyze(
         track = track_beats(y, sr)
     except AnalysisError as error:
         raise AnalysisError(f"{path}: no steady beat found ({error}); is it noise, silence or speech?") from None
-    if track.beat_strength < MIN_BEAT_STRENGTH:
+    if track.steadiness < MIN_STEADINESS:
         raise AnalysisError(
-            f"{path}: no steady beat found (beat probability {track.beat_strength:.2f} < {MIN_BEAT_STRENGTH}); "
+            f"{path}: no steady beat found (steadiness {track.steadiness:.2f} < {MIN_STEADINESS}); "
             "is it noise, silence or speech?"
         )
     beats = track.beats

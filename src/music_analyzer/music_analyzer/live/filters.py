@@ -12,6 +12,10 @@ import numpy as np
 
 from music_analyzer.dbn import METER_PRIOR, METERS, TINY, BarDecoder, beat_state_space, tempo_transitions
 
+PRIOR_BPM, PRIOR_OCTAVES = 120.0, 1.0
+MODE_SWITCH = 0.5  # another tempo reading takes over when the one followed has less than half its probability
+TEMPO_SPREAD = 0.1  # the next beat is read from the periods within 10 % of the most probable one
+
 
 class BeatFilter:
     """P(state | activations so far) of the bar-pointer beat model at ``fps``."""
@@ -26,10 +30,18 @@ class BeatFilter:
         self.periods = np.repeat(self.space.intervals, self.space.intervals).astype(float)
         # a beat's peak is the middle of the positions that observe it, not their first
         self.peak_offset = np.repeat((self.space.beat_positions - 1) / 2.0, self.space.intervals)
+        intervals = self.space.intervals.astype(float)
+        self._near_tempo = (np.abs(intervals[None, :] / intervals[:, None] - 1.0) <= TEMPO_SPREAD).astype(float)
         self.reset()
 
     def reset(self) -> None:
-        self.alpha = np.full(self.space.n_states, 1.0 / self.space.n_states)
+        """Before any sound: each tempo equally likely a priori, times a broad preference for
+        moderate tempi (log-normal around PRIOR_BPM, PRIOR_OCTAVES wide), spread evenly over the
+        tempo's positions (uniform over states would favour slow tempi, which have more of them)."""
+        bpm = 60.0 * self.fps / self.periods
+        prior = np.exp(-0.5 * (np.log2(bpm / PRIOR_BPM) / PRIOR_OCTAVES) ** 2) / self.periods
+        self.alpha = prior / prior.sum()
+        self._mode: int | None = None
 
     def step(self, activation: float) -> None:
         """Advance one frame and weigh the states by the frame's beat ``activation``."""
@@ -44,14 +56,24 @@ class BeatFilter:
 
     def next_beat(self) -> tuple[float, float, float]:
         """(frames from the current frame to the next beat's peak, the probability that it is
-        there to a frame either way, the period in frames), the most probable."""
+        there to a frame either way (given the tempo), the period in frames), the most probable."""
         horizon = int(self.space.intervals.max()) + 2
-        mass = np.bincount(self.remaining, weights=self.alpha, minlength=horizon + 1)
+        # within the most probable tempo (periods within TEMPO_SPREAD of it), so that a second
+        # reading (half or double time) does not make the next beat jump between the two
+        by_tempo = self._near_tempo @ np.add.reduceat(self.alpha, self.space.first)
+        j = int(np.argmax(by_tempo))
+        if self._mode is not None and by_tempo[self._mode] >= MODE_SWITCH * by_tempo[j]:
+            j = self._mode  # the reading followed so far stays until another is clearly likelier
+        self._mode = j
+        best = float(self.space.intervals[j])
+        mode = np.abs(self.periods / best - 1.0) <= TEMPO_SPREAD
+        alpha = np.where(mode, self.alpha, 0.0)
+        mass = np.bincount(self.remaining, weights=alpha, minlength=horizon + 1) / max(float(alpha.sum()), 1e-300)
         frames = int(np.argmax(mass[1:]) + 1)
         near = float(mass[max(1, frames - 1): frames + 2].sum())
-        at = self.remaining == frames
+        at = (self.remaining == frames) & mode
         weight = max(float(self.alpha[at].sum()), 1e-300)
-        period = float(np.sum(self.alpha[at] * self.periods[at]) / weight)
+        period = float(np.sum(alpha * self.periods) / max(float(alpha.sum()), 1e-300))  # between the integer periods
         offset = float(np.sum(self.alpha[at] * self.peak_offset[at]) / weight)
         return frames + offset, near, period
 

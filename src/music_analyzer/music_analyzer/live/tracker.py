@@ -24,15 +24,20 @@ import numpy as np
 from music_analyzer.bar_features import bar_features
 from music_analyzer.beat_features import FPS, N_FEATURES, SR
 from music_analyzer.beat_network import StreamingNetwork, load_network
+from music_analyzer.beats import regularity
 from music_analyzer.features import frame_features, segment_energy, segment_features
 from music_analyzer.live.filters import BarFilter, BeatFilter
 from music_analyzer.live.stream_features import StreamingBeatFeatures
 
 MIN_LEAD = 0.12  # s
 UPDATE_SECONDS = 0.015
-LOCK_BEATS = 4
+PASS_DELAY = 0.04  # s after an expected beat, its evidence (two frames either side) is all in
+LOCK_BEATS = 3
 STRENGTH_BEATS = 8
 MIN_STRENGTH = 0.2
+MIN_STEADINESS = 0.1  # periodicity - JITTER_WEIGHT x jitter (beats.regularity) of the last HISTORY_SECONDS
+JITTER_WEIGHT = 2.0
+HOLD, HOLD_STEADINESS = 0.5, 0.2  # once locked: strength down to half its threshold, steadiness 0.2 under its own
 SILENCE_DB = -60.0
 SILENCE_SECONDS = 0.5
 HISTORY_SECONDS = 6.0  # of frames kept for the bar features (three beats at the slowest tempo)
@@ -87,6 +92,8 @@ class OnlineBeatTracker:
         self._expected: float | None = None
         self._period = 0.5
         self._strength: deque[float] = deque(maxlen=STRENGTH_BEATS)
+        self.periodicity, self.jitter = 0.0, 1.0
+        self._locked = False
         self._quiet_frames = 0
         self._last_bar_line: float | None = None
         self.published: BeatPrediction | None = None
@@ -101,9 +108,21 @@ class OnlineBeatTracker:
         return float(np.median(self._strength)) if self._strength else 0.0
 
     @property
+    def steadiness(self) -> float:
+        return self.periodicity - JITTER_WEIGHT * self.jitter
+
+    @property
     def has_beat(self) -> bool:
-        return (len(self._strength) >= LOCK_BEATS and self.strength >= MIN_STRENGTH
-                and self._quiet_frames < SILENCE_SECONDS * FPS)
+        """Locked: LOCK_BEATS beats found with strength and steadiness over their thresholds; once
+        locked, until silence or until they fall a margin (HOLD) under them, so that one weak bar
+        does not send the robot to rest."""
+        if self._quiet_frames >= SILENCE_SECONDS * FPS or len(self._strength) < LOCK_BEATS:
+            self._locked = False
+        elif self._locked:
+            self._locked = self.strength >= HOLD * MIN_STRENGTH and self.steadiness >= MIN_STEADINESS - HOLD_STEADINESS
+        else:
+            self._locked = self.strength >= MIN_STRENGTH and self.steadiness >= MIN_STEADINESS
+        return self._locked
 
     def push(self, block: np.ndarray) -> list[BeatPrediction | LiveBar]:
         """Hear ``block`` (mono samples at SR); the predictions and bars it gives."""
@@ -133,6 +152,9 @@ class OnlineBeatTracker:
         self.beat_filter.reset()
         self.bar_filter.reset()
         self._strength.clear()
+        self.beats = []  # the music before the silence says nothing of the music after it
+        self.periodicity, self.jitter = 0.0, 1.0
+        self._locked = False
         self._expected = None
         self._last_bar_line = None
 
@@ -140,16 +162,21 @@ class OnlineBeatTracker:
         ahead, confidence, period_frames = self.beat_filter.next_beat()
         upcoming = (frame + ahead) / FPS
         events: list[BeatPrediction | LiveBar] = []
-        if self._expected is not None and upcoming > self._expected + 0.5 * self._period:
-            events += self._beat_passed(self._expected, frame)
-        self._expected, self._period = upcoming, period_frames / FPS
+        if self._expected is not None and frame / FPS >= self._expected + PASS_DELAY:
+            events += self._beat_passed(self._expected, frame)  # its evidence is all in
+            self._expected = None
+        if self._expected is None or abs(upcoming - self._expected) < 0.5 * self._period:
+            self._expected = upcoming  # the next beat, or a revision of it (a jump is not: that beat still comes)
+        self._period = period_frames / FPS
         target, later = upcoming, 0
         while target < self.now + MIN_LEAD:
             target, later = target + self._period, later + 1
         last = self.published
         if last is not None and abs(target - last.time) < UPDATE_SECONDS and last.has_beat == self.has_beat:
             return events
-        index = self.beat_count + later
+        # the beat expected next (not yet passed) is beat number beat_count; the target is whole periods after it
+        ahead_of_expected = round((target - self._expected) / self._period) if self._expected is not None else later
+        index = self.beat_count + max(int(ahead_of_expected), 0)
         if last is not None and index <= last.index and abs(target - last.time) > 0.5 * self._period:
             index = last.index + 1
         position, meter, _ = self.bar_filter.ahead(max(index - self._stepped, 0))
@@ -166,10 +193,17 @@ class OnlineBeatTracker:
         if hi <= lo:
             return []
         evidence = self._evidence[:, lo - self._first_frame: hi - self._first_frame].max(axis=0)
-        peak = lo + int(np.argmax(evidence))
+        k = int(np.argmax(evidence))
+        shift = 0.0
+        if 0 < k < evidence.size - 1:  # the peak between frames, by a parabola through it
+            a, b, c = (float(v) for v in evidence[k - 1: k + 2])
+            curvature = a - 2 * b + c
+            shift = float(np.clip(0.5 * (a - c) / curvature, -0.5, 0.5)) if curvature < 0 else 0.0
+        peak = lo + k + shift
         self._strength.append(float(evidence.max()))
         self.beats.append(peak / FPS)
         self.beats = [b for b in self.beats if b > peak / FPS - HISTORY_SECONDS]
+        self.periodicity, self.jitter = regularity(self._evidence[0], np.array(self.beats), FPS)
         self.beat_count += 1
         return self._step_bars()
 
@@ -218,3 +252,20 @@ class OnlineBeatTracker:
                        features=np.nan_to_num(features), loudness_db=float(loudness[0]), onsets_per_second=float(activity[0]))
 
 
+
+
+def final_predictions(predictions: list[BeatPrediction], merge: float = 0.1) -> list[BeatPrediction]:
+    """The last prediction of each beat: an update (same index) replaces the earlier ones, and of
+    two beats predicted within ``merge`` s of each other (a re-numbered beat) the later-issued
+    stands. In time order."""
+    last: dict[int, BeatPrediction] = {}
+    for p in predictions:
+        last[p.index] = p
+    out: list[BeatPrediction] = []
+    for p in sorted(last.values(), key=lambda b: b.time):
+        if out and p.time - out[-1].time < merge:
+            if p.issued >= out[-1].issued:
+                out[-1] = p
+            continue
+        out.append(p)
+    return out
