@@ -13,7 +13,6 @@ from __future__ import annotations
 import threading
 
 import numpy as np
-import rclpy
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 from trajectory_msgs.msg import JointTrajectory
@@ -24,6 +23,7 @@ from dance_interfaces.msg import LiveBar as LiveBarMsg
 from dance_nodes.parameters import ONLINE_PLANNER
 from dance_nodes.qos import latched
 from dance_nodes.schema import ParameterError, declare
+from dance_nodes.spin import run
 from dance_planner.clips_client import ClipsClient
 from dance_planner.errors import PlanningError
 from dance_planner.messages import joint_trajectory_msg
@@ -98,12 +98,4 @@ class OnlinePlannerNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = OnlinePlannerNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run(OnlinePlannerNode, args)

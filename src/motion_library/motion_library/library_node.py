@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import rclpy
 from builtin_interfaces.msg import Duration
 from rclpy.node import Node
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
@@ -18,6 +17,7 @@ from dance_interfaces.msg import ClipFeatures
 from dance_interfaces.srv import GetClip, ListClips
 from dance_nodes.parameters import MOTION_LIBRARY
 from dance_nodes.schema import ParameterError, declare
+from dance_nodes.spin import run
 from motion_library.errors import ClipError
 from motion_library.library import ClipEntry, MotionLibrary
 
@@ -75,12 +75,4 @@ class MotionLibraryNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = MotionLibraryNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run(MotionLibraryNode, args)

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import rclpy
 from rclpy.node import Node
 
 from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
 from dance_nodes.parameters import MUSIC_ANALYZER
 from dance_nodes.qos import latched
 from dance_nodes.schema import ParameterError, declare
+from dance_nodes.spin import run
 from music_analyzer.analysis import analyze
 from music_analyzer.errors import AnalysisError
 from music_analyzer.messages import to_msg
@@ -43,12 +43,4 @@ class MusicAnalyzerNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = MusicAnalyzerNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run(MusicAnalyzerNode, args)

@@ -17,13 +17,13 @@ import queue
 import threading
 
 import numpy as np
-import rclpy
 from rclpy.node import Node
 
 from dance_interfaces.msg import BeatPrediction as BeatPredictionMsg
 from dance_interfaces.msg import LiveBar as LiveBarMsg
 from dance_nodes.parameters import MUSIC_LISTENER
 from dance_nodes.schema import ParameterError, declare
+from dance_nodes.spin import run
 from music_analyzer.beat_features import SR
 from music_analyzer.live.audio_input import AudioInput, AudioInputError, FileInput, open_input
 from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker
@@ -131,15 +131,10 @@ def _ns(seconds: float) -> int:
     return int(round(seconds * 1e9))
 
 
+def _stop_audio(node: MusicListenerNode) -> None:
+    if node.audio is not None and not isinstance(node.audio, _Failed):
+        node.audio.stop()
+
+
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = MusicListenerNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        if node.audio is not None and not isinstance(node.audio, _Failed):
-            node.audio.stop()
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run(MusicListenerNode, args, on_exit=_stop_audio)

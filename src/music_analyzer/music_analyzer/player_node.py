@@ -4,7 +4,6 @@ where no sound device exists) it keeps time without sound."""
 
 from __future__ import annotations
 
-import rclpy
 from builtin_interfaces.msg import Time
 from rclpy.node import Node
 from rclpy.time import Time as RosTime
@@ -14,6 +13,7 @@ from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
 from dance_nodes.parameters import MUSIC_PLAYER
 from dance_nodes.qos import latched
 from dance_nodes.schema import ParameterError, declare
+from dance_nodes.spin import run
 from music_analyzer.player import BeatClock
 
 LATCHED = latched()
@@ -65,12 +65,4 @@ class MusicPlayerNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = MusicPlayerNode()
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run(MusicPlayerNode, args)

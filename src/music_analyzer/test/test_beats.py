@@ -104,8 +104,8 @@ HYMN_MISS = pytest.mark.xfail(strict=True, raises=AnalysisError, reason=(
 
 
 @pytest.mark.parametrize("song", ["mma-stdlib-fastswing-0", pytest.param("mma-stdlib-hymn-0", marks=HYMN_MISS)])
-def test_songs_the_old_tracker_crashed_on_or_refused_get_their_beats(song: str, tmp_path: Path) -> None:
-    """A fast swing the old tracker crashed on (a broadcast error in its downbeat rule) and a hymn
-    it refused ("no steady beat"): both held-out songs, rendered as the corpus renders them."""
+def test_a_fast_swing_and_a_hymn_get_their_beats(song: str, tmp_path: Path) -> None:
+    """Two held-out songs that onset-based trackers get wrong (an uneven swing bass; a sustained
+    organ with few onsets), rendered as the corpus renders them: beats, and at least two segments."""
     result, analysis = _analysed("heldout", lambda i: i.id == song, tmp_path, fast_only=False)
     assert len(analysis.segments) >= 2 and result["amlt"] >= 0.9, result  # type: ignore[attr-defined]

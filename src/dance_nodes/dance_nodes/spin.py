@@ -1,0 +1,24 @@
+"""A node's process: init, spin until Ctrl-C or shutdown, clean up, as every node's main does."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+
+def run(make_node: Callable[[], Any], args: list[str] | None = None, on_exit: Callable[[Any], None] | None = None) -> None:
+    """Initialise rclpy, make the node, spin it; ``on_exit(node)`` before it is destroyed."""
+    import rclpy
+    import rclpy.executors
+
+    rclpy.init(args=args)
+    node = make_node()
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    finally:
+        if on_exit is not None:
+            on_exit(node)
+        node.destroy_node()
+        rclpy.try_shutdown()
