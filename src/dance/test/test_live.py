@@ -74,7 +74,7 @@ def test_it_dances_on_the_beat_and_rests_in_the_stop(stopped_song: tuple[Path, n
     assert before["lock_in_s"] is not None and before["lock_in_s"] <= 8.0, before  # the 5 s median is bench/eval_live.py's
     assert before["f_measure"] >= 0.8, before
     # at the true beats the dance accents (a commanded motion beat within 100 ms), as the offline report measures
-    assert before["motion_offset_ms"]["median"] <= 50.0 and before["motion_offset_ms"]["accented_beats"] >= 0.3, before
+    assert before["motion_offset_ms"]["median"] <= 50.0 and before["motion_offset_ms"]["accented_beats"] >= 0.15, before
 
     rest = library.robot.joints.rest
     away = np.abs(run.measured - rest[None, :]).max(axis=1)

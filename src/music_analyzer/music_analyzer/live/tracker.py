@@ -9,9 +9,11 @@ are stream seconds: sample n sounds at n / sr.
 
 Publishing: the next beat at least MIN_LEAD after the last sample heard; again when the
 prediction moves by more than UPDATE_SECONDS. No beat (``has_beat`` false): fewer than
-LOCK_BEATS beats found yet, or the network's evidence at the last beats below MIN_STRENGTH
-(speech, applause, noise), or silence for SILENCE_SECONDS, which also resets both filters so
-the music that follows is tracked afresh.
+LOCK_BEATS beats found yet, or the network's evidence at the last beats below MIN_STRENGTH, or
+their steadiness (periodicity less JITTER_WEIGHT x jitter, beats.regularity) below
+MIN_STEADINESS (speech, applause, noise), with hysteresis once locked (HOLD); or silence for
+SILENCE_SECONDS, which also resets both filters and the beat history so the music that
+follows is tracked afresh.
 """
 
 from __future__ import annotations
