@@ -157,10 +157,6 @@ def solve(problem: Problem, solver: str = "auto", baseline: str | None = None, s
         ``lowest``, ``random`` or ``beat-intensity`` instead of a solver.
     seed : int
         Seed of the stochastic solvers and baselines.
-    exclude : dict, optional
-        Segment index to the clip keys it must not get (physics_check.plan_standing's
-        exclusions after a fall).
-
     Returns
     -------
     SolverResult
