@@ -83,5 +83,10 @@ def test_it_dances_on_the_beat_and_rests_in_the_stop(stopped_song: tuple[Path, n
     resting = (run.times >= stop + two_bars) & (run.times < restart)
     assert resting.any(), "the stop is longer than two bars"
     assert away[resting].max() < 0.05, f"at rest within two bars of the stop: {away[resting].max():.3f} rad"
-    # after the restart it dances again once the beat is found; how soon is not asserted here: on this
-    # groove the re-lock takes 5 s or more, the tracker hearing it at half and at full tempo in turn
+    after = true_beats[true_beats >= restart]
+    again = against_truth(predicted[predicted >= restart], motion[motion >= restart], after,
+                          commanded[commanded >= restart])
+    assert again["lock_in_s"] is not None and again["lock_in_s"] - restart <= 5.0, again
+    assert again["f_measure"] >= 0.8, again
+    moving = (run.times >= restart) & (run.times < restart + 5.0) & (away > 0.05)
+    assert moving.any(), "moving again within 5 s of the restart"

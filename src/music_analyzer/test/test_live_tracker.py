@@ -77,3 +77,18 @@ def test_noise_has_no_beat() -> None:
     rng = np.random.default_rng(1)
     predictions, bars = _hear((0.1 * rng.standard_normal(int(15 * SR))).astype(np.float32))
     assert not any(p.has_beat for p in predictions) and not bars
+
+
+def test_it_locks_in_again_within_five_seconds_of_music_after_a_break(song: tuple[np.ndarray, Truth]) -> None:
+    import mir_eval
+
+    y, truth = song
+    first, second = y[: int(15 * SR)], y[int(15 * SR): int(35 * SR)]
+    restart = (first.size + 6 * SR) / SR
+    predictions, _ = _hear(np.concatenate([first, np.zeros(6 * SR, dtype=np.float32), second]))
+    predicted = _final(predictions)
+    true = truth.beats[(truth.beats >= 15.0) & (truth.beats < 34.0)] - 15.0 + restart
+    near = [t for t in predicted if t >= restart and np.min(np.abs(true - t)) <= 0.05]
+    assert near and near[0] - restart <= 5.0, f"locked in again {near[0] - restart if near else None} s after the restart"
+    after = predicted[predicted >= near[0]]
+    assert mir_eval.beat.f_measure(true[true >= near[0]], after, f_measure_threshold=0.07) >= 0.8

@@ -13,7 +13,8 @@ LOCK_BEATS beats found yet, or the network's evidence at the last beats below MI
 their steadiness (periodicity less JITTER_WEIGHT x jitter, beats.regularity) below
 MIN_STEADINESS (speech, applause, noise), with hysteresis once locked (HOLD); or silence for
 SILENCE_SECONDS, which also resets both filters and the beat history so the music that
-follows is tracked afresh.
+follows is tracked afresh. Before the lock, a jump of the tempo reading (TEMPO_JUMP) forgets
+the beats found at the other reading.
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ MIN_LEAD = 0.12  # s
 UPDATE_SECONDS = 0.015
 PASS_DELAY = 0.04  # s after an expected beat, its evidence (two frames either side) is all in
 LOCK_BEATS = 3
+TEMPO_JUMP = 0.25  # a change of the period followed by more than this is another reading of the tempo
 STRENGTH_BEATS = 8
 MIN_STRENGTH = 0.2
 MIN_STEADINESS = 0.1  # periodicity - JITTER_WEIGHT x jitter (beats.regularity) of the last HISTORY_SECONDS
@@ -146,19 +148,25 @@ class OnlineBeatTracker:
             self._quiet_frames = self._quiet_frames + 1 if level_db[k] < SILENCE_DB else 0
             if self._quiet_frames == int(SILENCE_SECONDS * FPS):
                 self._restart()
-            self.beat_filter.step(float(max(activations[0, k], activations[1, k])))
+            if self._quiet_frames < SILENCE_SECONDS * FPS:
+                self.beat_filter.step(float(max(activations[0, k], activations[1, k])))
+            # else the filter waits at its prior: stepped through silence, it would drift to the slowest
+            # tempi (their states go longest without a beat) and hear the music that follows at half time
             events += self._on_frame(frame)
         return events
 
     def _restart(self) -> None:
         self.beat_filter.reset()
         self.bar_filter.reset()
-        self._strength.clear()
-        self.beats = []  # the music before the silence says nothing of the music after it
-        self.periodicity, self.jitter = 0.0, 1.0
+        self._forget_beats()  # the music before the silence says nothing of the music after it
         self._locked = False
         self._expected = None
         self._last_bar_line = None
+
+    def _forget_beats(self) -> None:
+        self._strength.clear()
+        self.beats = []
+        self.periodicity, self.jitter = 0.0, 1.0
 
     def _on_frame(self, frame: int) -> list[BeatPrediction | LiveBar]:
         ahead, confidence, period_frames = self.beat_filter.next_beat()
@@ -169,7 +177,10 @@ class OnlineBeatTracker:
             self._expected = None
         if self._expected is None or abs(upcoming - self._expected) < 0.5 * self._period:
             self._expected = upcoming  # the next beat, or a revision of it (a jump is not: that beat still comes)
-        self._period = period_frames / FPS
+        period = period_frames / FPS
+        if not self._locked and abs(period / self._period - 1.0) > TEMPO_JUMP:
+            self._forget_beats()  # beats found at another tempo reading say nothing of this one's steadiness
+        self._period = period
         target, later = upcoming, 0
         while target < self.now + MIN_LEAD:
             target, later = target + self._period, later + 1
