@@ -15,7 +15,7 @@ runs), so the training venv needs the workspace on its path (this script adds it
 1 on the frame of a beat (bar line), 0.5 on its two neighbours; positive frames weigh
 POS_WEIGHT, and the network's outputs are mapped back to probabilities at inference. Augmentation:
 time stretch of the features by 0.75-1.33 (the targets stretched with them), band shifts, band masks.
-Deterministic for a given seed on one machine (torch's CPU kernels; two threads).
+Deterministic for a given seed and --threads on one machine (torch's CPU kernels).
 """
 
 from __future__ import annotations
@@ -202,27 +202,31 @@ def main() -> None:
     parser.add_argument("--corpus", type=Path, required=True)
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--network", choices=("beat", "bar"), default="beat")
-    parser.add_argument("--beat-model", type=Path, default=ROOT / "src" / "music_analyzer" / "music_analyzer" / "models" / "beat_tcn.npz",
-                        help="with --network bar: the beat network whose outputs the bar network reads")
+    parser.add_argument("--beat-model", type=Path,
+                        help="with --network bar: the beat network whose outputs the bar network reads "
+                             "(default: the shipped beat_tcn.npz, or beat_tcn_causal.npz with --causal)")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/beat_features"))
     parser.add_argument("--causal", action="store_true")
     parser.add_argument("--epochs", type=int, default=60)
     parser.add_argument("--batch", type=int, default=8)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--threads", type=int, default=2, help="torch's threads (one leaves a core for an evaluation)")
     args = parser.parse_args()
 
     import torch
 
-    torch.set_num_threads(2)
+    torch.set_num_threads(args.threads)
     songs = prepare(args.corpus, args.cache, args.jobs)
     data = []
     for path, origin in songs:
         with np.load(path) as z:
             data.append({"features": z["features"], "beats": z["beats"], "downbeats": z["downbeats"], "val": is_validation(origin)})
     bar = args.network == "bar"
+    models = ROOT / "src" / "music_analyzer" / "music_analyzer" / "models"
+    beat_model = args.beat_model or models / ("beat_tcn_causal.npz" if args.causal else "beat_tcn.npz")
     if bar:
-        data = bar_data(data, args.beat_model)
+        data = bar_data(data, beat_model)
     train = [d for d in data if not d["val"]]
     val = [d for d in data if d["val"]]
     stacked = np.concatenate([d["features"] for d in train], axis=1)
@@ -289,7 +293,8 @@ def main() -> None:
     info = {"epochs": args.epochs, "best_validation_loss": round(best, 5), "train_songs": len(train), "validation_songs": len(val),
             "train_amount": f"{amount} {unit}", "causal": args.causal, "seed": args.seed,
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
-            "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight)}
+            "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight),
+            **({"beat_model": beat_model.name} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))
 

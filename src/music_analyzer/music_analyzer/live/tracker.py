@@ -13,8 +13,8 @@ LOCK_BEATS beats found yet, or the network's evidence at the last beats below MI
 their steadiness (periodicity less JITTER_WEIGHT x jitter, beats.regularity) below
 MIN_STEADINESS (speech, applause, noise), with hysteresis once locked (HOLD); or silence for
 SILENCE_SECONDS, which also resets both filters and the beat history so the music that
-follows is tracked afresh. Before the lock, a jump of the tempo reading (TEMPO_JUMP) forgets
-the beats found at the other reading.
+follows is tracked afresh. Before the lock, the beats found at another tempo reading (an
+interval more than TEMPO_JUMP off the period followed now) are forgotten.
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ MIN_LEAD = 0.12  # s
 UPDATE_SECONDS = 0.015
 PASS_DELAY = 0.04  # s after an expected beat, its evidence (two frames either side) is all in
 LOCK_BEATS = 3
-TEMPO_JUMP = 0.25  # a change of the period followed by more than this is another reading of the tempo
+TEMPO_JUMP = 0.25  # a beat interval this far off the period followed was found at another reading of the tempo
 STRENGTH_BEATS = 8
 MIN_STRENGTH = 0.2
 MIN_STEADINESS = 0.1  # periodicity - JITTER_WEIGHT x jitter (beats.regularity) of the last HISTORY_SECONDS
@@ -168,6 +168,17 @@ class OnlineBeatTracker:
         self.beats = []
         self.periodicity, self.jitter = 0.0, 1.0
 
+    def _forget_other_tempo(self) -> None:
+        """Forget the beats up to the last interval more than TEMPO_JUMP off the period followed
+        now: found while the filter heard another tempo, they say nothing of this one's steadiness."""
+        intervals = np.diff(self.beats)
+        off = np.flatnonzero(np.abs(intervals / self._period - 1.0) > TEMPO_JUMP)
+        if off.size:
+            drop = int(off[-1]) + 1
+            self.beats = self.beats[drop:]
+            for _ in range(min(drop, len(self._strength) - 1)):
+                self._strength.popleft()
+
     def _on_frame(self, frame: int) -> list[BeatPrediction | LiveBar]:
         ahead, confidence, period_frames = self.beat_filter.next_beat()
         upcoming = (frame + ahead) / FPS
@@ -177,10 +188,7 @@ class OnlineBeatTracker:
             self._expected = None
         if self._expected is None or abs(upcoming - self._expected) < 0.5 * self._period:
             self._expected = upcoming  # the next beat, or a revision of it (a jump is not: that beat still comes)
-        period = period_frames / FPS
-        if not self._locked and abs(period / self._period - 1.0) > TEMPO_JUMP:
-            self._forget_beats()  # beats found at another tempo reading say nothing of this one's steadiness
-        self._period = period
+        self._period = period_frames / FPS
         target, later = upcoming, 0
         while target < self.now + MIN_LEAD:
             target, later = target + self._period, later + 1
@@ -216,6 +224,8 @@ class OnlineBeatTracker:
         self._strength.append(float(evidence.max()))
         self.beats.append(peak / FPS)
         self.beats = [b for b in self.beats if b > peak / FPS - HISTORY_SECONDS]
+        if not self._locked:
+            self._forget_other_tempo()
         self.periodicity, self.jitter = regularity(self._evidence[0], np.array(self.beats), FPS)
         self.beat_count += 1
         return self._step_bars()
