@@ -44,6 +44,7 @@ JITTER_WEIGHT = 2.0
 HOLD, HOLD_STEADINESS = 0.5, 0.2  # once locked: strength down to half its threshold, steadiness 0.2 under its own
 SILENCE_DB = -60.0
 SILENCE_SECONDS = 0.5
+SILENT_FRAMES = int(SILENCE_SECONDS * FPS)
 HISTORY_SECONDS = 6.0  # of frames kept for the bar features (three beats at the slowest tempo)
 AUDIO_SECONDS = 12.0  # of samples kept for the bar summaries (a bar at the slowest tempo, twice)
 
@@ -120,7 +121,7 @@ class OnlineBeatTracker:
         """Locked: LOCK_BEATS beats found with strength and steadiness over their thresholds; once
         locked, until silence or until they fall a margin (HOLD) under them, so that one weak bar
         does not send the robot to rest."""
-        if self._quiet_frames >= SILENCE_SECONDS * FPS or len(self._strength) < LOCK_BEATS:
+        if self._quiet_frames >= SILENT_FRAMES or len(self._strength) < LOCK_BEATS:
             self._locked = False
         elif self._locked:
             self._locked = self.strength >= HOLD * MIN_STRENGTH and self.steadiness >= MIN_STEADINESS - HOLD_STEADINESS
@@ -146,9 +147,9 @@ class OnlineBeatTracker:
         for k in range(values.shape[1]):
             frame = first + k
             self._quiet_frames = self._quiet_frames + 1 if level_db[k] < SILENCE_DB else 0
-            if self._quiet_frames == int(SILENCE_SECONDS * FPS):
+            if self._quiet_frames == SILENT_FRAMES:
                 self._restart()
-            if self._quiet_frames < SILENCE_SECONDS * FPS:
+            if self._quiet_frames < SILENT_FRAMES:
                 self.beat_filter.step(float(max(activations[0, k], activations[1, k])))
             # else the filter waits at its prior: stepped through silence, it would drift to the slowest
             # tempi (their states go longest without a beat) and hear the music that follows at half time
@@ -158,15 +159,12 @@ class OnlineBeatTracker:
     def _restart(self) -> None:
         self.beat_filter.reset()
         self.bar_filter.reset()
-        self._forget_beats()  # the music before the silence says nothing of the music after it
+        self._strength.clear()
+        self.beats = []  # the music before the silence says nothing of the music after it
+        self.periodicity, self.jitter = 0.0, 1.0
         self._locked = False
         self._expected = None
         self._last_bar_line = None
-
-    def _forget_beats(self) -> None:
-        self._strength.clear()
-        self.beats = []
-        self.periodicity, self.jitter = 0.0, 1.0
 
     def _forget_other_tempo(self) -> None:
         """Forget the beats up to the last interval more than TEMPO_JUMP off the period followed
