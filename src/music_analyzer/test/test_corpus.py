@@ -60,6 +60,16 @@ def test_mma_truth_is_on_the_groove_grid(tmp_path: Path) -> None:
         assert [s[2] for s in song.sections if s[2] in "ABC"] != []
 
 
+def test_an_mma_song_renders_the_same_notes_every_time(tmp_path: Path) -> None:
+    groove = next(g for g in mma.catalog() if g.name == "stdlib/60srock")  # it humanises: RTime, RVolume
+    notes = []
+    for run in ("a", "b"):
+        mma.render_midi(mma.compose(groove, random.Random(7)), tmp_path / f"{run}.mid")
+        midi = pretty_midi.PrettyMIDI(str(tmp_path / f"{run}.mid"))
+        notes.append(sorted((n.start, n.pitch, n.velocity) for i in midi.instruments for n in i.notes))
+    assert len(notes[0]) > 100 and notes[0] == notes[1], "a corpus song (and a test's) is the same on every machine and run"
+
+
 def test_folk_tune_truth_counts_the_notated_beat() -> None:
     paths = [p for p in folk.tune_paths() if "Jig" in p.name][:20]
     tune = next(t for p in paths for t in folk.read_tunes(p) if t.meter == "6/8")

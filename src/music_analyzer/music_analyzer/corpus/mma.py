@@ -183,10 +183,11 @@ def compose(groove: GrooveFile, rng: random.Random, tempo_change: bool = False) 
         bar += 2
     at = next(i for i, line in enumerate(lines) if line.startswith("Groove"))
     lines[at + 1: at + 1] = aria
+    lines.insert(1, f"RndSeed {rng.randrange(1 << 31)}")  # MMA's own humanising (RTime, RSkip) from rng, not the clock
     numbered = []
     count = 1
     for line in lines:
-        if line.startswith(("//", "Use", "Tempo", "KeySig", "Groove", "Begin", " ", "End")):
+        if line.startswith(("//", "RndSeed", "Use", "Tempo", "KeySig", "Groove", "Begin", " ", "End")):
             numbered.append(line)
         else:
             numbered.append(f"{count} {line}")

@@ -121,13 +121,16 @@ class OnlineBeatTracker:
         """Locked: LOCK_BEATS beats found with strength and steadiness over their thresholds; once
         locked, until silence or until they fall a margin (HOLD) under them, so that one weak bar
         does not send the robot to rest."""
+        return self._locked
+
+    def _update_lock(self) -> None:
+        """The lock from what changes it (a silent frame, a beat passed); idempotent."""
         if self._quiet_frames >= SILENT_FRAMES or len(self._strength) < LOCK_BEATS:
             self._locked = False
         elif self._locked:
             self._locked = self.strength >= HOLD * MIN_STRENGTH and self.steadiness >= MIN_STEADINESS - HOLD_STEADINESS
         else:
             self._locked = self.strength >= MIN_STRENGTH and self.steadiness >= MIN_STEADINESS
-        return self._locked
 
     def push(self, block: np.ndarray) -> list[BeatPrediction | LiveBar]:
         """Hear ``block`` (mono samples at SR); the predictions and bars it gives."""
@@ -149,6 +152,7 @@ class OnlineBeatTracker:
             self._quiet_frames = self._quiet_frames + 1 if level_db[k] < SILENCE_DB else 0
             if self._quiet_frames == SILENT_FRAMES:
                 self._restart()
+            self._update_lock()
             if self._quiet_frames < SILENT_FRAMES:
                 self.beat_filter.step(float(max(activations[0, k], activations[1, k])))
             # else the filter waits at its prior: stepped through silence, it would drift to the slowest
@@ -226,6 +230,7 @@ class OnlineBeatTracker:
             self._forget_other_tempo()
         self.periodicity, self.jitter = regularity(self._evidence[0], np.array(self.beats), FPS)
         self.beat_count += 1
+        self._update_lock()
         return self._step_bars()
 
     def _step_bars(self) -> list[BeatPrediction | LiveBar]:
