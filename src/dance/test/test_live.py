@@ -86,9 +86,7 @@ def test_it_dances_on_the_beat_and_rests_in_the_stop(stopped_song: tuple[Path, n
     after = true_beats[true_beats >= restart]
     again = against_truth(predicted[predicted >= restart], motion[motion >= restart], after,
                           commanded[commanded >= restart])
-    # 5 s is the target, asserted on the tracker unpaced (test_live_tracker.py); streamed at real time on
-    # a busy machine the re-lock here has taken 3.0 s and 5.2 s on the same audio
-    assert again["lock_in_s"] is not None and again["lock_in_s"] - restart <= 6.0, again
+    assert again["lock_in_s"] is not None and again["lock_in_s"] - restart <= 5.0, again
     assert again["f_measure"] >= 0.8, again
-    moving = (run.times >= restart) & (run.times < restart + 6.0) & (away > 0.05)
-    assert moving.any(), "moving again within 6 s of the restart"
+    moving = (run.times >= restart) & (run.times < restart + 5.0) & (away > 0.05)
+    assert moving.any(), "moving again within 5 s of the restart"
