@@ -5,8 +5,11 @@ from beat-synchronous features) on the development part of the evaluation corpus
     .venv/bin/python -m music_analyzer.corpus build --out corpus --part dev
     /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz [--causal]
     /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz [--causal]
+    /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --seed 1 --out src/music_analyzer/music_analyzer/models/bar_tcn.1.npz
 
-The bar network is trained on the beat network's outputs: train the beat network first.
+The bar network is trained on the beat network's outputs: train the beat network first. A
+network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_paths) differ in
+--seed (initial weights, sampling, augmentation); the tracker averages them.
 
 Reads only the ``dev`` part (the held-out part is for the evaluation alone); a seventh of it,
 chosen by a hash of each song's source unit, is the validation set that picks the epoch.
@@ -78,7 +81,8 @@ def targets(frames: int, times: np.ndarray) -> np.ndarray:
     return target
 
 
-def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel: int = KERNEL, blocks: int = BLOCKS):  # noqa: ANN201 - torch is imported here only
+def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel: int = KERNEL, blocks: int = BLOCKS,  # noqa: ANN201 - torch is imported here only
+                seed: int = 0):
     import torch
     from torch import nn
 
@@ -107,7 +111,7 @@ def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel
                 x = x + mix(self.drop(nn.functional.elu(conv(x))))
             return self.head(nn.functional.elu(x))
 
-    torch.manual_seed(0)
+    torch.manual_seed(seed)  # the members of an ensemble start apart
     return Network()
 
 
@@ -163,12 +167,12 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
     return x, y, mask
 
 
-def bar_data(data: list[dict], beat_model: Path) -> list[dict]:
+def bar_data(data: list[dict], beat_models: list[Path]) -> list[dict]:
     """Each song as beat-synchronous features of its true beats and the bar-line flag of each beat."""
     from music_analyzer.bar_features import bar_features
-    from music_analyzer.beat_network import BeatNetwork
+    from music_analyzer.beat_network import BeatNetwork, Ensemble
 
-    network = BeatNetwork.load(beat_model)
+    network = Ensemble(tuple(BeatNetwork.load(p) for p in beat_models))
     out = []
     for d in data:
         beat, downbeat = network.activations(d["features"])
@@ -202,9 +206,9 @@ def main() -> None:
     parser.add_argument("--corpus", type=Path, required=True)
     parser.add_argument("--out", type=Path, required=True)
     parser.add_argument("--network", choices=("beat", "bar"), default="beat")
-    parser.add_argument("--beat-model", type=Path,
-                        help="with --network bar: the beat network whose outputs the bar network reads "
-                             "(default: the shipped beat_tcn.npz, or beat_tcn_causal.npz with --causal)")
+    parser.add_argument("--beat-model", type=Path, nargs="+",
+                        help="with --network bar: the beat network (the members of an ensemble) whose outputs the bar "
+                             "network reads (default: the shipped beat_tcn*.npz, or beat_tcn_causal*.npz with --causal)")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/beat_features"))
     parser.add_argument("--causal", action="store_true")
     parser.add_argument("--epochs", type=int, default=60)
@@ -223,10 +227,11 @@ def main() -> None:
         with np.load(path) as z:
             data.append({"features": z["features"], "beats": z["beats"], "downbeats": z["downbeats"], "val": is_validation(origin)})
     bar = args.network == "bar"
-    models = ROOT / "src" / "music_analyzer" / "music_analyzer" / "models"
-    beat_model = args.beat_model or models / ("beat_tcn_causal.npz" if args.causal else "beat_tcn.npz")
+    from music_analyzer.beat_network import model_paths
+
+    beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:
-        data = bar_data(data, beat_model)
+        data = bar_data(data, beat_models)
     train = [d for d in data if not d["val"]]
     val = [d for d in data if d["val"]]
     stacked = np.concatenate([d["features"] for d in train], axis=1)
@@ -242,12 +247,13 @@ def main() -> None:
     print(f"{args.network} network: train {len(train)} songs ({amount} {unit}), validation {len(val)}", flush=True)
 
     if bar:
-        model = build_model(args.causal, inputs=data[0]["features"].shape[0], outputs=1, kernel=BAR["kernel"], blocks=BAR["blocks"])
+        model = build_model(args.causal, inputs=data[0]["features"].shape[0], outputs=1, kernel=BAR["kernel"], blocks=BAR["blocks"],
+                            seed=args.seed)
 
         def draw(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             return sample_bar(song, rng, augment, chunk)
     else:
-        model = build_model(args.causal)
+        model = build_model(args.causal, seed=args.seed)
         draw = sample
     weight_tensor = torch.tensor([[w] for w in pos_weight])
     optimiser = torch.optim.AdamW(model.parameters(), lr=2e-3, weight_decay=1e-3)
@@ -294,7 +300,7 @@ def main() -> None:
             "train_amount": f"{amount} {unit}", "causal": args.causal, "seed": args.seed,
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight),
-            **({"beat_model": beat_model.name} if bar else {})}
+            **({"beat_model": [p.name for p in beat_models]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))
 

@@ -25,6 +25,13 @@ def model_path(kind: str = "beat", causal: bool = False) -> Path:
     return MODELS / f"{kind}_tcn{'_causal' if causal else ''}.npz"
 
 
+def model_paths(kind: str = "beat", causal: bool = False) -> list[Path]:
+    """The members of the shipped ``kind`` network: model_path's file and its siblings
+    ``<stem>.<n>.npz`` (the same network trained from other seeds)."""
+    first = model_path(kind, causal)
+    return [first, *sorted(first.parent.glob(f"{first.stem}.*.npz"))]
+
+
 def _elu(x: np.ndarray) -> np.ndarray:
     return np.where(x > 0, x, np.expm1(np.minimum(x, 0.0)))
 
@@ -133,23 +140,63 @@ class BeatNetwork:
         return out
 
 
+@dataclass(frozen=True)
+class Ensemble:
+    """Networks of one kind trained from different seeds, their probabilities averaged (as
+    madmom averages its eight beat networks): their errors are partly independent."""
+
+    members: tuple[BeatNetwork, ...]
+
+    @property
+    def causal(self) -> bool:
+        return self.members[0].causal
+
+    @property
+    def mean(self) -> np.ndarray:
+        return self.members[0].mean
+
+    def receptive_field(self) -> int:
+        return max(m.receptive_field() for m in self.members)
+
+    def activations(self, features: np.ndarray, chunk: int = 16384) -> np.ndarray:
+        out = self.members[0].activations(features, chunk)
+        for member in self.members[1:]:
+            out = out + member.activations(features, chunk)
+        return out / len(self.members)
+
+
 @lru_cache(maxsize=4)
-def load_network(kind: str = "beat", causal: bool = False) -> BeatNetwork:
+def load_network(kind: str = "beat", causal: bool = False) -> Ensemble:
     """The shipped weights of the ``kind`` network (beat or bar), offline or causal."""
     path = model_path(kind, causal)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: the {kind} network's weights are missing (train them with scripts/train_beat_network.py)")
-    return BeatNetwork.load(path)
+    return Ensemble(tuple(BeatNetwork.load(p) for p in model_paths(kind, causal)))
 
 
 class StreamingNetwork:
-    """A causal network run on a stream, ``push`` a block of feature frames at a time: each layer
-    keeps the last frames of its input that its kernel still needs, so a block costs what its
-    own frames cost, and the outputs equal those of ``activations`` on the whole stream."""
+    """A causal network (or ensemble) run on a stream, ``push`` a block of feature frames at a
+    time: the outputs equal those of ``activations`` on the whole stream."""
 
-    def __init__(self, network: BeatNetwork) -> None:
+    def __init__(self, network: BeatNetwork | Ensemble) -> None:
         if not network.causal:
             raise ValueError("streaming needs a causal network (models/*_causal.npz)")
+        members = network.members if isinstance(network, Ensemble) else (network,)
+        self._streams = [_MemberStream(m) for m in members]
+
+    def push(self, features: np.ndarray) -> np.ndarray:
+        """(outputs, frames) activations of the new frames ``features`` ((inputs, frames))."""
+        out = self._streams[0].push(features)
+        for stream in self._streams[1:]:
+            out = out + stream.push(features)
+        return out / len(self._streams)
+
+
+class _MemberStream:
+    """One network on a stream: each layer keeps the last frames of its input that its kernel
+    still needs, so a block costs what its own frames cost."""
+
+    def __init__(self, network: BeatNetwork) -> None:
         self.network = network
         layers = [network.front] + [conv for conv, _ in network.blocks] + [mix for _, mix in network.blocks] + [network.head]
         self._history = {id(layer): np.zeros((layer.weight.shape[1], layer.reach()), dtype=np.float32) for layer in layers}
@@ -168,7 +215,6 @@ class StreamingNetwork:
         return out
 
     def push(self, features: np.ndarray) -> np.ndarray:
-        """(2, frames) activations of the new frames ``features`` ((N_FEATURES, frames))."""
         net = self.network
         net.check(features)
         x = ((features - net.mean[:, None]) / net.std[:, None]).astype(np.float32)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from music_analyzer.beat_features import N_FEATURES
-from music_analyzer.beat_network import BeatNetwork, Layer, StreamingNetwork, load_network
+from music_analyzer.beat_network import BeatNetwork, Ensemble, Layer, StreamingNetwork, load_network, model_paths
 
 
 def _random_network(causal: bool, rng: np.random.Generator) -> BeatNetwork:
@@ -31,6 +31,28 @@ def test_streaming_equals_the_whole_stream() -> None:
         pieces.append(stream.push(features[:, at: at + size]))
         at += size
     assert np.allclose(np.concatenate(pieces, axis=1), whole, atol=1e-5)
+
+
+def test_an_ensemble_averages_its_members_streamed_or_whole() -> None:
+    rng = np.random.default_rng(4)
+    members = (_random_network(True, rng), _random_network(True, rng))
+    ensemble = Ensemble(members)
+    features = rng.normal(0, 1, (N_FEATURES, 240)).astype(np.float32)
+    whole = ensemble.activations(features)
+    assert np.allclose(whole, (members[0].activations(features) + members[1].activations(features)) / 2)
+    assert not np.allclose(whole, members[0].activations(features))
+    stream = StreamingNetwork(ensemble)
+    streamed = np.concatenate([stream.push(features[:, a: a + 60]) for a in range(0, 240, 60)], axis=1)
+    assert np.allclose(streamed, whole, atol=1e-5)
+
+
+def test_the_shipped_members_are_the_model_file_and_its_numbered_siblings() -> None:
+    for kind in ("beat", "bar"):
+        for causal in (False, True):
+            paths = model_paths(kind, causal)
+            stem = paths[0].stem
+            assert paths[0].is_file() and all(p.name.startswith(f"{stem}.") for p in paths[1:])
+            assert len(load_network(kind, causal).members) == len(paths)
 
 
 def test_causal_outputs_do_not_depend_on_the_future() -> None:
