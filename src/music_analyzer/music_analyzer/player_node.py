@@ -27,6 +27,7 @@ class MusicPlayerNode(Node):
         except ParameterError as error:
             raise SystemExit(str(error)) from None
         self.analysis: MusicAnalysisMsg | None = None
+        self.pending: DancePlan | None = None
         self.clock_: BeatClock | None = None
         self.beat_pub = self.create_publisher(Beat, "/music/beat", 10)
         self.create_subscription(MusicAnalysisMsg, "/music/analysis", self.on_analysis, LATCHED)
@@ -35,10 +36,14 @@ class MusicPlayerNode(Node):
 
     def on_analysis(self, msg: MusicAnalysisMsg) -> None:
         self.analysis = msg
+        if self.pending is not None:  # both are latched: either may be delivered first
+            plan, self.pending = self.pending, None
+            self.on_plan(plan)
 
     def on_plan(self, plan: DancePlan) -> None:
         if self.analysis is None:
-            self.get_logger().warning("a plan arrived before the analysis; waiting for /music/analysis")
+            self.get_logger().info("a plan arrived before the analysis; it plays when /music/analysis arrives")
+            self.pending = plan
             return
         a = self.analysis
         start = RosTime.from_msg(plan.header.stamp).nanoseconds * 1e-9 - float(self.get_parameter("latency_offset").value)
