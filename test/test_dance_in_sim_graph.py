@@ -57,7 +57,9 @@ def test_joint_states_follow_the_planned_dance(ros_graph: Any, ros_node: Any) ->
     robot = [s for d in diagnostics for s in d.status if s.name.endswith(": robot")]
     assert robot and all(s.level == DiagnosticStatus.OK for s in robot), [s.message for s in robot]
     heard = [b for b in beats if b.segment_index >= 0]
-    assert heard and heard[0].label == plans[0].segments[0].label
+    assert heard and heard[0].label == plans[0].segments[0].label, \
+        (f"{len(beats)} beats, segments {[b.segment_index for b in beats[:8]]}, first segment at {first_segment:.2f} s: "
+         f"{ros_graph.log('music_player')[-1500:]}")
     assert all(ros_graph.alive().values())
 
 
