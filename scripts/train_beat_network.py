@@ -38,6 +38,7 @@ sys.path[:0] = [str(ROOT / "src" / "music_analyzer")]
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.beat_features import FPS, N_FEATURES, N_MELS, beat_features  # noqa: E402
+from music_analyzer.beat_network import model_paths  # noqa: E402
 from music_analyzer.corpus.split import is_validation  # noqa: E402
 
 CHANNELS, KERNEL, BLOCKS = 32, 5, 10
@@ -170,9 +171,9 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
 def bar_data(data: list[dict], beat_models: list[Path]) -> list[dict]:
     """Each song as beat-synchronous features of its true beats and the bar-line flag of each beat."""
     from music_analyzer.bar_features import bar_features
-    from music_analyzer.beat_network import BeatNetwork, Ensemble
+    from music_analyzer.beat_network import Ensemble
 
-    network = Ensemble(tuple(BeatNetwork.load(p) for p in beat_models))
+    network = Ensemble.load(beat_models)
     out = []
     for d in data:
         beat, downbeat = network.activations(d["features"])
@@ -227,8 +228,6 @@ def main() -> None:
         with np.load(path) as z:
             data.append({"features": z["features"], "beats": z["beats"], "downbeats": z["downbeats"], "val": is_validation(origin)})
     bar = args.network == "bar"
-    from music_analyzer.beat_network import model_paths
-
     beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:
         data = bar_data(data, beat_models)

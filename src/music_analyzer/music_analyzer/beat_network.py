@@ -147,6 +147,10 @@ class Ensemble:
 
     members: tuple[BeatNetwork, ...]
 
+    @classmethod
+    def load(cls, paths: list[Path]) -> Ensemble:
+        return cls(tuple(BeatNetwork.load(p) for p in paths))
+
     @property
     def causal(self) -> bool:
         return self.members[0].causal
@@ -171,7 +175,7 @@ def load_network(kind: str = "beat", causal: bool = False) -> Ensemble:
     path = model_path(kind, causal)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: the {kind} network's weights are missing (train them with scripts/train_beat_network.py)")
-    return Ensemble(tuple(BeatNetwork.load(p) for p in model_paths(kind, causal)))
+    return Ensemble.load(model_paths(kind, causal))
 
 
 class StreamingNetwork:
