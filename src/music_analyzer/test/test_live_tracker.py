@@ -63,6 +63,24 @@ def test_it_locks_in_and_predicts_every_beat_ahead(song: tuple[np.ndarray, Truth
     assert all(abs(b.tempo_bpm - 60 / np.median(np.diff(true))) < 0.15 * b.tempo_bpm for b in settled)
 
 
+def test_it_finds_the_beat_of_a_melody_without_drums(tmp_path: Path) -> None:
+    """A hornpipe played on one instrument (development part): the causal network alone follows
+    it on the wrong beat after a long search (F 0.61 after a lock-in at 12.8 s); the look-back
+    through the offline network finds it."""
+    import mir_eval
+
+    item = next(i for i in plan("dev") if i.id == "folk-ryansMammoth-MorningfairHornpipe")
+    built = make(item, tmp_path)
+    truth = Truth.from_dict(json.loads((tmp_path / built.truth).read_text()))
+    y = load_audio(Path(tmp_path / built.audio), sr=SR)
+    predicted = _final(_hear(y)[0])
+    true = truth.beats[truth.beats < y.size / SR - 1.0]
+    near = [t for t in predicted if np.min(np.abs(true - t)) <= 0.05]
+    assert near and near[0] <= 8.0, f"locked in by 8 s, got {near[:1]}"
+    f = mir_eval.beat.f_measure(true[true >= near[0] - 0.05], predicted[predicted >= near[0] - 0.05])
+    assert f >= 0.85, f"beat F after lock-in {f:.2f}"
+
+
 def test_silence_after_music_ends_the_beat_within_a_second(song: tuple[np.ndarray, Truth]) -> None:
     y, _ = song
     music = y[: int(20 * SR)]

@@ -15,6 +15,14 @@ MIN_STEADINESS (speech, applause, noise), with hysteresis once locked (HOLD); or
 SILENCE_SECONDS, which also resets both filters and the beat history so the music that
 follows is tracked afresh. Before the lock, the beats found at another tempo reading (an
 interval more than TEMPO_JUMP off the period followed now) are forgotten.
+
+Look-back: at each beat passed, the offline beat network (the two-sided one of the file
+analysis) reads the last LOOKBACK_SECONDS of features, and the beat filter is run again over
+that window, from its own state LOOKBACK_CONTEXT into it (kept every SNAPSHOT_FRAMES), on the
+mean of the offline and the causal evidence (CAUSAL_SHARE); it goes on from the state this
+gives. Hearing what follows a beat as well as what precedes it, the offline network puts a
+melody's beats on the beat where the causal one often hears the off-beat; the causal share
+keeps the songs the offline network gets wrong in a short window.
 """
 
 from __future__ import annotations
@@ -47,6 +55,11 @@ SILENCE_SECONDS = 0.5
 SILENT_FRAMES = int(SILENCE_SECONDS * FPS)
 HISTORY_SECONDS = 6.0  # of frames kept for the bar features (three beats at the slowest tempo)
 AUDIO_SECONDS = 12.0  # of samples kept for the bar summaries (a bar at the slowest tempo, twice)
+LOOKBACK_SECONDS = 8.0  # of frames the offline network re-reads at each beat passed
+LOOKBACK_CONTEXT = 1.0  # s of the window before the state it re-filters from: the offline network's context
+MIN_LOOKBACK_SECONDS = 2.0
+SNAPSHOT_FRAMES = 25  # the beat filter's state is kept this often, for the look-back to start from
+CAUSAL_SHARE = 0.5  # of the causal network's evidence in the look-back's
 
 
 @dataclass(frozen=True)
@@ -82,7 +95,11 @@ class OnlineBeatTracker:
         self.bar_network = StreamingNetwork(load_network("bar", causal=True))
         self.beat_filter = BeatFilter(fps=FPS)
         self.bar_filter = BarFilter()
-        keep = int(HISTORY_SECONDS * FPS)
+        self.lookback_network = load_network("beat")
+        self._lookback_filter = BeatFilter(fps=FPS)
+        self._heard_from = 0  # the first frame after the last silence
+        self._snapshots: deque[tuple[int, np.ndarray]] = deque(maxlen=int(LOOKBACK_SECONDS * FPS / SNAPSHOT_FRAMES) + 2)
+        keep = int(max(HISTORY_SECONDS, LOOKBACK_SECONDS) * FPS)
         self._values = np.zeros((N_FEATURES, 0), dtype=np.float32)
         self._evidence = np.zeros((2, 0), dtype=np.float32)
         self._first_frame = 0  # the frame of _values[:, 0]
@@ -152,9 +169,13 @@ class OnlineBeatTracker:
             self._quiet_frames = self._quiet_frames + 1 if level_db[k] < SILENCE_DB else 0
             if self._quiet_frames == SILENT_FRAMES:
                 self._restart()
+            if self._quiet_frames >= SILENT_FRAMES:
+                self._heard_from = frame + 1
             self._update_lock()
             if self._quiet_frames < SILENT_FRAMES:
                 self.beat_filter.step(float(max(activations[0, k], activations[1, k])))
+                if frame % SNAPSHOT_FRAMES == 0:
+                    self._snapshots.append((frame, self.beat_filter.alpha.copy()))
             # else the filter waits at its prior: stepped through silence, it would drift to the slowest
             # tempi (their states go longest without a beat) and hear the music that follows at half time
             events += self._on_frame(frame)
@@ -163,6 +184,7 @@ class OnlineBeatTracker:
     def _restart(self) -> None:
         self.beat_filter.reset()
         self.bar_filter.reset()
+        self._snapshots.clear()
         self._strength.clear()
         self.beats = []  # the music before the silence says nothing of the music after it
         self.periodicity, self.jitter = 0.0, 1.0
@@ -231,7 +253,27 @@ class OnlineBeatTracker:
         self.periodicity, self.jitter = regularity(self._evidence[0], np.array(self.beats), FPS)
         self.beat_count += 1
         self._update_lock()
+        self._look_back(frame)
         return self._step_bars()
+
+    def _look_back(self, frame: int) -> None:
+        """Re-filter the last LOOKBACK_SECONDS, up to ``frame``, on evidence that is partly the
+        offline network's, from the beat filter's own state at the window's start, and go on from
+        the state that gives."""
+        start = max(self._first_frame, self._heard_from, frame + 1 - int(LOOKBACK_SECONDS * FPS))
+        if frame + 1 - start < MIN_LOOKBACK_SECONDS * FPS:
+            return
+        snapshot = next(((f, a) for f, a in self._snapshots if start + LOOKBACK_CONTEXT * FPS <= f < frame), None)
+        if snapshot is None:
+            return
+        origin, alpha = snapshot
+        window = slice(start - self._first_frame, frame + 1 - self._first_frame)
+        offline = self.lookback_network.activations(self._values[:, window]).max(axis=0)
+        evidence = (1.0 - CAUSAL_SHARE) * offline + CAUSAL_SHARE * self._evidence[:, window].max(axis=0)
+        self._lookback_filter.alpha = alpha.copy()
+        for value in evidence[origin + 1 - start:]:
+            self._lookback_filter.step(float(value))
+        self.beat_filter.alpha = self._lookback_filter.alpha.copy()
 
     def _step_bars(self) -> list[BeatPrediction | LiveBar]:
         """The bar filter reads the beat before the last one found (its span is now complete)."""
