@@ -7,7 +7,7 @@ grid at the true median tempo with a random phase). The part's no-beat sounds (s
 noise) are streamed too: the beats the tracker says they have. Prints a Markdown table and one
 JSON line.
 
-    .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom] [--limit N] [--json OUT]
+    .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom] [--limit N] [--no-look-back] [--json OUT]
 """
 
 from __future__ import annotations
@@ -47,9 +47,9 @@ def scored(predicted: np.ndarray, truth: np.ndarray) -> dict:
     return {"lock_in_s": round(lock, 3), "f_after_lock": round(f, 3)}
 
 
-def ours(y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def ours(y: np.ndarray, look_back: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """The final predictions' times and their leads (of the beats it says there are)."""
-    tracker = OnlineBeatTracker()
+    tracker = OnlineBeatTracker(look_back=look_back)
     predictions: list[BeatPrediction] = []
     for first in range(0, y.size, BLOCK):
         predictions += [e for e in tracker.push(y[first: first + BLOCK]) if isinstance(e, BeatPrediction)]
@@ -57,9 +57,9 @@ def ours(y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.array([b.time for b in beats]), np.array([b.time - b.issued for b in beats])
 
 
-def false_beats(y: np.ndarray) -> float:
+def false_beats(y: np.ndarray, look_back: bool = True) -> float:
     """Beats a second the tracker says there are in sound without a beat."""
-    predicted, _ = ours(y)
+    predicted, _ = ours(y, look_back)
     return predicted.size / (y.size / SR)
 
 
@@ -84,6 +84,8 @@ def main() -> None:
     parser.add_argument("--peers", default="", help="madmom (empty: none)")
     parser.add_argument("--limit", type=int)
     parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
+    parser.add_argument("--no-look-back", dest="look_back", action="store_false",
+                        help="the causal network and the forward filter alone (OnlineBeatTracker(look_back=False))")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     peers = [p for p in args.peers.split(",") if p]
@@ -99,7 +101,7 @@ def main() -> None:
         path = args.corpus / item.audio
         y = load_audio(path, SR)
         started = time.process_time()
-        predicted, lead = ours(y)
+        predicted, lead = ours(y, args.look_back)
         cpu += time.process_time() - started
         seconds += y.size / SR
         leads.append(lead.min() if lead.size else np.nan)
@@ -111,7 +113,7 @@ def main() -> None:
         print(f"{item.id}: " + " ".join(f"{w} lock {row[w]['lock_in_s']} F {row[w]['f_after_lock']:.2f}"
                                         for w in ["ours", *peers, "chance"]), file=sys.stderr, flush=True)
     who = ["ours", *peers, "chance"]
-    false = {item.id: false_beats(load_audio(args.corpus / item.audio, SR)) for item in no_beat}
+    false = {item.id: false_beats(load_audio(args.corpus / item.audio, SR), args.look_back) for item in no_beat}
 
     def summary(selected: list[dict], w: str) -> dict:
         locks = [r[w]["lock_in_s"] for r in selected]

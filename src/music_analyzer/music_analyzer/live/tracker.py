@@ -86,16 +86,17 @@ class LiveBar:
 
 
 class OnlineBeatTracker:
-    """Causal beat, bar and bar-feature tracking of one stream of mono audio at SR."""
+    """Causal beat, bar and bar-feature tracking of one stream of mono audio at SR; ``look_back``
+    false leaves out the look-back (the causal network and the forward filter alone)."""
 
-    def __init__(self, sr: int = SR) -> None:
+    def __init__(self, sr: int = SR, look_back: bool = True) -> None:
         self.sr = sr
         self.features = StreamingBeatFeatures(sr)
         self.beat_network = StreamingNetwork(load_network("beat", causal=True))
         self.bar_network = StreamingNetwork(load_network("bar", causal=True))
         self.beat_filter = BeatFilter(fps=FPS)
         self.bar_filter = BarFilter()
-        self.lookback_network = load_network("beat")
+        self.lookback_network = load_network("beat") if look_back else None
         self._lookback_filter = BeatFilter(fps=FPS)
         self._heard_from = 0  # the first frame after the last silence
         self._snapshots: deque[tuple[int, np.ndarray]] = deque(maxlen=int(LOOKBACK_SECONDS * FPS / SNAPSHOT_FRAMES) + 2)
@@ -163,6 +164,7 @@ class OnlineBeatTracker:
         if drop > 0:
             self._values, self._evidence = self._values[:, drop:], self._evidence[:, drop:]
             self._first_frame += drop
+        evidence = _beat_evidence(activations)
         events: list[BeatPrediction | LiveBar] = []
         for k in range(values.shape[1]):
             frame = first + k
@@ -173,7 +175,7 @@ class OnlineBeatTracker:
                 self._heard_from = frame + 1
             self._update_lock()
             if self._quiet_frames < SILENT_FRAMES:
-                self.beat_filter.step(float(max(activations[0, k], activations[1, k])))
+                self.beat_filter.step(float(evidence[k]))
                 if frame % SNAPSHOT_FRAMES == 0:
                     self._snapshots.append((frame, self.beat_filter.alpha.copy()))
             # else the filter waits at its prior: stepped through silence, it would drift to the slowest
@@ -260,6 +262,8 @@ class OnlineBeatTracker:
         """Re-filter the last LOOKBACK_SECONDS, up to ``frame``, on evidence that is partly the
         offline network's, from the beat filter's own state at the window's start, and go on from
         the state that gives."""
+        if self.lookback_network is None:
+            return
         start = max(self._first_frame, self._heard_from, frame + 1 - int(LOOKBACK_SECONDS * FPS))
         if frame + 1 - start < MIN_LOOKBACK_SECONDS * FPS:
             return
@@ -268,8 +272,8 @@ class OnlineBeatTracker:
             return
         origin, alpha = snapshot
         window = slice(start - self._first_frame, frame + 1 - self._first_frame)
-        offline = self.lookback_network.activations(self._values[:, window]).max(axis=0)
-        evidence = (1.0 - CAUSAL_SHARE) * offline + CAUSAL_SHARE * self._evidence[:, window].max(axis=0)
+        offline = _beat_evidence(self.lookback_network.activations(self._values[:, window]))
+        evidence = (1.0 - CAUSAL_SHARE) * offline + CAUSAL_SHARE * _beat_evidence(self._evidence[:, window])
         self._lookback_filter.alpha = alpha.copy()
         for value in evidence[origin + 1 - start:]:
             self._lookback_filter.step(float(value))
@@ -320,6 +324,12 @@ class OnlineBeatTracker:
                        features=np.nan_to_num(features), loudness_db=float(loudness[0]), onsets_per_second=float(activity[0]))
 
 
+
+
+def _beat_evidence(activations: np.ndarray) -> np.ndarray:
+    """What the beat filter observes at each frame of the beat network's (2, frames) outputs: a
+    beat, or a bar line (which is a beat too)."""
+    return activations.max(axis=0)
 
 
 def final_predictions(predictions: list[BeatPrediction], merge: float = 0.1) -> list[BeatPrediction]:
