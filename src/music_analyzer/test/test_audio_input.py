@@ -32,7 +32,7 @@ CAPTURE = textwrap.dedent("""
     from music_analyzer.live.audio_input import AudioInputError, DeviceInput
     rate = float(sys.argv[2]) if len(sys.argv) > 2 else None
     try:
-        audio = DeviceInput(sys.argv[1], samplerate=rate)
+        audio = DeviceInput(int(sys.argv[1]) if sys.argv[1].isdigit() else sys.argv[1], samplerate=rate)
     except AudioInputError as error:
         print(json.dumps({"error": str(error)})); sys.exit(0)
     blocks, stamps, done = [], [], threading.Event()
@@ -73,6 +73,12 @@ def test_a_capture_device_is_found_by_name_and_delivers_stamped_blocks(tmp_path:
 def test_no_such_device_is_one_line_naming_it_and_the_devices_there_are(tmp_path: Path) -> None:
     got = _run(tmp_path, "no such sound card")
     assert got["error"].startswith("--input no such sound card:") and "dance_capture" in got["error"]
+    assert "\n" not in got["error"]
+
+
+def test_a_device_index_with_no_device_is_one_line_naming_it(tmp_path: Path) -> None:
+    got = _run(tmp_path, "99")
+    assert got["error"].startswith("--input 99:") and "dance_capture" in got["error"]
     assert "\n" not in got["error"]
 
 

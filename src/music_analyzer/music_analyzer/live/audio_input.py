@@ -137,7 +137,7 @@ class DeviceInput(AudioInput):
         self.device = device
         try:
             info = sounddevice.query_devices(device, kind="input")
-        except ValueError as error:
+        except (ValueError, sounddevice.PortAudioError) as error:  # no such name; no such index
             names = [d["name"] for d in sounddevice.query_devices() if d["max_input_channels"] > 0]
             raise AudioInputError(f"--input {device}: {error}; the input devices are: {', '.join(names) or 'none'}") from None
         self.info = info
