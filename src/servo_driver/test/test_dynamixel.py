@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Iterator
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -69,6 +70,13 @@ def test_start_up_pings_checks_models_and_sets_up(bus: BusEmulator) -> None:
     status = {s.joint: s for s in backend.health()}
     assert status["head_pan"].voltage == pytest.approx(12.0) and status["head_pan"].temperature == 38
     backend.close()
+
+
+def test_the_emulator_removes_its_device_folder_when_it_stops() -> None:
+    with BusEmulator({1: "XM430-W350"}) as emulator:
+        device = Path(emulator.device)
+        assert device.exists()
+    assert not device.parent.exists()
 
 
 def test_a_missing_or_wrong_servo_is_named(bus: BusEmulator) -> None:

@@ -20,6 +20,7 @@ import multiprocessing
 import multiprocessing.process
 import os
 import select
+import shutil
 import struct
 import tempfile
 import time
@@ -124,7 +125,10 @@ class BusEmulator:
 
     def __init__(self, servos: dict[int, str], baudrate: int = 1_000_000, folder: str | None = None,
                  protocol: float | None = None) -> None:
-        self.device = str(Path(folder or tempfile.mkdtemp(prefix="dxl-bus-")) / "ttyDXL")
+        # a folder made here is the emulator's own, removed when it stops
+        home = Path(folder) if folder else Path(tempfile.mkdtemp(prefix="dxl-bus-"))
+        self._own_folder = None if folder else home
+        self.device = str(home / "ttyDXL")
         self._servos = dict(servos)
         self.baudrate = baudrate
         # the models' protocol (a bus speaks one)
@@ -143,6 +147,7 @@ class BusEmulator:
     def start(self) -> None:
         context = multiprocessing.get_context("fork")
         parent, child = context.Pipe()
+        Path(self.device).parent.mkdir(parents=True, exist_ok=True)
         self._process = context.Process(target=_run_bus, args=(self._servos, self.baudrate, self.device, child, self.protocol), daemon=True)
         # the child must never finalise the parent's objects: a process running rclpy (DDS
         # threads, C handles) forked and garbage-collected in the child can crash there. Frozen
@@ -163,6 +168,8 @@ class BusEmulator:
             if self._process.is_alive():
                 self._process.kill()
         self._process = None
+        if self._own_folder is not None:
+            shutil.rmtree(self._own_folder, ignore_errors=True)
 
     def _call(self, op: str, *args: object) -> object:
         assert self._conn is not None, "the emulator is not running"
