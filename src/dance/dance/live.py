@@ -23,7 +23,7 @@ from motion_library.features import motion_beat_times
 from motion_library.library import MotionLibrary
 from music_analyzer.beat_features import SR
 from music_analyzer.live.audio_input import AudioInput
-from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker, final_predictions
+from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker, StreamClock, final_predictions
 from servo_driver.backend import Backend
 from servo_driver.controller import ControlLoop, execute, slow_move
 from servo_driver.executor import TrajectoryExecutor
@@ -83,13 +83,12 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
         blocks.put((samples, stamp))
 
     def worker() -> None:
-        heard = 0
+        clock = StreamClock()
         try:
             while (item := blocks.get()) is not None:
                 samples, stamp = item
                 begun = backend.now()
-                stream_start = stamp - heard / SR  # the clock's time of stream sample 0, by this block's stamp
-                heard += samples.size
+                stream_start = clock.start_of(samples.size, stamp)
                 for event in tracker.push(samples):
                     _handle(event, stream_start)
                 if backend.now() - begun > samples.size / SR:

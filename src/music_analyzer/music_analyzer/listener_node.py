@@ -24,9 +24,8 @@ from dance_interfaces.msg import LiveBar as LiveBarMsg
 from dance_nodes.parameters import MUSIC_LISTENER
 from dance_nodes.schema import ParameterError, declare
 from dance_nodes.spin import run
-from music_analyzer.beat_features import SR
 from music_analyzer.live.audio_input import AudioInput, AudioInputError, FileInput, open_input
-from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker
+from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker, StreamClock, no_beat
 from music_analyzer.messages import bar_msg, prediction_msg
 
 
@@ -79,18 +78,17 @@ class MusicListenerNode(Node):
         self.blocks.put(None)
 
     def _work(self) -> None:
-        heard = 0
+        clock = StreamClock()
         while True:
             item = self.blocks.get()
             if item is None:  # the input stopped: no beat any more
                 self._publish_lost()
-                heard = 0
+                clock = StreamClock()
                 continue
             samples, stamp = item
-            if heard == 0:
+            if clock.heard == 0:
                 self.tracker = OnlineBeatTracker()
-            stream_start = stamp - heard / SR
-            heard += samples.size
+            stream_start = clock.start_of(samples.size, stamp)
             try:
                 events = self.tracker.push(samples)
             except Exception as error:  # noqa: BLE001 - tracking fails for this stream, the node stays up
@@ -107,11 +105,7 @@ class MusicListenerNode(Node):
 
     def _publish_lost(self) -> None:
         now = self.now()
-        last = self.last
-        lost = BeatPrediction(time=now, index=(last.index + 1) if last else 0, bar_position=0,
-                              beats_per_bar=last.beats_per_bar if last else 4, tempo_bpm=last.tempo_bpm if last else 100.0,
-                              confidence=0.0, has_beat=False, issued=now)
-        self.prediction_pub.publish(prediction_msg(lost, _ns(now), _ns(now)))
+        self.prediction_pub.publish(prediction_msg(no_beat(self.last, now), _ns(now), _ns(now)))
 
 
 class _Failed(AudioInput):

@@ -13,7 +13,15 @@ from music_analyzer.audio import load_audio
 from music_analyzer.beat_features import SR
 from music_analyzer.corpus.build import make, plan
 from music_analyzer.corpus.truth import Truth
-from music_analyzer.live.tracker import MIN_LEAD, BeatPrediction, LiveBar, OnlineBeatTracker, final_predictions
+from music_analyzer.live.tracker import (
+    MIN_LEAD,
+    BeatPrediction,
+    LiveBar,
+    OnlineBeatTracker,
+    StreamClock,
+    final_predictions,
+    no_beat,
+)
 
 BLOCK = 1024
 
@@ -110,3 +118,19 @@ def test_it_locks_in_again_within_five_seconds_of_music_after_a_break(song: tupl
     assert near and near[0] - restart <= 5.0, f"locked in again {near[0] - restart if near else None} s after the restart"
     after = predicted[predicted >= near[0]]
     assert mir_eval.beat.f_measure(true[true >= near[0]], after, f_measure_threshold=0.07) >= 0.8
+
+
+def test_the_stream_clock_is_the_capture_time_of_sample_zero_by_every_block() -> None:
+    clock = StreamClock(sr=1000)
+    assert clock.start_of(100, 5.0) == 5.0
+    assert clock.start_of(100, 5.102) == pytest.approx(5.002)  # a block captured 2 ms late says so
+    assert clock.start_of(50, 5.2) == pytest.approx(5.0)
+    assert clock.heard == 250
+
+
+def test_the_no_beat_prediction_follows_the_last_beat_and_keeps_its_meter() -> None:
+    last = BeatPrediction(time=1.0, index=7, bar_position=2, beats_per_bar=3, tempo_bpm=90.0, confidence=0.8,
+                          has_beat=True, issued=0.8)
+    lost = no_beat(last, 2.5)
+    assert (lost.has_beat, lost.index, lost.beats_per_bar, lost.tempo_bpm, lost.time) == (False, 8, 3, 90.0, 2.5)
+    assert lost.confidence == 0.0 and no_beat(None, 1.0).index == 0

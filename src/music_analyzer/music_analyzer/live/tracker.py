@@ -85,6 +85,31 @@ class LiveBar:
     onsets_per_second: float
 
 
+def no_beat(last: BeatPrediction | None, now: float) -> BeatPrediction:
+    """The prediction that the beat is gone (the input stopped or the tracking failed), at
+    ``now``, numbered after ``last`` and keeping its meter and tempo."""
+    return BeatPrediction(time=now, index=(last.index + 1) if last else 0, bar_position=0,
+                          beats_per_bar=last.beats_per_bar if last else 4,
+                          tempo_bpm=last.tempo_bpm if last else 100.0, confidence=0.0, has_beat=False, issued=now)
+
+
+@dataclass
+class StreamClock:
+    """A stream's time base on a clock: each block's capture stamp less the samples heard
+    before it is the clock's time of the stream's sample 0, so stream times (the tracker's)
+    become clock times by adding it."""
+
+    sr: int = SR
+    heard: int = 0  # samples
+
+    def start_of(self, samples: int, stamp: float) -> float:
+        """The clock's time of sample 0 by a block of ``samples`` captured at ``stamp``, the
+        block after those heard so far."""
+        start = stamp - self.heard / self.sr
+        self.heard += samples
+        return start
+
+
 class OnlineBeatTracker:
     """Causal beat, bar and bar-feature tracking of one stream of mono audio at SR; ``look_back``
     false leaves out the look-back (the causal network and the forward filter alone)."""
