@@ -16,6 +16,7 @@ from typing import Any
 import pytest
 from ros_graph import CONFIG, ROOT, command_line, ros_value
 
+from dance.calibration import read_latency_offset
 from dance.graph import LAUNCH_ARGUMENTS, LaunchArgumentError, started
 
 LAUNCH_FILE = ROOT / "src" / "dance" / "launch" / "bringup.launch.py"
@@ -91,6 +92,13 @@ def test_live_mode_swaps_the_file_nodes_for_the_listening_ones() -> None:
     assert not {"music_listener", "online_planner"} & file_mode
     assert set(live) == file_mode - {"music_analyzer", "music_player", "dance_planner"} | {"music_listener", "online_planner"}
     assert live["music_listener"] == {"input": "hw:1"}
+
+
+def test_the_live_planner_takes_the_calibrated_latency_unless_the_launch_line_sets_one() -> None:
+    (planner,) = [o for s, o in started({"live": "true"}) if s.name == "online_planner"]
+    assert planner["latency_offset"] == read_latency_offset() != 0.0, "dance calibrate's figure, music_player.yaml's"
+    (planner,) = [o for s, o in started({"live": "true", "latency_offset": "0.05"}) if s.name == "online_planner"]
+    assert planner["latency_offset"] == 0.05
 
 
 def test_empty_arguments_pass_nothing_so_the_config_files_apply() -> None:

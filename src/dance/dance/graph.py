@@ -55,7 +55,8 @@ LAUNCH_ARGUMENTS = {
     "baudrate": ("", "sim:=false: bus baud rate (empty: the driver config's)"),
     "n_clusters": ("", "structure clusters; 0 chooses automatically (empty: music_analyzer.yaml's)"),
     "solver": ("", "planner solver: auto, exact, exhaustive or genetic (empty: dance_planner.yaml's)"),
-    "latency_offset": ("", "s the audio output lags behind the servos (empty: music_player.yaml's, written by dance calibrate)"),
+    "latency_offset": ("", "s the audio output lags behind the servos; live:=true: s added to every predicted beat "
+                       "(empty: music_player.yaml's, written by dance calibrate)"),
     "execution": ("", "how the plan reaches the driver: topic (latched) or action (ExecuteTrajectory) (empty: the planner's)"),
     "live": ("false", "true: dance to music as it is heard (music_listener, online_planner) instead of a file"),
     "input": ("", "live:=true: sound device name or number, 'default', or an audio file played in real time "
@@ -97,5 +98,15 @@ def started(arguments: dict[str, str]) -> list[tuple[NodeSpec, dict[str, Value]]
     for spec in nodes(sim, live):
         overrides = {parameter: _typed(spec, parameter, argument, given[argument])
                      for parameter, argument in spec.arguments.items() if given[argument] != ""}
+        if spec.name == "online_planner" and "latency_offset" not in overrides:
+            overrides["latency_offset"] = _calibrated_latency_offset()
         out.append((spec, overrides))
     return out
+
+
+def _calibrated_latency_offset() -> float:
+    """The one calibrated latency (music_player.yaml's, which dance calibrate writes): the live
+    graph's planner shifts its beats by it as the file graph's player shifts the song."""
+    from dance.calibration import read_latency_offset  # it reads the CONFIG folder named here
+
+    return read_latency_offset()

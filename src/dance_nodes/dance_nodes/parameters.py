@@ -76,7 +76,7 @@ ONLINE_PLANNER = Schema("online_planner", (
     Parameter("trajectory_rate_hz", 50.0, "points per second of the published trajectories", range=(10.0, 200.0),
               read_only=True),
     Parameter("latency_offset", 0.0, "s added to every predicted beat time: minus the lag of the robot's motion behind "
-              "its command (dance calibrate measures it)", range=(-1.0, 1.0)),
+              "its command (the launch passes music_player.yaml's, which dance calibrate writes)", range=(-1.0, 1.0)),
     ROBOT,
 ))
 
