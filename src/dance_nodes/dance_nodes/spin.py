@@ -6,15 +6,22 @@ from collections.abc import Callable
 from typing import Any
 
 
-def run(make_node: Callable[[], Any], args: list[str] | None = None, on_exit: Callable[[Any], None] | None = None) -> None:
-    """Initialise rclpy, make the node, spin it; ``on_exit(node)`` before it is destroyed."""
+def run(make_node: Callable[[], Any], args: list[str] | None = None, on_exit: Callable[[Any], None] | None = None,
+        threads: int = 1) -> None:
+    """Initialise rclpy, make the node, spin it (on ``threads`` threads: a node whose callbacks
+    block, as an action's goals do, needs more than one); ``on_exit(node)`` before it is destroyed."""
     import rclpy
     import rclpy.executors
 
     rclpy.init(args=args)
     node = make_node()
     try:
-        rclpy.spin(node)
+        if threads > 1:
+            executor = rclpy.executors.MultiThreadedExecutor(num_threads=threads)
+            executor.add_node(node)
+            executor.spin()
+        else:
+            rclpy.spin(node)
     except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
         pass
     finally:

@@ -14,7 +14,6 @@ import threading
 import rclpy
 from rclpy.action import ActionClient
 from rclpy.callback_groups import ReentrantCallbackGroup
-from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from trajectory_msgs.msg import JointTrajectory
 
@@ -25,6 +24,7 @@ from dance_interfaces.msg import MusicAnalysis as MusicAnalysisMsg
 from dance_nodes.parameters import DANCE_PLANNER
 from dance_nodes.qos import latched
 from dance_nodes.schema import ParameterError, declare
+from dance_nodes.spin import run
 from dance_planner.clips_client import ClipsClient
 from dance_planner.errors import PlanningError
 from dance_planner.messages import plan_msg, trajectory_msg
@@ -119,14 +119,4 @@ class DancePlannerNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    node = DancePlannerNode()
-    executor = MultiThreadedExecutor(num_threads=2)
-    executor.add_node(node)
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    run(DancePlannerNode, args, threads=2)

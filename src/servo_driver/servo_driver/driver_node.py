@@ -18,12 +18,10 @@ import time
 from typing import Any
 
 import numpy as np
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.action import ActionServer, CancelResponse
 from rclpy.action.server import ServerGoalHandle
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
-from rclpy.executors import MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.time import Time
 from rosgraph_msgs.msg import Clock
@@ -236,13 +234,4 @@ class DriverInterface:
         return array
 
 
-def spin(node: Node) -> None:
-    executor = MultiThreadedExecutor(num_threads=8)  # goals hold a thread each while they run; the timers need theirs
-    executor.add_node(node)
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+THREADS = 8  # a driver node's executor threads: goals hold a thread each while they run; the timers need theirs

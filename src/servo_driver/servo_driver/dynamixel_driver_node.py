@@ -11,15 +11,15 @@ from __future__ import annotations
 
 import time
 
-import rclpy
 from rclpy.lifecycle import Node as LifecycleNode
 from rclpy.lifecycle import State, TransitionCallbackReturn
 
 from dance_description import load_robot
 from dance_nodes.parameters import DYNAMIXEL_DRIVER
 from dance_nodes.schema import ParameterError, declare
+from dance_nodes.spin import run
 from servo_driver.controller import rest_and_torque_off, to_rest
-from servo_driver.driver_node import DriverInterface, spin
+from servo_driver.driver_node import THREADS, DriverInterface
 from servo_driver.dynamixel.backend import DynamixelBackend
 from servo_driver.dynamixel.config import load_bus_config
 from servo_driver.errors import BackendError
@@ -118,5 +118,4 @@ class DynamixelDriverNode(LifecycleNode):
 
 
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    spin(DynamixelDriverNode())
+    run(DynamixelDriverNode, args, threads=THREADS)

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import rclpy
 from rclpy.node import Node
 
 from dance_description import load_robot
 from dance_nodes.parameters import MUJOCO_SIM
 from dance_nodes.schema import ParameterError, declare
-from servo_driver.driver_node import DriverInterface, spin
+from dance_nodes.spin import run
+from servo_driver.driver_node import THREADS, DriverInterface
 from servo_driver.errors import BackendError
 from servo_driver.mujoco_backend import MujocoBackend
 
@@ -33,5 +33,4 @@ class MujocoSimNode(Node):
 
 
 def main(args: list[str] | None = None) -> None:
-    rclpy.init(args=args)
-    spin(MujocoSimNode())
+    run(MujocoSimNode, args, threads=THREADS)
