@@ -25,6 +25,7 @@ import numpy as np
 METERS = (2, 3, 4, 5, 6, 7)
 METER_PRIOR = {2: 0.15, 3: 0.2, 4: 0.4, 5: 0.05, 6: 0.12, 7: 0.08}
 TINY = 1e-7
+PRIOR_BPM, PRIOR_OCTAVES = 120.0, 1.0  # a broad preference for moderate tempi (log-normal)
 
 
 @dataclass(frozen=True)
@@ -84,12 +85,18 @@ class BeatDecoder:
     transition_lambda: float = 100.0
     observation_lambda: float = 16.0
     threshold: float = 0.15
+    # each beat of tempo b adds w log p(b), p log-normal (PRIOR_BPM, PRIOR_OCTAVES): without it a path
+    # at 1.5 or 2 times the tempo, collecting every weaker peak between the beats, wins on melodies
+    tempo_prior_weight: float = 10.0
     space: BeatStateSpace = field(init=False)
     log_transitions: np.ndarray = field(init=False)
+    beat_prior: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
         self.space = beat_state_space(self.fps, self.min_bpm, self.max_bpm, self.observation_lambda)
         self.log_transitions = tempo_transitions(self.space.intervals, self.transition_lambda)
+        bpm = 60.0 * self.fps / self.space.intervals
+        self.beat_prior = -0.5 * self.tempo_prior_weight * (np.log2(bpm / PRIOR_BPM) / PRIOR_OCTAVES) ** 2
 
     def viterbi(self, activation: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
         """The most likely path, as (the frame each beat starts, its period index), and its log
@@ -134,7 +141,7 @@ class BeatDecoder:
             # max over i of previous_i - lam |x_j - x_i|: from below and from above, by running maxima
             below = np.maximum.accumulate(previous + up, axis=1) + down
             above = np.maximum.accumulate((previous + down)[:, ::-1], axis=1)[:, ::-1] + up
-            score[pad + ts] = np.maximum(below, above) + excess[ts][:, None]
+            score[pad + ts] = np.maximum(below, above) + excess[ts][:, None] + self.beat_prior[None, :]
         last = frames - 1
         best_value, best_start, best_tempo = -np.inf, 0, 0
         for j in range(tempi):  # the path ends inside a beat of period j started p frames before the end

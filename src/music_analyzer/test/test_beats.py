@@ -102,6 +102,13 @@ def test_corpus_songs_of_every_meter(source: str, meter: str, floor: float, mete
     assert result["meter"] >= meter_floor and result["starts_on_bars"] >= bars_floor, result
 
 
+def test_a_jig_melody_is_heard_in_its_dotted_quarter_beat(tmp_path: Path) -> None:
+    """A 6/8 jig on one instrument (development part), every eighth note sounding: without the
+    beat decoder's tempo prior its beats come every two eighths, 1.5 times the tempo (beat F 0.44)."""
+    result, analysis = _analysed("dev", lambda i: i.id == "folk-ryansMammoth-ExilesLamentJig", tmp_path, fast_only=False)
+    assert result["beat_f"] >= 0.9 and result["cmlt"] >= 0.8, (result, analysis.tempo_bpm)  # type: ignore[attr-defined]
+
+
 HYMN_MISS = pytest.mark.xfail(strict=True, raises=AnalysisError, reason=(
     "a known miss: a sustained organ hymn at 109 BPM; the tracker hears 75 BPM with jittering beats and "
     "refuses it as having no steady beat (one clear line, no crash)"))

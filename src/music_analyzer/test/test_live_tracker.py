@@ -71,13 +71,15 @@ def test_it_locks_in_and_predicts_every_beat_ahead(song: tuple[np.ndarray, Truth
     assert all(abs(b.tempo_bpm - 60 / np.median(np.diff(true))) < 0.15 * b.tempo_bpm for b in settled)
 
 
-def test_it_finds_the_beat_of_a_melody_without_drums(tmp_path: Path) -> None:
-    """A hornpipe played on one instrument (development part): the causal network alone follows
-    it on the wrong beat after a long search (F 0.61 after a lock-in at 12.8 s); the look-back
-    through the offline network finds it."""
+@pytest.mark.parametrize("song_id", ["folk-ryansMammoth-MorningfairHornpipe", "folk-ryansMammoth-ExilesLamentJig"])
+def test_it_finds_the_beat_of_a_melody_without_drums(song_id: str, tmp_path: Path) -> None:
+    """Tunes played on one instrument (development part). The hornpipe: the causal network alone
+    follows it on the wrong beat after a long search (F 0.61 after a lock-in at 12.8 s); the
+    look-back through the offline network finds it. The 6/8 jig, every eighth note sounding:
+    without the beat filter's tempo prior it is followed every two eighths (F 0.43)."""
     import mir_eval
 
-    item = next(i for i in plan("dev") if i.id == "folk-ryansMammoth-MorningfairHornpipe")
+    item = next(i for i in plan("dev", fast_only=False) if i.id == song_id)
     built = make(item, tmp_path)
     truth = Truth.from_dict(json.loads((tmp_path / built.truth).read_text()))
     y = load_audio(Path(tmp_path / built.audio), sr=SR)

@@ -10,9 +10,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from music_analyzer.dbn import METER_PRIOR, METERS, TINY, BarDecoder, beat_state_space, tempo_transitions
+from music_analyzer.dbn import (
+    METER_PRIOR,
+    METERS,
+    PRIOR_BPM,
+    PRIOR_OCTAVES,
+    TINY,
+    BarDecoder,
+    beat_state_space,
+    tempo_transitions,
+)
 
-PRIOR_BPM, PRIOR_OCTAVES = 120.0, 1.0
+TEMPO_PRIOR_WEIGHT = 10.0
 MODE_SWITCH = 0.5  # another tempo reading takes over when the one followed has less than half its probability
 TEMPO_SPREAD = 0.1  # the next beat is read from the periods within 10 % of the most probable one
 
@@ -21,7 +30,8 @@ class BeatFilter:
     """P(state | activations so far) of the bar-pointer beat model at ``fps``."""
 
     def __init__(self, fps: float = 50.0, min_bpm: float = 55.0, max_bpm: float = 215.0,
-                 transition_lambda: float = 100.0, observation_lambda: float = 16.0) -> None:
+                 transition_lambda: float = 100.0, observation_lambda: float = 16.0,
+                 tempo_prior_weight: float = TEMPO_PRIOR_WEIGHT) -> None:
         self.fps = fps
         self.observation_lambda = observation_lambda
         self.space = beat_state_space(fps, min_bpm, max_bpm, observation_lambda)
@@ -32,6 +42,8 @@ class BeatFilter:
         self.peak_offset = np.repeat((self.space.beat_positions - 1) / 2.0, self.space.intervals)
         intervals = self.space.intervals.astype(float)
         self._near_tempo = (np.abs(intervals[None, :] / intervals[:, None] - 1.0) <= TEMPO_SPREAD).astype(float)
+        # each beat started weighs p(tempo)^w, as in the offline decoder (dbn.BeatDecoder)
+        self.beat_weight = np.exp(-0.5 * tempo_prior_weight * (np.log2(60.0 * fps / intervals / PRIOR_BPM) / PRIOR_OCTAVES) ** 2)
         self.reset()
 
     def reset(self) -> None:
@@ -48,7 +60,7 @@ class BeatFilter:
         space, alpha = self.space, self.alpha
         moved = np.empty_like(alpha)
         moved[1:] = alpha[:-1]  # every position advances one frame ...
-        moved[space.first] = alpha[space.last] @ self.transitions  # ... and a finished beat starts the next, maybe at another tempo
+        moved[space.first] = (alpha[space.last] @ self.transitions) * self.beat_weight  # ... and a finished beat starts the next, maybe at another tempo
         act = min(max(float(activation), TINY), 1.0 - TINY)
         moved *= np.where(space.beat, act, (1.0 - act) / (self.observation_lambda - 1.0))
         total = moved.sum()
