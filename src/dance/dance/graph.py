@@ -27,6 +27,7 @@ class NodeSpec:
     only: str | None = None  # "sim" or "hardware": started only in that mode
     live: bool | None = None  # True: started only with live:=true (music heard); False: only without
     arguments: dict[str, str] = field(default_factory=dict)  # parameter <- launch argument
+    calibrated: tuple[str, ...] = ()  # parameters that take dance calibrate's latency when no argument sets them
 
 
 GRAPH = (
@@ -40,7 +41,7 @@ GRAPH = (
     NodeSpec("dance_planner", "dance_planner", "dance_planner", "dance_planner.yaml", live=False,
              arguments={"robot": "robot", "solver": "solver", "execution": "execution"}),
     NodeSpec("dance_planner", "online_planner", "online_planner", "online_planner.yaml", live=True,
-             arguments={"robot": "robot", "latency_offset": "latency_offset"}),
+             arguments={"robot": "robot", "latency_offset": "latency_offset"}, calibrated=("latency_offset",)),
     NodeSpec("servo_driver", "mujoco_sim", "mujoco_sim", "mujoco_sim.yaml", only="sim", arguments={"robot": "robot"}),
     NodeSpec("servo_driver", "dynamixel_driver", "dynamixel_driver", "dynamixel_driver.yaml", only="hardware",
              arguments={"robot": "robot", "config": "config", "port": "port", "baudrate": "baudrate"}),
@@ -98,8 +99,9 @@ def started(arguments: dict[str, str]) -> list[tuple[NodeSpec, dict[str, Value]]
     for spec in nodes(sim, live):
         overrides = {parameter: _typed(spec, parameter, argument, given[argument])
                      for parameter, argument in spec.arguments.items() if given[argument] != ""}
-        if spec.name == "online_planner" and "latency_offset" not in overrides:
-            overrides["latency_offset"] = _calibrated_latency_offset()
+        for parameter in spec.calibrated:
+            if parameter not in overrides:
+                overrides[parameter] = _calibrated_latency_offset()
         out.append((spec, overrides))
     return out
 

@@ -28,6 +28,11 @@ TINY = 1e-7
 PRIOR_BPM, PRIOR_OCTAVES = 120.0, 1.0  # a broad preference for moderate tempi (log-normal)
 
 
+def tempo_log_prior(bpm: np.ndarray) -> np.ndarray:
+    """log p(tempo), up to a constant: log-normal around PRIOR_BPM, PRIOR_OCTAVES wide."""
+    return -0.5 * (np.log2(bpm / PRIOR_BPM) / PRIOR_OCTAVES) ** 2
+
+
 @dataclass(frozen=True)
 class BeatStateSpace:
     """States grouped by period: period ``intervals[j]`` owns states first[j] .. last[j]."""
@@ -95,8 +100,7 @@ class BeatDecoder:
     def __post_init__(self) -> None:
         self.space = beat_state_space(self.fps, self.min_bpm, self.max_bpm, self.observation_lambda)
         self.log_transitions = tempo_transitions(self.space.intervals, self.transition_lambda)
-        bpm = 60.0 * self.fps / self.space.intervals
-        self.beat_prior = -0.5 * self.tempo_prior_weight * (np.log2(bpm / PRIOR_BPM) / PRIOR_OCTAVES) ** 2
+        self.beat_prior = self.tempo_prior_weight * tempo_log_prior(60.0 * self.fps / self.space.intervals)
 
     def viterbi(self, activation: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
         """The most likely path, as (the frame each beat starts, its period index), and its log

@@ -81,13 +81,11 @@ class MusicListenerNode(Node):
         clock = StreamClock()
         while True:
             item = self.blocks.get()
-            if item is None:  # the input stopped: no beat any more
+            if item is None:  # the input stopped: no beat any more, and the next stream is heard afresh
                 self._publish_lost()
-                clock = StreamClock()
+                clock, self.tracker = StreamClock(), OnlineBeatTracker()
                 continue
             samples, stamp = item
-            if clock.heard == 0:
-                self.tracker = OnlineBeatTracker()
             stream_start = clock.start_of(samples.size, stamp)
             try:
                 events = self.tracker.push(samples)

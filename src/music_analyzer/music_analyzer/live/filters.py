@@ -13,11 +13,10 @@ import numpy as np
 from music_analyzer.dbn import (
     METER_PRIOR,
     METERS,
-    PRIOR_BPM,
-    PRIOR_OCTAVES,
     TINY,
     BarDecoder,
     beat_state_space,
+    tempo_log_prior,
     tempo_transitions,
 )
 
@@ -43,15 +42,14 @@ class BeatFilter:
         intervals = self.space.intervals.astype(float)
         self._near_tempo = (np.abs(intervals[None, :] / intervals[:, None] - 1.0) <= TEMPO_SPREAD).astype(float)
         # each beat started weighs p(tempo)^w, as in the offline decoder (dbn.BeatDecoder)
-        self.beat_weight = np.exp(-0.5 * tempo_prior_weight * (np.log2(60.0 * fps / intervals / PRIOR_BPM) / PRIOR_OCTAVES) ** 2)
+        self.beat_weight = np.exp(tempo_prior_weight * tempo_log_prior(60.0 * fps / intervals))
         self.reset()
 
     def reset(self) -> None:
         """Before any sound: each tempo equally likely a priori, times a broad preference for
-        moderate tempi (log-normal around PRIOR_BPM, PRIOR_OCTAVES wide), spread evenly over the
-        tempo's positions (uniform over states would favour slow tempi, which have more of them)."""
-        bpm = 60.0 * self.fps / self.periods
-        prior = np.exp(-0.5 * (np.log2(bpm / PRIOR_BPM) / PRIOR_OCTAVES) ** 2) / self.periods
+        moderate tempi (dbn.tempo_log_prior), spread evenly over the tempo's positions (uniform
+        over states would favour slow tempi, which have more of them)."""
+        prior = np.exp(tempo_log_prior(60.0 * self.fps / self.periods)) / self.periods
         self.alpha = prior / prior.sum()
         self._mode: int | None = None
 
