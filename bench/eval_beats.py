@@ -4,7 +4,7 @@ music_analyzer.corpus), and on the project's own ten songs as a regression set. 
 overall; prints a Markdown table and one JSON line.
 
     .venv/bin/python -m music_analyzer.corpus build --out corpus          # once (12 min)
-    .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom] [--limit N] [--every K]
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom,chance] [--limit N] [--every K]
     .venv/bin/python bench/eval_beats.py --part own
 """
 
@@ -15,13 +15,14 @@ import json
 import sys
 import tempfile
 import time
+import zlib
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from peers import librosa_track, madmom_track  # noqa: E402
+from peers import chance, librosa_track, madmom_track  # noqa: E402
 
 from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
@@ -59,6 +60,11 @@ def ours(path: Path, truth: Truth) -> dict:
 
 
 def peer(name: str, path: Path, truth: Truth) -> dict:
+    if name == "chance":  # beats only, one phase a song (seeded by its name)
+        if truth.beats.size < 2:
+            return {}
+        rng = np.random.default_rng(zlib.crc32(path.stem.encode()))
+        return score(truth, chance(truth.beats, rng, float(truth.beats[-1]) + 0.5))
     if name == "librosa":
         found = librosa_track(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, truth.beats_per_bar)
     else:
@@ -89,7 +95,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--corpus", type=Path, default=Path("corpus"))
     parser.add_argument("--part", choices=("dev", "heldout", "own"), default="heldout")
-    parser.add_argument("--peers", default="librosa", help="comma-separated: librosa, madmom (empty: none)")
+    parser.add_argument("--peers", default="librosa", help="comma-separated: librosa, madmom, chance (empty: none)")
     parser.add_argument("--limit", type=int)
     parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")

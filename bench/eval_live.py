@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from peers import load_madmom  # noqa: E402
+from peers import chance, load_madmom  # noqa: E402
 
 from music_analyzer.audio import load_audio  # noqa: E402
 from music_analyzer.beat_features import SR  # noqa: E402
@@ -69,11 +69,6 @@ def madmom_online(path: Path) -> np.ndarray:
 
     activations = RNNBeatProcessor(online=True)(str(path))
     return np.asarray(DBNBeatTrackingProcessor(fps=100, online=True)(activations))
-
-
-def chance(truth: np.ndarray, rng: np.random.Generator, end: float) -> np.ndarray:
-    period = float(np.median(np.diff(truth)))
-    return np.arange(rng.uniform(0, period), end, period)
 
 
 def main() -> None:

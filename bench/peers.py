@@ -63,3 +63,9 @@ def madmom_track(path: Path) -> dict:
     downbeats = bars[bars[:, 1] == 1, 0] if bars.size else np.zeros(0)
     meter = int(bars[:, 1].max()) if bars.size else None
     return {"beats": beats, "downbeats": downbeats, "beats_per_bar": meter, "bar_beats": bars[:, 0] if bars.size else beats}
+
+
+def chance(truth: np.ndarray, rng: np.random.Generator, end: float) -> np.ndarray:
+    """Chance: a beat grid at the true median tempo, at a random phase, from 0 to ``end`` (s)."""
+    period = float(np.median(np.diff(truth)))
+    return np.arange(rng.uniform(0, period), end, period)

@@ -47,29 +47,28 @@ POS_WEIGHT = (3.0, 8.0)  # beat, bar line: rare frames weigh more; the tracker u
 BAR = {"kernel": 3, "blocks": 5, "chunk": 256, "pos_weight": (2.0,)}  # the bar network: a step is a beat
 
 
-def _features(args: tuple[Path, Path, Path]) -> str:
-    audio, truth_path, cache = args
+def _features(args: tuple[Path, Path]) -> str:
+    audio, cache = args
     if cache.is_file():
         return str(cache)
-    truth = json.loads(truth_path.read_text())
     y = load_audio(audio, ANALYSIS_SR)
-    values = beat_features(y, ANALYSIS_SR).values
-    np.savez(cache, features=values, beats=np.asarray(truth["beats"]) * FPS, downbeats=np.asarray(truth["downbeats"]) * FPS)
+    np.savez(cache, features=beat_features(y, ANALYSIS_SR).values)
     return str(cache)
 
 
-def prepare(corpus: Path, cache_dir: Path, jobs: int) -> list[tuple[str, str]]:
-    """(cache file, source unit) of every dev song, features computed once."""
+def prepare(corpus: Path, cache_dir: Path, jobs: int) -> list[tuple[str, Path]]:
+    """(cache file, truth file) of every dev song; the features are computed once (the cache holds
+    only them, so a corrected truth needs no new features)."""
     cache_dir.mkdir(parents=True, exist_ok=True)
-    work, origins = [], []
+    work, truths = [], []
     for truth in sorted((corpus / "dev").glob("*.json")):
         audio = next((p for p in (truth.with_suffix(".wav"), truth.with_suffix(".mp3")) if p.is_file()), None)
         if audio is not None:
-            work.append((audio, truth, cache_dir / f"{truth.stem}.npz"))
-            origins.append(json.loads(truth.read_text())["origin"])
+            work.append((audio, cache_dir / f"{truth.stem}.npz"))
+            truths.append(truth)
     with ProcessPoolExecutor(max_workers=jobs) as pool:
         files = list(pool.map(_features, work, chunksize=4))
-    return list(zip(files, origins))
+    return list(zip(files, truths))
 
 
 def targets(frames: int, times: np.ndarray) -> np.ndarray:
@@ -224,9 +223,11 @@ def main() -> None:
     torch.set_num_threads(args.threads)
     songs = prepare(args.corpus, args.cache, args.jobs)
     data = []
-    for path, origin in songs:
+    for path, truth_path in songs:
+        truth = json.loads(truth_path.read_text())
         with np.load(path) as z:
-            data.append({"features": z["features"], "beats": z["beats"], "downbeats": z["downbeats"], "val": is_validation(origin)})
+            data.append({"features": z["features"], "beats": np.asarray(truth["beats"]) * FPS,
+                         "downbeats": np.asarray(truth["downbeats"]) * FPS, "val": is_validation(truth["origin"])})
     bar = args.network == "bar"
     beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:

@@ -5,8 +5,8 @@ For the span of each beat (to the next beat; the last one a median period), from
 beat_features: the chroma and the bass chroma (the lowest two octaves) of the semitone bands,
 each relative to its mean, and how much each changed from the beat before (chords and bass
 notes change on bar lines); the loudness of 16 mel band groups (the beat's sound); the rise
-of 8 mel band groups in the beat's first quarter (its accent); and the frame network's beat and
-bar-line probabilities at the beat.
+of 8 mel band groups in the beat's first quarter (its accent); the frame network's beat and
+bar-line probabilities at the beat; and the beat's rhythm pattern, where in it notes start.
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ import numpy as np
 
 from music_analyzer.beat_features import N_MELS, SEMITONE_LOW, SEMITONES
 
-N_BAR_FEATURES = 12 + 12 + 2 + 16 + 8 + 2
+SUBDIVISIONS = 12  # twelfths of a beat: its halves, thirds, quarters and sixths
+N_BAR_FEATURES = 12 + 12 + 2 + 16 + 8 + 2 + SUBDIVISIONS
 BASS_SEMITONES = 24
 
 
@@ -25,6 +26,21 @@ def _fold(bands: np.ndarray) -> np.ndarray:
     for k in range(bands.shape[0]):
         classes[(SEMITONE_LOW + k) % 12] += bands[k]
     return classes - classes.mean(axis=0, keepdims=True)
+
+
+def rhythm_pattern(rise: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
+    """(SUBDIVISIONS, beats) where in each beat notes start: the strongest ``rise`` (summed over the
+    bands, (frames,)) in each twelfth of the beat, over the song's mean rise. A long note on a
+    bar line and the run of short ones after it tell the bar's phase when no accent does."""
+    if starts.size == 0 or rise.size == 0:
+        return np.zeros((SUBDIVISIONS, starts.size))
+    edges = starts[None, :] + (ends - starts)[None, :] * np.arange(SUBDIVISIONS + 1)[:, None] / SUBDIVISIONS
+    lo = np.floor(edges[:-1]).astype(int)
+    hi = np.maximum(np.floor(edges[1:]).astype(int), lo + 1)
+    top = rise.size - 1
+    window = np.clip(lo[..., None] + np.arange(int((hi - lo).max()))[None, None, :], 0, top)
+    values = np.where(window < hi[..., None], rise[window], -np.inf).max(axis=-1)
+    return values / (rise.mean() + 1e-6)
 
 
 def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, beat_frames: np.ndarray) -> np.ndarray:
@@ -53,5 +69,6 @@ def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, bea
     accent = accent.reshape(8, N_MELS // 8, -1).mean(axis=1)
     near = np.clip(starts[:, None] + np.arange(-1, 2)[None, :], 0, max(frames - 1, 0))
     probabilities = np.vstack([beat[near].max(axis=1), downbeat[near].max(axis=1)])
-    out = np.vstack([chroma, bass, change(chroma), change(bass), loudness, accent, probabilities])
+    out = np.vstack([chroma, bass, change(chroma), change(bass), loudness, accent, probabilities,
+                     rhythm_pattern(values[N_MELS: 2 * N_MELS].sum(axis=0), starts, ends)])
     return out.astype(np.float32)

@@ -109,6 +109,15 @@ def test_a_jig_melody_is_heard_in_its_dotted_quarter_beat(tmp_path: Path) -> Non
     assert result["beat_f"] >= 0.9 and result["cmlt"] >= 0.8, (result, analysis.tempo_bpm)  # type: ignore[attr-defined]
 
 
+@pytest.mark.parametrize("song", ["folk-ryansMammoth-DanBackusFavoriteReel", "folk-ryansMammoth-MadameDelCarosHornpipe"])
+def test_a_reel_melody_gets_its_bar_lines(song: str, tmp_path: Path) -> None:
+    """A reel and a hornpipe in 2/2 and 2/4 (development validation songs), one unaccented melody
+    each: every bar line, heard from where in each beat the notes start (the bar features' rhythm
+    pattern). Without it the bar network puts every bar line on the second beat (downbeat F 0)."""
+    result, _ = _analysed("dev", lambda i: i.id == song, tmp_path, fast_only=False)
+    assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
+
+
 HYMN_MISS = pytest.mark.xfail(strict=True, raises=AnalysisError, reason=(
     "a known miss: a sustained organ hymn at 109 BPM; the tracker hears 75 BPM with jittering beats and "
     "refuses it as having no steady beat (one clear line, no crash)"))

@@ -81,6 +81,24 @@ def test_folk_tune_truth_counts_the_notated_beat() -> None:
     assert _onsets_near(truth.beats, starts, 0.01) > 0.8, "a jig's notes fall on its dotted-quarter beats"
 
 
+def test_folk_beats_stay_on_one_grid_through_a_repeat_with_a_pickup() -> None:
+    """A 6/8 tune whose sections end in a short bar and start again with an eighth-note pickup
+    (as ABC tunes are written, repeats expanded): the beats go on every dotted quarter through
+    the short bar and the pickup, with no beat on the pickup itself."""
+    bars = [(0.0, 0.5, 1)]  # the pickup of the first section
+    offset = 0.5
+    for _ in range(2):
+        bars += [(offset + 3.0 * k, 3.0, 2) for k in range(7)] + [(offset + 21.0, 2.5, 2), (offset + 23.5, 0.5, 0)]
+        offset += 24.0
+    notes = tuple((0.5 * k, 0.5, 60 + k % 12) for k in range(int(offset / 0.5)))
+    tune = folk.Tune(origin="test", collection="test", notes=notes, bars=tuple(bars), beat_length=1.5, beats_per_bar=2, meter="6/8")
+    _, truth = folk.to_midi(tune, random.Random(0))
+    intervals = np.diff(truth.beats)
+    assert np.allclose(intervals, intervals[0]), "one beat every dotted quarter, none between"
+    assert truth.beats[0] == pytest.approx(truth.downbeats[0]) and truth.beats[0] > 0, "the first beat is the first bar line, after the pickup"
+    assert np.allclose(np.diff(truth.downbeats), 2 * intervals[0]), "a bar line every two beats, the short bars' included"
+
+
 def test_blupi_excerpt_starts_off_the_bar_line_with_its_truth() -> None:
     midi, truth = blupi.excerpt(blupi.songs()[0], random.Random(1), seconds=20.0)
     assert truth.beats[0] >= 0 and truth.beats[-1] < 20.0

@@ -131,8 +131,14 @@ def to_midi(tune: Tune, rng: random.Random) -> tuple[pretty_midi.PrettyMIDI, Tru
     downbeats = np.array([b[0] for b in bars[first_full:] if b[1] >= bar_length / 2]) * seconds_per_quarter
     beat = tune.beat_length * seconds_per_quarter
     pickup = bars[first_full][0] * seconds_per_quarter
-    lead_in = np.arange(pickup - beat, -1e-6, -beat)[::-1]
-    grid = [lead_in] + [b[0] * seconds_per_quarter + beat * np.arange(max(b[2], 1)) for b in bars[first_full:]]
-    beats = np.concatenate(grid)
-    return midi, Truth(beats=beats, downbeats=downbeats, beats_per_bar=tune.beats_per_bar,
+    beats = list(np.arange(pickup - beat, -1e-6, -beat)[::-1])
+    for offset, length, _ in bars[first_full:]:
+        start, end = offset * seconds_per_quarter, (offset + length) * seconds_per_quarter
+        # a bar line restarts the grid; a pickup after a repeat (the rest of the short bar before
+        # it) goes on with the grid of that bar, so that no beat falls between two beats
+        t = start if length >= bar_length / 2 or not beats else beats[-1] + beat
+        while t < end - 1e-6:
+            beats.append(t)
+            t += beat
+    return midi, Truth(beats=np.asarray(beats), downbeats=downbeats, beats_per_bar=tune.beats_per_bar,
                        sections=[(0.0, end_ql * seconds_per_quarter, "A")])
