@@ -26,6 +26,7 @@ METERS = (2, 3, 4, 5, 6, 7)
 METER_PRIOR = {2: 0.15, 3: 0.2, 4: 0.4, 5: 0.05, 6: 0.12, 7: 0.08}
 TINY = 1e-7
 PRIOR_BPM, PRIOR_OCTAVES = 120.0, 1.0  # a broad preference for moderate tempi (log-normal)
+TEMPO_PRIOR_WEIGHT = 10.0  # each beat of tempo b weighs p(b)^TEMPO_PRIOR_WEIGHT, offline and live
 
 
 def tempo_log_prior(bpm: np.ndarray) -> np.ndarray:
@@ -92,7 +93,7 @@ class BeatDecoder:
     threshold: float = 0.15
     # each beat of tempo b adds w log p(b), p log-normal (PRIOR_BPM, PRIOR_OCTAVES): without it a path
     # at 1.5 or 2 times the tempo, collecting every weaker peak between the beats, wins on melodies
-    tempo_prior_weight: float = 10.0
+    tempo_prior_weight: float = TEMPO_PRIOR_WEIGHT
     space: BeatStateSpace = field(init=False)
     log_transitions: np.ndarray = field(init=False)
     beat_prior: np.ndarray = field(init=False)

@@ -13,6 +13,7 @@ import numpy as np
 from music_analyzer.dbn import (
     METER_PRIOR,
     METERS,
+    TEMPO_PRIOR_WEIGHT,
     TINY,
     BarDecoder,
     beat_state_space,
@@ -20,7 +21,6 @@ from music_analyzer.dbn import (
     tempo_transitions,
 )
 
-TEMPO_PRIOR_WEIGHT = 10.0
 MODE_SWITCH = 0.5  # another tempo reading takes over when the one followed has less than half its probability
 TEMPO_SPREAD = 0.1  # the next beat is read from the periods within 10 % of the most probable one
 
