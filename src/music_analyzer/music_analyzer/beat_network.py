@@ -187,6 +187,7 @@ class StreamingNetwork:
             raise ValueError("streaming needs a causal network (models/*_causal.npz)")
         members = network.members if isinstance(network, Ensemble) else (network,)
         self._streams = [_MemberStream(m) for m in members]
+        self.inputs = int(members[0].mean.size)  # the feature rows it reads
 
     def push(self, features: np.ndarray) -> np.ndarray:
         """(outputs, frames) activations of the new frames ``features`` ((inputs, frames))."""

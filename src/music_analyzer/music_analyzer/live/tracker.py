@@ -312,7 +312,8 @@ class OnlineBeatTracker:
         if frames[0] < 0:
             frames = frames[1:]
         column = frames.size - 2  # the beat whose span ends at the last beat found
-        features = bar_features(self._values, self._evidence[0], self._evidence[1], frames)[:, column: column + 1]
+        # the causal bar network reads the bar features without the rhythm pattern (the first rows)
+        features = bar_features(self._values, self._evidence[0], self._evidence[1], frames)[: self.bar_network.inputs, column: column + 1]
         downbeat = float(self.bar_network.push(features)[0, 0])
         self.bar_filter.step(downbeat)
         self._stepped = self.beat_count - 1
