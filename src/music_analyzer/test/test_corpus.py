@@ -132,3 +132,16 @@ def test_a_corpus_item_builds_with_its_truth_files(tmp_path: Path) -> None:
     assert (tmp_path / built.audio).is_file() and truth.beats.size > 16
     assert truth.beats_per_bar == item.beats_per_bar
     assert np.all(np.isin(np.round(truth.downbeats, 4), np.round(truth.beats, 4))), "bar lines are beats"
+
+
+def test_songs_whose_names_hold_a_dot_get_files_of_their_own(tmp_path: Path) -> None:
+    """MMA's groove ``yamaha/quando-g.s280``: its songs must not overwrite one another's audio and truth."""
+    items = [i for i in plan("dev", fast_only=True) if i.origin == "yamaha/quando-g.s280"][:2]
+    assert len(items) == 2, "the groove is in the development part"
+    built = [make(item, tmp_path) for item in items]
+    assert len({b.audio for b in built}) == 2 and len({b.truth for b in built}) == 2, built
+    for b in built:
+        assert Path(b.audio).name.startswith(b.id + ".") and Path(b.truth).name == b.id + ".json"
+        assert (tmp_path / b.audio).is_file()
+    kept = sorted(Path(name).name for b in built for name in (b.audio, b.truth))
+    assert sorted(p.name for p in (tmp_path / "dev").iterdir()) == kept, "no intermediate file is left"

@@ -120,8 +120,8 @@ def _crop(audio: np.ndarray, truth: Truth, rng: random.Random, sr: int) -> tuple
 def make(item: Item, folder: Path) -> Item:
     """Render one item into ``folder`` (skipped when its files exist); returns it with its paths."""
     stem = folder / item.part / item.id
-    truth_path = stem.with_suffix(".json")
-    existing = [p for p in (stem.with_suffix(".wav"), stem.with_suffix(".mp3")) if p.is_file()]
+    truth_path = render.with_extension(stem, ".json")
+    existing = [p for p in (render.with_extension(stem, ".wav"), render.with_extension(stem, ".mp3")) if p.is_file()]
     if truth_path.is_file() and existing:
         data = json.loads(truth_path.read_text())
         return Item(**{**asdict(item), "audio": str(existing[0].relative_to(folder)), "truth": str(truth_path.relative_to(folder)),
@@ -132,7 +132,7 @@ def make(item: Item, folder: Path) -> Item:
     if item.source == "mma":
         groove = next(g for g in mma.catalog() if g.name == item.origin)
         song = mma.compose(groove, rng, tempo_change=rng.random() < 0.3)
-        midi_path = stem.with_suffix(".mid")
+        midi_path = render.with_extension(stem, ".mid")
         truth = mma.render_midi(song, midi_path)
         midi_source: object = midi_path
     elif item.source == "folk":
@@ -150,10 +150,10 @@ def make(item: Item, folder: Path) -> Item:
         truth = Truth(beats=np.zeros(0), downbeats=np.zeros(0), beats_per_bar=0)
         meter = "none"
     else:
-        audio = render.synthesize(midi_source, stem.with_suffix(".render.wav"), item.synth)  # type: ignore[arg-type]
-        stem.with_suffix(".render.wav").unlink()
-    stem.with_suffix(".mid").unlink(missing_ok=True)
-    stem.with_suffix(".mma").unlink(missing_ok=True)
+        audio = render.synthesize(midi_source, render.with_extension(stem, ".render.wav"), item.synth)  # type: ignore[arg-type]
+        render.with_extension(stem, ".render.wav").unlink()
+    render.with_extension(stem, ".mid").unlink(missing_ok=True)
+    render.with_extension(stem, ".mma").unlink(missing_ok=True)
     if item.source != "nobeat":
         audio, truth = _crop(audio, truth, rng, render.SR)
     end = audio.size / render.SR

@@ -71,8 +71,14 @@ def _pink_noise(n: int, rng: np.random.Generator) -> np.ndarray:
     return noise / (np.std(noise) + 1e-12)
 
 
+def with_extension(stem: Path, extension: str) -> Path:
+    """``stem`` with ``extension`` appended: a song's name may hold a dot (MMA's groove
+    ``yamaha/quando-g.s280``), which ``Path.with_suffix`` would take for an extension."""
+    return stem.with_name(stem.name + extension)
+
+
 def degrade(audio: np.ndarray, effect: str, out: Path, rng: np.random.Generator, sr: int = SR) -> Path:
-    """Write ``audio`` with ``effect`` applied to ``out`` (``.wav``, or ``.mp3`` for the codec); returns the path."""
+    """Write ``audio`` with ``effect`` applied to ``out`` plus ``.wav`` (``.mp3`` for the codec); returns the path."""
     y = audio.astype(np.float64)
     if effect == "reverb":  # a room: exponentially decaying noise, RT60 0.4-1.2 s, mixed 30-60 %
         rt60 = rng.uniform(0.4, 1.2)
@@ -95,9 +101,9 @@ def degrade(audio: np.ndarray, effect: str, out: Path, rng: np.random.Generator,
     if effect != "quiet" and peak > 0:
         y = y * (0.8 / peak)
     if effect == "mp3":
-        wav = out.with_suffix(".tmp.wav")
+        wav = with_extension(out, ".tmp.wav")
         sf.write(str(wav), y.astype(np.float32), sr, subtype="PCM_16")
-        mp3 = out.with_suffix(".mp3")
+        mp3 = with_extension(out, ".mp3")
         bitrate = int(rng.choice([48, 64, 96, 128]))
         result = subprocess.run(["ffmpeg", "-v", "error", "-nostdin", "-y", "-i", str(wav), "-codec:a", "libmp3lame",
                                  "-b:a", f"{bitrate}k", str(mp3)], capture_output=True, check=False)
@@ -105,6 +111,6 @@ def degrade(audio: np.ndarray, effect: str, out: Path, rng: np.random.Generator,
         if result.returncode != 0:
             raise RuntimeError(f"ffmpeg mp3 encoding failed: {result.stderr.decode(errors='replace')[-300:]}")
         return mp3
-    path = out.with_suffix(".wav")
+    path = with_extension(out, ".wav")
     sf.write(str(path), y.astype(np.float32), sr, subtype="PCM_16")
     return path
