@@ -18,7 +18,11 @@ from music_analyzer.segments import cut_segments
 from music_analyzer.structure import SegmentClusterer
 
 HOP_LENGTH = WINDOW
-MIN_STEADINESS = 0.1  # beats.steadiness of the beats found; below it: noise, applause or speech
+# a sound has no beat when the beats found are both unsteady and weakly heard: on the development
+# corpus every no-beat sound (speech, applause, noise) is under both floors; the 0.8 % of its songs
+# under MIN_STEADINESS (melodies with a dotted or wandering pulse) all have a beat strength over 0.17
+MIN_STEADINESS = 0.1  # beats.steadiness of the beats found
+MIN_BEAT_STRENGTH = 0.15  # BeatTrack.beat_strength: the median beat probability at the beats found
 
 
 @dataclass
@@ -134,10 +138,10 @@ def analyze(
         track = track_beats(y, sr)
     except AnalysisError as error:
         raise AnalysisError(f"{path}: no steady beat found ({error}); is it noise, silence or speech?") from None
-    if track.steadiness < MIN_STEADINESS:
+    if track.steadiness < MIN_STEADINESS and track.beat_strength < MIN_BEAT_STRENGTH:
         raise AnalysisError(
-            f"{path}: no steady beat found (steadiness {track.steadiness:.2f} < {MIN_STEADINESS}); "
-            "is it noise, silence or speech?"
+            f"{path}: no steady beat found (steadiness {track.steadiness:.2f} < {MIN_STEADINESS} and beat strength "
+            f"{track.beat_strength:.2f} < {MIN_BEAT_STRENGTH}); is it noise, silence or speech?"
         )
     beats = track.beats
     downbeat_index = {int(i) for i in track.downbeat_index}

@@ -118,6 +118,14 @@ def test_a_reel_melody_gets_its_bar_lines(song: str, tmp_path: Path) -> None:
     assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
 
 
+def test_a_strathspey_with_a_dotted_wandering_pulse_is_danced_not_refused(tmp_path: Path) -> None:
+    """A strathspey melody (development part): its dotted rhythm leaves the beats found unsteady
+    (steadiness 0.04, under the floor speech stays under), but they are clearly heard (beat
+    strength 0.18; speech's is at most 0.12), and they are the true beats."""
+    result, _ = _analysed("dev", lambda i: i.id == "folk-ryansMammoth-LadyMaryRamsaysStrathspey", tmp_path, fast_only=False)
+    assert result["beat_f"] >= 0.9 and result["amlt"] >= 0.9, result
+
+
 HYMN_MISS = pytest.mark.xfail(strict=True, raises=AnalysisError, reason=(
     "a known miss: a sustained organ hymn at 109 BPM; the tracker hears 75 BPM with jittering beats and "
     "refuses it as having no steady beat (one clear line, no crash)"))
