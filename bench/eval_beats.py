@@ -1,10 +1,10 @@
 """Beat, bar and meter evaluation on music this project did not write (the evaluation corpus,
 music_analyzer.corpus), and on the project's own ten songs as a regression set. Ours (the whole
-``dance analyze``) beside librosa's default and madmom when installed; means per source and
+``dance analyze``) beside librosa's default, and madmom and BeatNet when installed; means per source and
 overall; prints a Markdown table and one JSON line.
 
     .venv/bin/python -m music_analyzer.corpus build --out corpus          # once (12 min)
-    .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom,chance] [--limit N] [--every K]
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom,beatnet,chance] [--limit N] [--every K]
     .venv/bin/python bench/eval_beats.py --part own
 """
 
@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from peers import chance, librosa_track, madmom_track  # noqa: E402
+from peers import beatnet_track, chance, librosa_track, madmom_track, unavailable  # noqa: E402
 
 from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
@@ -59,6 +59,9 @@ def ours(path: Path, truth: Truth) -> dict:
     return result
 
 
+PEERS = ("librosa", "madmom", "beatnet", "chance")
+
+
 def peer(name: str, path: Path, truth: Truth) -> dict:
     if name == "chance":  # beats only, one phase a song (seeded by its name)
         if truth.beats.size < 2:
@@ -67,8 +70,12 @@ def peer(name: str, path: Path, truth: Truth) -> dict:
         return score(truth, chance(truth.beats, rng, float(truth.beats[-1]) + 0.5))
     if name == "librosa":
         found = librosa_track(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, truth.beats_per_bar)
-    else:
+    elif name == "beatnet":
+        found = beatnet_track(path)
+    elif name == "madmom":
         found = madmom_track(path)
+    else:
+        raise ValueError(f"unknown peer {name!r}; known: {', '.join(PEERS)}")
     if truth.beats.size == 0:  # a peer that finds fewer than two beats says there is none
         return {"no_beat": float(len(found["beats"]) < 2)}
     segments = _segments_of(found.get("bar_beats", found["beats"]), found["downbeats"])
@@ -95,13 +102,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--corpus", type=Path, default=Path("corpus"))
     parser.add_argument("--part", choices=("dev", "heldout", "own"), default="heldout")
-    parser.add_argument("--peers", default="librosa", help="comma-separated: librosa, madmom, chance (empty: none)")
+    parser.add_argument("--peers", default="librosa", help="comma-separated: librosa, madmom, beatnet, chance (empty: none)")
     parser.add_argument("--limit", type=int)
     parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
     peers = [p for p in args.peers.split(",") if p]
+    unknown = sorted(set(peers) - set(PEERS))
+    if unknown:
+        parser.error(f"--peers: unknown {', '.join(unknown)}; known: {', '.join(PEERS)}")
+    for p in peers:
+        if unavailable(p):
+            parser.error(f"--peers {p}: {unavailable(p)}")
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with tempfile.TemporaryDirectory() as scratch:
         for name, source, path, truth in _songs(args, Path(scratch)):

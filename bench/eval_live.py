@@ -2,12 +2,13 @@
 streamed through it block by block (unpaced: the tracker sees exactly what it would in real
 time, only sooner). Per song: lock-in (the first final prediction within 50 ms of a true beat,
 s after the music starts) and beat F-measure of the predictions after lock-in. Beside it:
-madmom's online beat tracker (RNN online + forward DBN) when installed, and chance (a beat
+madmom's online beat tracker (RNN online + forward DBN) and BeatNet's (causal CRNN + particle
+filter) when installed, and chance (a beat
 grid at the true median tempo with a random phase). The part's no-beat sounds (speech, applause,
 noise) are streamed too: the beats the tracker says they have. Prints a Markdown table and one
 JSON line.
 
-    .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom] [--limit N] [--no-look-back] [--json OUT]
+    .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom,beatnet] [--limit N] [--no-look-back] [--json OUT]
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from peers import chance, load_madmom  # noqa: E402
+from peers import beatnet_online, chance, load_madmom, unavailable  # noqa: E402
 
 from music_analyzer.audio import load_audio  # noqa: E402
 from music_analyzer.beat_features import SR  # noqa: E402
@@ -71,12 +72,15 @@ def madmom_online(path: Path) -> np.ndarray:
     return np.asarray(DBNBeatTrackingProcessor(fps=100, online=True)(activations))
 
 
+ONLINE_PEERS = {"madmom": madmom_online, "beatnet": beatnet_online}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--corpus", type=Path, default=Path("corpus"))
     parser.add_argument("--part", choices=("dev", "heldout"), default="heldout")
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
-    parser.add_argument("--peers", default="", help="madmom (empty: none)")
+    parser.add_argument("--peers", default="", help="comma-separated: madmom, beatnet (empty: none)")
     parser.add_argument("--limit", type=int)
     parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--no-look-back", dest="look_back", action="store_false",
@@ -84,8 +88,12 @@ def main() -> None:
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     peers = [p for p in args.peers.split(",") if p]
-    if "madmom" in peers and load_madmom() is None:
-        parser.error("--peers madmom: madmom is not installed (pip install -r bench/requirements-peers.txt)")
+    unknown = sorted(set(peers) - set(ONLINE_PEERS))
+    if unknown:
+        parser.error(f"--peers: unknown {', '.join(unknown)}; known: {', '.join(ONLINE_PEERS)}")
+    for p in peers:
+        if unavailable(p):
+            parser.error(f"--peers {p}: {unavailable(p)}")
     everything = load(args.corpus, args.part)
     items = [(item, truth) for item, truth in everything
              if truth.beats.size >= 8 and (not args.validation or is_validation(item.origin))][:: args.every][: args.limit]
@@ -103,7 +111,7 @@ def main() -> None:
         row = {"song": item.id, "source": item.source, "ours": scored(predicted, truth.beats),
                "chance": scored(chance(truth.beats, rng, y.size / SR), truth.beats)}
         for p in peers:
-            row[p] = scored(madmom_online(path), truth.beats)
+            row[p] = scored(ONLINE_PEERS[p](path), truth.beats)
         rows.append(row)
         print(f"{item.id}: " + " ".join(f"{w} lock {row[w]['lock_in_s']} F {row[w]['f_after_lock']:.2f}"
                                         for w in ["ours", *peers, "chance"]), file=sys.stderr, flush=True)

@@ -19,3 +19,11 @@ def test_benchmark_prints_json(script: str) -> None:
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout.strip().splitlines()[-1])
     assert data["benchmark"] and data["machine"]["cpus"]
+
+
+@pytest.mark.parametrize("script", ["eval_beats.py", "eval_live.py"])
+def test_an_evaluation_names_a_peer_it_does_not_know(script: str) -> None:
+    result = subprocess.run([sys.executable, str(BENCH / script), "--peers", "madmom,beat-this"], capture_output=True,
+                            text=True, timeout=120)
+    assert result.returncode == 2 and "--peers: unknown beat-this; known: " in result.stderr, result.stderr
+    assert "Traceback" not in result.stderr
