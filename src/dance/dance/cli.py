@@ -553,7 +553,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="experiment-output", help="output folder (default: experiment-output)")
     p.add_argument("--fresh", action="store_true", help="dance every song again (default: reuse OUT/rows of unchanged songs)")
     p.add_argument("--corpus", metavar="DIR", help="also dance held-out songs of the evaluation corpus built here")
-    p.add_argument("--corpus-songs", type=int, default=12, metavar="N", help="how many of them (default 12)")
+    p.add_argument("--corpus-songs", type=int, default=12, metavar="N",
+                   help="how many of them, its sources in turn: MMA, folk, Blupi (default 12)")
     p.add_argument("--latency-offset", type=float, metavar="S", help="default: music_player.yaml's, written by dance calibrate")
     p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
     p.add_argument("--clips", action="append", metavar="DIR")

@@ -121,11 +121,27 @@ def evaluation_songs(folder: Path) -> list[Path]:
     return songs
 
 
+CORPUS_SOURCES = ("mma", "folk", "blupi")  # the order a corpus song is taken in
+
+
 def corpus_songs(folder: Path, count: int) -> list[Path]:
-    """The first ``count`` songs of the evaluation corpus's held-out part (their truth is beside them)."""
+    """``count`` songs of the evaluation corpus's held-out part (their truth is beside them): its
+    sources in turn (MMA grooves, folk tunes, Blupi songs), each source's songs in the corpus's
+    order; no-beat sound is not danced."""
     from music_analyzer.corpus.build import load
 
-    return [folder / item.audio for item, _ in load(folder, "heldout")[:count]]
+    by_source: dict[str, list[Path]] = {}
+    for item, truth in load(folder, "heldout"):
+        if truth.beats.size:
+            by_source.setdefault(item.source, []).append(folder / item.audio)
+    order = [s for s in CORPUS_SOURCES if s in by_source] + sorted(set(by_source) - set(CORPUS_SOURCES))
+    queues = [by_source[s] for s in order]
+    chosen: list[Path] = []
+    while len(chosen) < count and any(queues):
+        for queue in queues:
+            if queue and len(chosen) < count:
+                chosen.append(queue.pop(0))
+    return chosen
 
 
 def run(songs: list[Path], library: MotionLibrary, latency_offset: float, cache: Path | None = None,

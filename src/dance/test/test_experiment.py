@@ -5,9 +5,14 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from dataclasses import asdict
 from pathlib import Path
 
-from dance.experiment import METHODS, repeated_motion
+import numpy as np
+
+from dance.experiment import METHODS, corpus_songs, repeated_motion
+from music_analyzer.corpus.build import Item
+from music_analyzer.corpus.truth import Truth
 
 SONG = Path(__file__).resolve().parents[1] / "dance" / "songs" / "default.ogg"
 
@@ -36,3 +41,20 @@ def test_repeated_motion_counts_same_label_pairs_with_the_same_clip() -> None:
 
     assert repeated_motion(plan(("A", "x"), ("B", "y"), ("A", "x"), ("A", "z"))) == 1 / 3  # type: ignore[arg-type]
     assert repeated_motion(plan(("A", "x"), ("B", "y"))) == 1.0  # type: ignore[arg-type]
+
+
+def test_the_corpus_songs_danced_take_each_source_in_turn_and_no_sound_without_a_beat(tmp_path: Path) -> None:
+    (tmp_path / "heldout").mkdir()
+    entries = []
+    for source, n in (("blupi", 3), ("folk", 1), ("mma", 3), ("nobeat", 2)):
+        for k in range(n):
+            name = f"{source}-{k}"
+            beats = np.arange(0.0, 10.0, 0.5) if source != "nobeat" else np.zeros(0)
+            truth = Truth(beats=beats, downbeats=beats[::4], beats_per_bar=4 if beats.size else 0)
+            (tmp_path / "heldout" / f"{name}.json").write_text(json.dumps(truth.to_dict()))
+            entries.append(asdict(Item(id=name, source=source, origin=name, part="heldout", seed=k, synth="fluidr3",
+                                       effect="clean", audio=f"heldout/{name}.wav", truth=f"heldout/{name}.json")))
+    (tmp_path / "manifest.json").write_text(json.dumps(entries))
+    chosen = [p.stem for p in corpus_songs(tmp_path, 6)]
+    assert chosen == ["mma-0", "folk-0", "blupi-0", "mma-1", "blupi-1", "mma-2"]
+    assert len(corpus_songs(tmp_path, 20)) == 7, "every song with a beat, none without"
