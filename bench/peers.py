@@ -87,7 +87,7 @@ def madmom_track(path: Path) -> dict:
     return {"beats": beats, "downbeats": downbeats, "beats_per_bar": meter, "bar_beats": bars[:, 0] if bars.size else beats}
 
 
-BEATNET_MODEL = 1  # of its three (trained without GTZAN, Ballroom, Rock Corpus): the best on our development part
+BEATNET_MODEL = 1  # of its three (each trained with one dataset left out: GTZAN, Ballroom, Rock Corpus): the best on our development part
 
 
 def _beatnet(model: int, online: bool) -> Any:  # noqa: ANN401 - BeatNet has no types
