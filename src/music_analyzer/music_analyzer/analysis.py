@@ -149,7 +149,7 @@ def analyze(
     if not bounds:
         raise AnalysisError(
             f"{path}: {beats.size} beats found, fewer than the {beats_per_segment} one segment needs "
-            f"({len(y) / sr:.1f} s at {track.tempo_bpm:.0f} BPM)"
+            f"(a {len(y) / sr:.1f} s file; a beat at {track.tempo_bpm:.0f} BPM heard from {beats[0]:.1f} to {beats[-1]:.1f} s)"
         )
     step("extracting features")
     frames = frame_features(y, sr)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -44,6 +45,7 @@ def test_a_five_second_click_track_gets_beats_and_a_clear_message(tmp_path: Path
     with pytest.raises(AnalysisError, match="fewer than the 16 one segment needs") as error:
         analyze(path)
     assert str(path) in str(error.value)
+    assert re.search(r"a 5\.0 s file; a beat at 120 BPM heard from 0\.\d to 4\.\d s", str(error.value)), str(error.value)
 
 
 def test_speech_has_no_steady_beat(tmp_path: Path) -> None:
