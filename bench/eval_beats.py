@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from peers import beatnet_track, chance, librosa_track, madmom_track, unavailable  # noqa: E402
+from peers import beatnet_track, chance, librosa_track, madmom_track, parse_peers  # noqa: E402
 
 from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
@@ -108,13 +108,7 @@ def main() -> None:
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
-    peers = [p for p in args.peers.split(",") if p]
-    unknown = sorted(set(peers) - set(PEERS))
-    if unknown:
-        parser.error(f"--peers: unknown {', '.join(unknown)}; known: {', '.join(PEERS)}")
-    for p in peers:
-        if unavailable(p):
-            parser.error(f"--peers {p}: {unavailable(p)}")
+    peers = parse_peers(parser, args.peers, PEERS)
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with tempfile.TemporaryDirectory() as scratch:
         for name, source, path, truth in _songs(args, Path(scratch)):

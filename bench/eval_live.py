@@ -23,7 +23,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from peers import beatnet_online, chance, load_madmom, unavailable  # noqa: E402
+from peers import beatnet_online, chance, load_madmom, parse_peers  # noqa: E402
 
 from music_analyzer.audio import load_audio  # noqa: E402
 from music_analyzer.beat_features import SR  # noqa: E402
@@ -87,13 +87,7 @@ def main() -> None:
                         help="the causal network and the forward filter alone (OnlineBeatTracker(look_back=False))")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
-    peers = [p for p in args.peers.split(",") if p]
-    unknown = sorted(set(peers) - set(ONLINE_PEERS))
-    if unknown:
-        parser.error(f"--peers: unknown {', '.join(unknown)}; known: {', '.join(ONLINE_PEERS)}")
-    for p in peers:
-        if unavailable(p):
-            parser.error(f"--peers {p}: {unavailable(p)}")
+    peers = parse_peers(parser, args.peers, ONLINE_PEERS)
     everything = load(args.corpus, args.part)
     items = [(item, truth) for item, truth in everything
              if truth.beats.size >= 8 and (not args.validation or is_validation(item.origin))][:: args.every][: args.limit]

@@ -16,12 +16,14 @@ evaluation cannot rely on.
 
 from __future__ import annotations
 
+import argparse
 import importlib
 import importlib.metadata
 import importlib.util
 import shutil
 import site
 import sys
+from collections.abc import Iterable
 from functools import lru_cache
 from pathlib import Path
 from types import ModuleType
@@ -64,6 +66,21 @@ def unavailable(name: str) -> str | None:
         if missing:
             return f"{' and '.join(missing)} not installed (see bench/requirements-peers.txt)"
     return None
+
+
+def parse_peers(parser: argparse.ArgumentParser, text: str, known: Iterable[str]) -> list[str]:
+    """The peers named in ``text`` (comma-separated); an unknown or uninstalled one stops the
+    command through ``parser`` with what is wrong, before anything runs."""
+    known = list(known)
+    peers = [p for p in text.split(",") if p]
+    unknown = [p for p in peers if p not in known]
+    if unknown:
+        parser.error(f"--peers: unknown {', '.join(unknown)}; known: {', '.join(known)}")
+    for p in peers:
+        reason = unavailable(p)
+        if reason:
+            parser.error(f"--peers {p}: {reason}")
+    return peers
 
 
 def librosa_track(y: np.ndarray, sr: int, beats_per_bar: int) -> dict:
