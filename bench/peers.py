@@ -107,29 +107,27 @@ def madmom_track(path: Path) -> dict:
 BEATNET_MODEL = 1  # of its three (each trained with one dataset left out: GTZAN, Ballroom, Rock Corpus): the best on our development part
 
 
-def _beatnet(model: int, online: bool) -> Any:  # noqa: ANN401 - BeatNet has no types
-    if load_madmom() is None:
-        raise RuntimeError("BeatNet needs madmom (pip install -r bench/requirements-peers.txt)")
+@lru_cache(maxsize=1)
+def _beatnet_class() -> Any:  # noqa: ANN401 - BeatNet has no types
+    reason = unavailable("beatnet")
+    if reason:
+        raise RuntimeError(f"BeatNet: {reason}")
     sys.modules.setdefault("pyaudio", ModuleType("pyaudio"))  # only its microphone mode opens a stream
     if not hasattr(np, "in1d"):  # its particle filter calls numpy's alias of isin, gone from numpy 2.4
         np.in1d = np.isin  # type: ignore[attr-defined]
-    try:
-        from BeatNet.BeatNet import BeatNet  # type: ignore[import-not-found]
-    except ImportError as error:
-        raise RuntimeError(f"BeatNet is not installed ({error}; see bench/requirements-peers.txt)") from None
-    if online:  # its particle filter keeps its state: a fresh one a song
-        return BeatNet(model, mode="online", inference_model="PF", plot=[], thread=False)
-    return _offline_beatnet(model, BeatNet)
+    from BeatNet.BeatNet import BeatNet  # type: ignore[import-not-found]
+
+    return BeatNet
 
 
 @lru_cache(maxsize=4)
-def _offline_beatnet(model: int, factory: Any) -> Any:  # noqa: ANN401
-    return factory(model, mode="offline", inference_model="DBN", plot=[], thread=False)
+def _offline_beatnet(model: int) -> Any:  # noqa: ANN401
+    return _beatnet_class()(model, mode="offline", inference_model="DBN", plot=[], thread=False)
 
 
 def beatnet_track(path: Path, model: int = BEATNET_MODEL) -> dict:
     """BeatNet offline: its CRNN and madmom's downbeat DBN over 2, 3 and 4 beats a bar, as it ships."""
-    bars = np.asarray(_beatnet(model, online=False).process(str(path)))
+    bars = np.asarray(_offline_beatnet(model).process(str(path)))
     if bars.ndim != 2 or bars.shape[0] == 0:
         return {"beats": np.zeros(0), "downbeats": np.zeros(0), "beats_per_bar": None}
     return {"beats": bars[:, 0], "downbeats": bars[bars[:, 1] == 1, 0], "beats_per_bar": int(bars[:, 1].max())}
@@ -138,7 +136,9 @@ def beatnet_track(path: Path, model: int = BEATNET_MODEL) -> dict:
 def beatnet_online(path: Path, model: int = BEATNET_MODEL) -> np.ndarray:
     """BeatNet online: its CRNN run causally and its particle filter (beat times, s), each beat
     told when the filter reaches it."""
-    bars = np.asarray(_beatnet(model, online=True).process(str(path)))
+    # its particle filter keeps its state: a fresh one a song
+    beatnet = _beatnet_class()(model, mode="online", inference_model="PF", plot=[], thread=False)
+    bars = np.asarray(beatnet.process(str(path)))
     return bars[:, 0] if bars.ndim == 2 and bars.shape[0] else np.zeros(0)
 
 

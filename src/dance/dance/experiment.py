@@ -135,13 +135,8 @@ def corpus_songs(folder: Path, count: int) -> list[Path]:
         if truth.beats.size:
             by_source.setdefault(item.source, []).append(folder / item.audio)
     order = [s for s in CORPUS_SOURCES if s in by_source] + sorted(set(by_source) - set(CORPUS_SOURCES))
-    queues = [by_source[s] for s in order]
-    chosen: list[Path] = []
-    while len(chosen) < count and any(queues):
-        for queue in queues:
-            if queue and len(chosen) < count:
-                chosen.append(queue.pop(0))
-    return chosen
+    in_turn = [song for turn in itertools.zip_longest(*(by_source[s] for s in order)) for song in turn if song is not None]
+    return in_turn[:count]
 
 
 def run(songs: list[Path], library: MotionLibrary, latency_offset: float, cache: Path | None = None,

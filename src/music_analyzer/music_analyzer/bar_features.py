@@ -43,9 +43,11 @@ def rhythm_pattern(rise: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np
     return values / (rise.mean() + 1e-6)
 
 
-def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, beat_frames: np.ndarray) -> np.ndarray:
+def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, beat_frames: np.ndarray,
+                 rhythm: bool = True) -> np.ndarray:
     """(N_BAR_FEATURES, beats) from the beat features ``values`` ((N_FEATURES, frames)), the frame
-    network's ``beat`` and ``downbeat`` probabilities and the beats' (fractional) frames."""
+    network's ``beat`` and ``downbeat`` probabilities and the beats' (fractional) frames; without
+    ``rhythm``, the rows before the rhythm pattern only (what a network trained without it reads)."""
     frames = values.shape[1]
     starts = np.clip(np.round(beat_frames).astype(int), 0, max(frames - 1, 0))
     period = int(np.median(np.diff(starts))) if starts.size > 1 else 25
@@ -69,6 +71,7 @@ def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, bea
     accent = accent.reshape(8, N_MELS // 8, -1).mean(axis=1)
     near = np.clip(starts[:, None] + np.arange(-1, 2)[None, :], 0, max(frames - 1, 0))
     probabilities = np.vstack([beat[near].max(axis=1), downbeat[near].max(axis=1)])
-    out = np.vstack([chroma, bass, change(chroma), change(bass), loudness, accent, probabilities,
-                     rhythm_pattern(values[N_MELS: 2 * N_MELS].sum(axis=0), starts, ends)])
-    return out.astype(np.float32)
+    rows = [chroma, bass, change(chroma), change(bass), loudness, accent, probabilities]
+    if rhythm:
+        rows.append(rhythm_pattern(values[N_MELS: 2 * N_MELS].sum(axis=0), starts, ends))
+    return np.vstack(rows).astype(np.float32)

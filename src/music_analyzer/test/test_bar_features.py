@@ -33,3 +33,6 @@ def test_bar_features_hold_a_column_a_beat_for_beats_of_any_length() -> None:
     pattern = features[-SUBDIVISIONS:]
     assert np.flatnonzero(pattern.max(axis=0)).tolist() == [4]
     assert int(np.argmax(pattern[:, 4])) == 4  # frame 300 is 10/30 of the beat: its fifth twelfth
+    without = bar_features(values, rng.random(400), rng.random(400), beat_frames, rhythm=False)
+    assert without.shape == (N_BAR_FEATURES - SUBDIVISIONS, beat_frames.size)
+    assert np.array_equal(without[:24], features[:24]), "chroma rows do not depend on the pattern"
