@@ -5,7 +5,7 @@ from beat-synchronous features) on the development part of the evaluation corpus
     .venv/bin/python -m music_analyzer.corpus build --out corpus --part dev
     /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz [--causal]
     /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz [--causal]
-    /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --seed 1 --out src/music_analyzer/music_analyzer/models/bar_tcn.1.npz
+    for n in 1 2 3 4; do /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn.$n.npz; done
 
 The bar network is trained on the beat network's outputs: train the beat network first. A
 network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_paths) differ in
@@ -44,6 +44,7 @@ from music_analyzer.corpus.split import is_validation  # noqa: E402
 CHANNELS, KERNEL, BLOCKS = 32, 5, 10
 CHUNK = 1500  # frames (30 s)
 POS_WEIGHT = (3.0, 8.0)  # beat, bar line: rare frames weigh more; the tracker undoes it (beat_network.py)
+EPOCHS = {"beat": 40, "bar": 150}
 BAR = {"kernel": 3, "blocks": 5, "chunk": 256, "pos_weight": (2.0,)}  # the bar network: a step is a beat
 
 
@@ -211,12 +212,14 @@ def main() -> None:
                              "network reads (default: the shipped beat_tcn*.npz, or beat_tcn_causal*.npz with --causal)")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/beat_features"))
     parser.add_argument("--causal", action="store_true")
-    parser.add_argument("--epochs", type=int, default=60)
+    parser.add_argument("--epochs", type=int, help="default: 40 for the beat network, 150 for the bar network (the shipped ones)")
     parser.add_argument("--batch", type=int, default=8)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2, help="torch's threads (one leaves a core for an evaluation)")
     args = parser.parse_args()
+    if args.epochs is None:
+        args.epochs = EPOCHS[args.network]
 
     import torch
 
