@@ -115,9 +115,10 @@ def test_a_jig_melody_is_heard_in_its_dotted_quarter_beat(tmp_path: Path) -> Non
 def test_a_reel_melody_gets_its_bar_lines(song: str, tmp_path: Path) -> None:
     """A reel in 2/4 and a hornpipe in 2/2 (development validation songs), one unaccented melody
     each: every bar line, heard from where in each beat the notes start (the bar features' rhythm
-    pattern). Without it the bar network put every bar line of the reel on the second beat
-    (downbeat F 0). Such a melody's bar phase is a close call: of the validation hornpipes, one
-    the two-member bar network got right the five-member one gets wrong, and one the other way."""
+    pattern). Without it, a bar network trained on the same songs puts every bar line of the reel
+    on the second beat (downbeat F 0). Such a melody's bar phase is a close call that the members'
+    seeds can flip: the validation hornpipe MadameDelCarosHornpipe comes out half a bar off with
+    the five shipped members and right with the first two alone."""
     result, _ = _analysed("dev", lambda i: i.id == song, tmp_path, fast_only=False)
     assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
 
