@@ -59,7 +59,12 @@ def ours(path: Path, truth: Truth) -> dict:
     return result
 
 
-PEERS = ("librosa", "madmom", "beatnet", "chance")
+TRACKERS = {  # each peer's beats, bar lines and meter of the song at a path
+    "librosa": lambda path, truth: librosa_track(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, truth.beats_per_bar),
+    "madmom": lambda path, truth: madmom_track(path),
+    "beatnet": lambda path, truth: beatnet_track(path),
+}
+PEERS = (*TRACKERS, "chance")
 
 
 def peer(name: str, path: Path, truth: Truth) -> dict:
@@ -68,14 +73,7 @@ def peer(name: str, path: Path, truth: Truth) -> dict:
             return {}
         rng = np.random.default_rng(zlib.crc32(path.stem.encode()))
         return score(truth, chance(truth.beats, rng, float(truth.beats[-1]) + 0.5))
-    if name == "librosa":
-        found = librosa_track(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, truth.beats_per_bar)
-    elif name == "beatnet":
-        found = beatnet_track(path)
-    elif name == "madmom":
-        found = madmom_track(path)
-    else:
-        raise ValueError(f"unknown peer {name!r}; known: {', '.join(PEERS)}")
+    found = TRACKERS[name](path, truth)
     if truth.beats.size == 0:  # a peer that finds fewer than two beats says there is none
         return {"no_beat": float(len(found["beats"]) < 2)}
     segments = _segments_of(found.get("bar_beats", found["beats"]), found["downbeats"])

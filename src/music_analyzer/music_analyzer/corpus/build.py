@@ -150,8 +150,9 @@ def make(item: Item, folder: Path) -> Item:
         truth = Truth(beats=np.zeros(0), downbeats=np.zeros(0), beats_per_bar=0)
         meter = "none"
     else:
-        audio = render.synthesize(midi_source, render.with_extension(stem, ".render.wav"), item.synth)  # type: ignore[arg-type]
-        render.with_extension(stem, ".render.wav").unlink()
+        rendered = render.with_extension(stem, ".render.wav")
+        audio = render.synthesize(midi_source, rendered, item.synth)  # type: ignore[arg-type]
+        rendered.unlink()
     render.with_extension(stem, ".mid").unlink(missing_ok=True)
     render.with_extension(stem, ".mma").unlink(missing_ok=True)
     if item.source != "nobeat":
