@@ -185,3 +185,39 @@ def test_the_hardware_graph_drives_the_bus_at_the_driver_configs_rate(ros_graph:
         ros_graph.start(select(["dynamixel_driver"], sim=False), {"config": "robotis_op3", "port": bus.device})
         assert wait_for(ros_node, lambda: len(client.states) > 5, 60.0), ros_graph.log("dynamixel_driver")[-2000:]
         assert bus.port_baudrate() == 2_000_000, "the serial port was opened at the config's rate"
+
+
+def test_a_late_tick_in_simulation_moves_the_robot_as_the_trajectory_says(ros_node: Any) -> None:
+    """mujoco_sim on a loaded machine: a control tick 0.3 s late runs the periods it missed, so
+    simulated time stays on the clock the dance is timed on and the arm follows the trajectory
+    instead of jumping as far as the speed limit allows."""
+    from servo_driver.driver_node import DriverInterface
+    from servo_driver.mujoco_backend import MujocoBackend
+    from servo_driver.trajectory import Trajectory
+
+    robot = load_robot()
+    backend = MujocoBackend(robot=robot)
+    backend.connect()
+    backend.set_torque(True)
+    goals: list[np.ndarray] = []
+    write = backend.write_goals
+    backend.write_goals = lambda positions: (goals.append(positions.copy()), write(positions))[1]  # type: ignore[method-assign]
+    interface = DriverInterface(ros_node, backend, robot, 100.0)
+    try:
+        raised = JOINTS.rest.copy()
+        raised[ARM] += 0.6
+        interface.executor.submit(Trajectory(JOINTS.names, np.array([0.0, 1.0]), np.array([JOINTS.rest, raised])), interface.now())
+        wall, simulated = interface.now(), backend.now()
+        interface.tick()
+        time.sleep(0.3)
+        interface.tick()
+        for _ in range(20):
+            time.sleep(0.01)
+            interface.tick()
+        assert abs((backend.now() - simulated) - (interface.now() - wall)) < 0.03, "simulated time kept to the clock"
+        steps = np.abs(np.diff([g[ARM] for g in goals]))
+        assert len(goals) > 45 and steps.max() < 0.015, f"the arm's goal moved {steps.max():.3f} rad in one period"
+        assert backend.read_states().position[ARM] - JOINTS.rest[ARM] > 0.12, "the arm rose with the trajectory"
+    finally:
+        interface.destroy()
+        backend.close()

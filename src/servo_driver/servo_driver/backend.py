@@ -6,7 +6,8 @@ Life cycle: ``connect`` opens the device or loads the model, ``configure`` sets 
 ``write_goals``; ``set_torque`` between them. Time: ``now`` is the backend's clock;
 ``wait_until(t)`` lets time pass to ``t`` (a sleep on hardware, physics steps in a simulator);
 ``step(dt)`` advances a simulator's own time by ``dt`` when the caller paces the loop itself (a
-ROS timer) and does nothing on hardware, whose time passes by itself. What went wrong:
+ROS timer) and does nothing on hardware, whose time passes by itself (``simulated`` says which).
+What went wrong:
 ``faults`` returns, once, what the backend noticed (``report_fault``); ``lost`` says the
 connection is gone, ``recover`` tries to bring it back. ``health`` gives each joint's servo
 state for /diagnostics, ``balance`` the fall and slide watch of a backend that has one, and
@@ -74,6 +75,7 @@ class Backend(abc.ABC):
     """
 
     name: ClassVar[str] = "backend"  # what reports call it: "dynamixel", "mujoco", "dummy"
+    simulated: ClassVar[bool] = False  # its time passes only in ``step``: a late tick's periods can be made up
 
     def __init__(self, joint_names: tuple[str, ...]) -> None:
         self.joint_names = tuple(joint_names)

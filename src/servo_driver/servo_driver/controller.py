@@ -19,6 +19,24 @@ from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory
 
 REST_SPEED = 0.4  # rad/s of the slow moves to and from the rest pose
+MAX_CATCH_UP = 0.5  # s: the most of a stall a simulator makes up; beyond it, its time falls behind the clock
+
+
+def control_instants(last: float | None, now: float, dt: float) -> np.ndarray:
+    """The instants a simulator's control loop runs at, one control period of physics each, when
+    its tick comes at ``now`` and the one before ran at ``last``: one per period that passed (the
+    periods a late tick missed are made up, at most MAX_CATCH_UP s of them), evenly spaced, ending at ``now``.
+
+    Run as one period, a late tick would move the goal as far as the speed limit allows over the
+    whole delay, with one period of physics to follow it, and simulated time would fall behind
+    the clock the trajectory is timed on.
+    """
+    if last is None or now <= last:
+        return np.array([now])
+    most = max(1, round(MAX_CATCH_UP / dt))
+    periods = int(np.clip(round((now - last) / dt), 1, most))
+    start = max(last, now - periods * dt)
+    return start + (now - start) * np.arange(1, periods + 1) / periods
 
 
 def slow_move(names: tuple[str, ...], start: np.ndarray, goal: np.ndarray) -> Trajectory:

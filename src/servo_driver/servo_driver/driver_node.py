@@ -33,7 +33,7 @@ from dance_description import RobotDescription
 from dance_interfaces.action import ExecuteTrajectory
 from dance_nodes.qos import latched
 from servo_driver.backend import Backend
-from servo_driver.controller import ControlLoop
+from servo_driver.controller import ControlLoop, control_instants
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
@@ -60,6 +60,7 @@ class DriverInterface:
         self.loop = ControlLoop(backend, self.executor)
         self.lock = threading.Lock()
         self.goals: list[Goal] = []
+        self.last_tick: float | None = None
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # the simulator's time for nodes run with use_sim_time:=true (mujoco_sim's publish_clock)
@@ -177,15 +178,29 @@ class DriverInterface:
         return response
 
     def tick(self) -> None:
+        now, last, dt = self.now(), self.last_tick, self.executor.dt
+        self.last_tick = now
+        # hardware's time passes by itself; a simulator's passes in backend.step, a period per instant
+        instants = control_instants(last, now, dt) if self.backend.simulated else np.array([now])
+        if len(instants) > 1:
+            self.node.get_logger().warning(
+                f"control tick {now - (last or now):.3f} s after the last: {len(instants)} periods of physics made up",
+                throttle_duration_sec=1.0)
+        state, faults = None, []
         with self.lock:
-            state, faults = self.loop.tick(self.now())
-            for goal in self.goals:
-                goal.observe(self.loop)
+            for instant in instants:
+                read, new_faults = self.loop.tick(float(instant))
+                faults += new_faults
+                for goal in self.goals:
+                    goal.observe(self.loop)
+                if read is None:
+                    break
+                state = read
+                self.backend.step(dt)
         for fault in faults:
             self.node.get_logger().error(fault.message)
         if state is None:
             return
-        self.backend.step(self.executor.dt)  # a simulator's physics; hardware's time passes by itself
         if self.clock_pub is not None:
             self.clock_pub.publish(Clock(clock=Time(seconds=self.backend.now()).to_msg()))
         msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),

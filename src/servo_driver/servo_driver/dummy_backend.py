@@ -21,6 +21,7 @@ class DummyBackend(Backend):
     robot: RobotDescription | None = None
     fail_after: int | None = None  # goal writes before the bus fails (a BackendError)
     name: ClassVar[str] = "dummy"
+    simulated: ClassVar[bool] = True
 
     def __post_init__(self) -> None:
         robot = self.robot or load_robot()

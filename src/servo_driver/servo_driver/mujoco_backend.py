@@ -32,6 +32,7 @@ class MujocoBackend(Backend):
     fall_tilt: float = 0.8  # rad
     viewer: bool = False  # MuJoCo's interactive viewer, synced every control period (needs a display)
     name: ClassVar[str] = "mujoco"
+    simulated: ClassVar[bool] = True
 
     def __post_init__(self) -> None:
         Backend.__init__(self, self.robot.joints.names)

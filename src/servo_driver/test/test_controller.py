@@ -6,7 +6,7 @@ import numpy as np
 
 from dance_description import load_robot
 from servo_driver.backend import Fault
-from servo_driver.controller import ControlLoop, execute
+from servo_driver.controller import MAX_CATCH_UP, ControlLoop, control_instants, execute
 from servo_driver.dummy_backend import DummyBackend
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
@@ -110,3 +110,15 @@ def test_rest_and_torque_off_reaches_rest_or_keeps_torque_on_a_fault() -> None:
         assert backend.torque is not reaches, "torque off exactly when the rest pose was reached"
         assert np.allclose(backend.position, JOINTS.rest, atol=1e-6) is reaches
         assert bool(faults) is not reaches
+
+
+def test_a_late_tick_makes_up_the_periods_it_missed_up_to_a_limit() -> None:
+    dt = 0.01
+    assert control_instants(None, 5.0, dt).tolist() == [5.0]
+    assert control_instants(4.99, 5.0, dt).tolist() == [5.0]
+    assert control_instants(4.992, 5.0, dt).tolist() == [5.0], "an early tick is still one period"
+    late = control_instants(4.7, 5.0, dt)
+    assert len(late) == 30 and late[-1] == 5.0
+    assert np.allclose(np.diff(late), 0.01) and np.isclose(late[0], 4.71)
+    stalled = control_instants(2.0, 5.0, dt)
+    assert len(stalled) == round(MAX_CATCH_UP / dt) and np.isclose(stalled[0], 5.0 - MAX_CATCH_UP + dt)
