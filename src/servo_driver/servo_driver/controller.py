@@ -22,21 +22,34 @@ REST_SPEED = 0.4  # rad/s of the slow moves to and from the rest pose
 MAX_CATCH_UP = 0.5  # s: the most of a stall a simulator makes up; beyond it, its time falls behind the clock
 
 
-def control_instants(last: float | None, now: float, dt: float) -> np.ndarray:
-    """The instants a simulator's control loop runs at, one control period of physics each, when
-    its tick comes at ``now`` and the one before ran at ``last``: one per period that passed (the
-    periods a late tick missed are made up, at most MAX_CATCH_UP s of them), evenly spaced, ending at ``now``.
+@dataclass
+class PeriodPacer:
+    """The control instants a simulator runs at each tick of a timer that can come late, one
+    control period of physics each: the periods that passed on the clock since the first tick,
+    less those already run, so simulated time keeps to the clock the trajectory is timed on.
 
-    Run as one period, a late tick would move the goal as far as the speed limit allows over the
-    whole delay, with one period of physics to follow it, and simulated time would fall behind
-    the clock the trajectory is timed on.
+    A late tick makes up the periods it missed (at most MAX_CATCH_UP s of them; beyond that,
+    simulated time falls behind); the early tick after it runs none. Run as one period, a late
+    tick would move the goal as far as the speed limit allows over the whole delay, with one
+    period of physics to follow it.
     """
-    if last is None or now <= last:
-        return np.array([now])
-    most = max(1, round(MAX_CATCH_UP / dt))
-    periods = int(np.clip(round((now - last) / dt), 1, most))
-    start = max(last, now - periods * dt)
-    return start + (now - start) * np.arange(1, periods + 1) / periods
+
+    dt: float
+    last: float | None = None
+    owed: float = 0.0  # s of the clock not simulated yet (less than half a period either way after a tick)
+
+    def instants(self, now: float) -> np.ndarray:
+        if self.last is None:
+            self.last = now
+            return np.array([now])
+        self.owed += max(now - self.last, 0.0)
+        self.last = now
+        most = max(1, round(MAX_CATCH_UP / self.dt))
+        periods = round(self.owed / self.dt)
+        if periods > most:
+            periods, self.owed = most, most * self.dt
+        self.owed -= periods * self.dt
+        return now - self.dt * np.arange(periods - 1, -1, -1)
 
 
 def slow_move(names: tuple[str, ...], start: np.ndarray, goal: np.ndarray) -> Trajectory:

@@ -33,7 +33,7 @@ from dance_description import RobotDescription
 from dance_interfaces.action import ExecuteTrajectory
 from dance_nodes.qos import latched
 from servo_driver.backend import Backend
-from servo_driver.controller import ControlLoop, control_instants
+from servo_driver.controller import ControlLoop, PeriodPacer
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
@@ -60,7 +60,7 @@ class DriverInterface:
         self.loop = ControlLoop(backend, self.executor)
         self.lock = threading.Lock()
         self.goals: list[Goal] = []
-        self.last_tick: float | None = None
+        self.pacer = PeriodPacer(self.executor.dt)
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # the simulator's time for nodes run with use_sim_time:=true (mujoco_sim's publish_clock)
@@ -178,14 +178,12 @@ class DriverInterface:
         return response
 
     def tick(self) -> None:
-        now, last, dt = self.now(), self.last_tick, self.executor.dt
-        self.last_tick = now
+        now = self.now()
         # hardware's time passes by itself; a simulator's passes in backend.step, a period per instant
-        instants = control_instants(last, now, dt) if self.backend.simulated else np.array([now])
-        if len(instants) > 1:
-            self.node.get_logger().warning(
-                f"control tick {now - (last or now):.3f} s after the last: {len(instants)} periods of physics made up",
-                throttle_duration_sec=1.0)
+        instants = self.pacer.instants(now) if self.backend.simulated else np.array([now])
+        if len(instants) >= LATE_PERIODS:
+            self.node.get_logger().warning(f"control tick late: {len(instants)} periods of physics made up",
+                                           throttle_duration_sec=1.0)
         state, faults = None, []
         with self.lock:
             for instant in instants:
@@ -196,7 +194,7 @@ class DriverInterface:
                 if read is None:
                     break
                 state = read
-                self.backend.step(dt)
+                self.backend.step(self.executor.dt)
         for fault in faults:
             self.node.get_logger().error(fault.message)
         if state is None:
@@ -249,4 +247,5 @@ class DriverInterface:
         return array
 
 
+LATE_PERIODS = 5  # a simulator's tick that makes up this many periods is logged (fewer: a timer's jitter)
 THREADS = 8  # a driver node's executor threads: goals hold a thread each while they run; the timers need theirs

@@ -6,7 +6,7 @@ import numpy as np
 
 from dance_description import load_robot
 from servo_driver.backend import Fault
-from servo_driver.controller import MAX_CATCH_UP, ControlLoop, control_instants, execute
+from servo_driver.controller import MAX_CATCH_UP, ControlLoop, PeriodPacer, execute
 from servo_driver.dummy_backend import DummyBackend
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
@@ -112,13 +112,14 @@ def test_rest_and_torque_off_reaches_rest_or_keeps_torque_on_a_fault() -> None:
         assert bool(faults) is not reaches
 
 
-def test_a_late_tick_makes_up_the_periods_it_missed_up_to_a_limit() -> None:
-    dt = 0.01
-    assert control_instants(None, 5.0, dt).tolist() == [5.0]
-    assert control_instants(4.99, 5.0, dt).tolist() == [5.0]
-    assert control_instants(4.992, 5.0, dt).tolist() == [5.0], "an early tick is still one period"
-    late = control_instants(4.7, 5.0, dt)
-    assert len(late) == 30 and late[-1] == 5.0
-    assert np.allclose(np.diff(late), 0.01) and np.isclose(late[0], 4.71)
-    stalled = control_instants(2.0, 5.0, dt)
-    assert len(stalled) == round(MAX_CATCH_UP / dt) and np.isclose(stalled[0], 5.0 - MAX_CATCH_UP + dt)
+def test_a_late_tick_makes_up_the_periods_it_missed_and_jitter_keeps_to_the_clock() -> None:
+    pacer = PeriodPacer(0.01)
+    assert pacer.instants(5.0).tolist() == [5.0]
+    ticks = [5.016, 5.020, 5.030, 5.046, 5.049, 5.061]  # a timer's jitter around its 10 ms grid
+    assert sum(len(pacer.instants(t)) for t in ticks) == 6, "one period for each 10 ms of the clock"
+    late = pacer.instants(5.361)
+    assert len(late) == 30 and late[-1] == 5.361 and np.allclose(np.diff(late), 0.01)
+    assert len(pacer.instants(5.371)) == 1
+    stalled = pacer.instants(8.371)
+    assert len(stalled) == round(MAX_CATCH_UP / 0.01), "a long stall is made up only in part"
+    assert len(pacer.instants(8.381)) == 1, "then simulated time goes on from there"
