@@ -1,11 +1,11 @@
 """Train the beat network (a frame's beat and bar line) or the bar network (a beat's bar line,
 from beat-synchronous features) on the development part of the evaluation corpus.
 
-    python -m venv /tmp/train && /tmp/train/bin/pip install -r scripts/requirements-train.txt -c constraints.txt
+    make train-env
     .venv/bin/python -m music_analyzer.corpus build --out corpus --part dev
-    /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz [--causal]
-    /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz [--causal]
-    for n in 1 2 3 4; do /tmp/train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn.$n.npz; done
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz [--causal]
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz [--causal]
+    for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn.$n.npz; done
 
 The bar network is trained on the beat network's outputs: train the beat network first. A
 network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_paths) differ in
