@@ -1,10 +1,12 @@
 """The online tracker on the evaluation corpus (music this project did not write), each song
 streamed through it block by block (unpaced: the tracker sees exactly what it would in real
 time, only sooner). Per song: lock-in (the first final prediction within 50 ms of a true beat,
-s after the music starts) and beat F-measure of the predictions after lock-in. Beside it:
-madmom's online beat tracker (RNN online + forward DBN) and BeatNet's (causal CRNN + particle
-filter) when installed, and chance (a beat
-grid at the true median tempo with a random phase). The part's no-beat sounds (speech, applause,
+s after the music starts), beat F-measure of the predictions after lock-in and, of the bar lines
+predicted after lock-in, their F-measure against the true ones and whether the meter most often
+predicted is the true one (the live dance starts its bars there). Beside it:
+madmom's online beat tracker (RNN online + forward DBN: beats only) and BeatNet's (causal CRNN +
+particle filter: beats and bar lines) when installed, and chance (a beat grid at the true median
+tempo with a random phase, bar lines every true meter's beats from a random one). The part's no-beat sounds (speech, applause,
 noise) are streamed too: the beats the tracker says they have. Prints a Markdown table and one
 JSON line.
 
@@ -17,6 +19,7 @@ import argparse
 import json
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -29,6 +32,7 @@ from music_analyzer.audio import load_audio  # noqa: E402
 from music_analyzer.beat_features import SR  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
 from music_analyzer.corpus.split import is_validation  # noqa: E402
+from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.live.audio_input import BLOCK  # noqa: E402
 from music_analyzer.live.tracker import BeatPrediction, OnlineBeatTracker, final_predictions  # noqa: E402
 
@@ -36,43 +40,85 @@ LOCK_WINDOW = 0.05
 TARGETS = {"lock_in_s_median": 5.0, "f_after_lock": 0.80, "lead_ms_min": 100.0}
 
 
-def scored(predicted: np.ndarray, truth: np.ndarray) -> dict:
+@dataclass(frozen=True)
+class Tracked:
+    """What an online tracker said of a song: beats (s), and where it tells bars, bar lines (s) and
+    each beat's meter (beats a bar)."""
+
+    beats: np.ndarray
+    bar_lines: np.ndarray | None = None
+    meters: np.ndarray | None = None
+
+
+def scored(tracked: Tracked, truth: Truth) -> dict:
     import mir_eval
 
-    near = [t for t in predicted if np.min(np.abs(truth - t)) <= LOCK_WINDOW]
+    predicted = tracked.beats
+    near = [t for t in predicted if np.min(np.abs(truth.beats - t)) <= LOCK_WINDOW]
     if not near:
-        return {"lock_in_s": None, "f_after_lock": 0.0}
-    lock = float(near[0])
-    after = truth[truth >= lock - LOCK_WINDOW]
-    f = float(mir_eval.beat.f_measure(after, predicted[predicted >= lock - LOCK_WINDOW])) if after.size else 0.0
-    return {"lock_in_s": round(lock, 3), "f_after_lock": round(f, 3)}
+        return {"lock_in_s": None, "f_after_lock": 0.0, "downbeat_f_after_lock": 0.0 if tracked.bar_lines is not None else None,
+                "meter": 0.0 if tracked.meters is not None else None}
+    lock = float(near[0]) - LOCK_WINDOW
+    after = truth.beats[truth.beats >= lock]
+    f = float(mir_eval.beat.f_measure(after, predicted[predicted >= lock])) if after.size else 0.0
+    row: dict = {"lock_in_s": round(lock + LOCK_WINDOW, 3), "f_after_lock": round(f, 3),
+                 "downbeat_f_after_lock": None, "meter": None}
+    if tracked.bar_lines is not None:
+        bar_lines = truth.downbeats[truth.downbeats >= lock]
+        row["downbeat_f_after_lock"] = round(float(mir_eval.beat.f_measure(bar_lines, tracked.bar_lines[tracked.bar_lines >= lock]))
+                                             if bar_lines.size else 0.0, 3)
+    if tracked.meters is not None:
+        meters = tracked.meters[predicted >= lock]
+        row["meter"] = float(meters.size > 0 and np.bincount(meters).argmax() == truth.beats_per_bar)
+    return row
 
 
-def ours(y: np.ndarray, look_back: bool = True) -> tuple[np.ndarray, np.ndarray]:
-    """The final predictions' times and their leads (of the beats it says there are)."""
+def ours(y: np.ndarray, look_back: bool = True) -> tuple[Tracked, np.ndarray]:
+    """The final predictions of the beats it says there are, and their leads (s)."""
     tracker = OnlineBeatTracker(look_back=look_back)
     predictions: list[BeatPrediction] = []
     for first in range(0, y.size, BLOCK):
         predictions += [e for e in tracker.push(y[first: first + BLOCK]) if isinstance(e, BeatPrediction)]
     beats = [b for b in final_predictions(predictions) if b.has_beat]
-    return np.array([b.time for b in beats]), np.array([b.time - b.issued for b in beats])
+    tracked = Tracked(np.array([b.time for b in beats]), np.array([b.time for b in beats if b.bar_position == 0]),
+                      np.array([b.beats_per_bar for b in beats], dtype=int))
+    return tracked, np.array([b.time - b.issued for b in beats])
+
+
+def chance_with_bars(truth: Truth, rng: np.random.Generator, end: float) -> Tracked:
+    beats = chance(truth.beats, rng, end)
+    return Tracked(beats, beats[int(rng.integers(truth.beats_per_bar)):: truth.beats_per_bar],
+                   np.full(beats.size, truth.beats_per_bar))
 
 
 def false_beats(y: np.ndarray, look_back: bool = True) -> float:
     """Beats a second the tracker says there are in sound without a beat."""
-    predicted, _ = ours(y, look_back)
-    return predicted.size / (y.size / SR)
+    tracked, _ = ours(y, look_back)
+    return tracked.beats.size / (y.size / SR)
 
 
-def madmom_online(path: Path) -> np.ndarray:
+def madmom_online(path: Path) -> Tracked:
     load_madmom()
     from madmom.features.beats import DBNBeatTrackingProcessor, RNNBeatProcessor
 
     activations = RNNBeatProcessor(online=True)(str(path))
-    return np.asarray(DBNBeatTrackingProcessor(fps=100, online=True)(activations))
+    return Tracked(np.asarray(DBNBeatTrackingProcessor(fps=100, online=True)(activations)))
 
 
-ONLINE_PEERS = {"madmom": madmom_online, "beatnet": beatnet_online}
+def beatnet_online_bars(path: Path) -> Tracked:
+    beats, positions = beatnet_online(path)
+    # BeatNet numbers a bar's beats from 1: a beat's meter is the highest number of its bar
+    bar = np.cumsum(positions == 1)
+    longest = np.zeros(bar.max() + 1 if bar.size else 1, dtype=int)
+    np.maximum.at(longest, bar, positions)
+    return Tracked(beats, beats[positions == 1], longest[bar])
+
+
+def _figure(value: float | None) -> str:
+    return "-" if value is None else f"{value:.2f}"
+
+
+ONLINE_PEERS = {"madmom": madmom_online, "beatnet": beatnet_online_bars}
 
 
 def main() -> None:
@@ -98,14 +144,14 @@ def main() -> None:
         path = args.corpus / item.audio
         y = load_audio(path, SR)
         started = time.process_time()
-        predicted, lead = ours(y, args.look_back)
+        tracked, lead = ours(y, args.look_back)
         cpu += time.process_time() - started
         seconds += y.size / SR
         leads.append(lead.min() if lead.size else np.nan)
-        row = {"song": item.id, "source": item.source, "ours": scored(predicted, truth.beats),
-               "chance": scored(chance(truth.beats, rng, y.size / SR), truth.beats)}
+        row = {"song": item.id, "source": item.source, "ours": scored(tracked, truth),
+               "chance": scored(chance_with_bars(truth, rng, y.size / SR), truth)}
         for p in peers:
-            row[p] = scored(ONLINE_PEERS[p](path), truth.beats)
+            row[p] = scored(ONLINE_PEERS[p](path), truth)
         rows.append(row)
         print(f"{item.id}: " + " ".join(f"{w} lock {row[w]['lock_in_s']} F {row[w]['f_after_lock']:.2f}"
                                         for w in ["ours", *peers, "chance"]), file=sys.stderr, flush=True)
@@ -115,9 +161,13 @@ def main() -> None:
     def summary(selected: list[dict], w: str) -> dict:
         locks = [r[w]["lock_in_s"] for r in selected]
         found = [t for t in locks if t is not None]
+        def mean(key: str) -> float | None:
+            values = [r[w][key] for r in selected if r[w][key] is not None]
+            return round(float(np.mean(values)), 3) if values else None
+
         return {"lock_in_s_median": round(float(np.median([t if t is not None else np.inf for t in locks])), 2) if locks else None,
                 "locked_share": round(len(found) / max(len(locks), 1), 3),
-                "f_after_lock": round(float(np.mean([r[w]["f_after_lock"] for r in selected])), 3) if selected else None}
+                "f_after_lock": mean("f_after_lock"), "downbeat_f_after_lock": mean("downbeat_f_after_lock"), "meter": mean("meter")}
 
     sources = sorted({r["source"] for r in rows})
     result = {"benchmark": "live_beat_evaluation", "part": args.part, "songs": len(rows), "targets": TARGETS,
@@ -127,12 +177,14 @@ def main() -> None:
               "no_beat": {"songs": len(false), "with_any_beat": sum(1 for v in false.values() if v > 0),
                           "beats_per_second_mean": round(float(np.mean(list(false.values()))), 3) if false else None},
               "cpu_share_of_one_core": round(cpu / max(seconds, 1e-9), 3), "rows": rows}
-    lines = ["| tracker | songs | lock-in median (s) | locked | beat F after lock-in |", "|---|---|---|---|---|"]
+    lines = ["| tracker | songs | lock-in median (s) | locked | beat F after lock-in | downbeat F after lock-in | meter |",
+             "|---|---|---|---|---|---|---|"]
     for w in who:
         for s in [*sources, "all"]:
             m = result["mean"][w] if s == "all" else result["by_source"][s][w]
             n = len(rows) if s == "all" else sum(1 for r in rows if r["source"] == s)
-            lines.append(f"| {w} ({s}) | {n} | {m['lock_in_s_median']} | {m['locked_share']:.2f} | {m['f_after_lock']:.2f} |")
+            lines.append(f"| {w} ({s}) | {n} | {m['lock_in_s_median']} | {m['locked_share']:.2f} | {m['f_after_lock']:.2f} | "
+                         f"{_figure(m['downbeat_f_after_lock'])} | {_figure(m['meter'])} |")
     nb = result["no_beat"]
     lines.append(f"\nno-beat sound (speech, applause, noise): {nb['with_any_beat']} of {nb['songs']} get any beat "
                  f"({nb['beats_per_second_mean']} beats a second on average)")

@@ -27,3 +27,22 @@ def test_an_evaluation_names_a_peer_it_does_not_know(script: str) -> None:
                             text=True, timeout=120)
     assert result.returncode == 2 and "--peers: unknown beat-this; known: " in result.stderr, result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_the_live_evaluation_scores_bar_lines_and_meter_after_lock_in() -> None:
+    sys.path.insert(0, str(BENCH))
+    import numpy as np
+    from eval_live import Tracked, scored
+
+    from music_analyzer.corpus.truth import Truth
+
+    beats = np.arange(0.0, 30.0, 0.5)
+    truth = Truth(beats, beats[::4], beats_per_bar=4)
+    late = beats[beats >= 6.0]  # locks in at 6 s; what came before lock-in does not count
+    right = scored(Tracked(late, late[::4], np.full(late.size, 4)), truth)
+    assert right["lock_in_s"] == 6.0 and right["f_after_lock"] == 1.0
+    assert right["downbeat_f_after_lock"] == 1.0 and right["meter"] == 1.0
+    half_bar_off = scored(Tracked(late, late[2::4], np.full(late.size, 2)), truth)
+    assert half_bar_off["f_after_lock"] == 1.0 and half_bar_off["downbeat_f_after_lock"] == 0.0 and half_bar_off["meter"] == 0.0
+    beats_only = scored(Tracked(late), truth)
+    assert beats_only["downbeat_f_after_lock"] is None and beats_only["meter"] is None
