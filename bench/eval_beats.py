@@ -109,7 +109,11 @@ def main() -> None:
     peers = parse_peers(parser, args.peers, PEERS)
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with tempfile.TemporaryDirectory() as scratch:
-        for name, source, path, truth in _songs(args, Path(scratch)):
+        try:
+            songs = _songs(args, Path(scratch))
+        except FileNotFoundError as error:
+            parser.error(f"--corpus: {error}")
+        for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
             started = time.perf_counter()
             row["ours"] = ours(path, truth)

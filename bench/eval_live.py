@@ -134,7 +134,10 @@ def main() -> None:
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     peers = parse_peers(parser, args.peers, ONLINE_PEERS)
-    everything = load(args.corpus, args.part)
+    try:
+        everything = load(args.corpus, args.part)
+    except FileNotFoundError as error:
+        parser.error(f"--corpus: {error}")
     items = [(item, truth) for item, truth in everything
              if truth.beats.size >= 8 and (not args.validation or is_validation(item.origin))][:: args.every][: args.limit]
     no_beat = [item for item, truth in everything if item.source == "nobeat"][:: args.every][: args.limit]

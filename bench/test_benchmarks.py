@@ -29,6 +29,14 @@ def test_an_evaluation_names_a_peer_it_does_not_know(script: str) -> None:
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.parametrize("script", ["eval_beats.py", "eval_live.py"])
+def test_an_evaluation_without_a_corpus_says_how_to_build_one(script: str, tmp_path: Path) -> None:
+    result = subprocess.run([sys.executable, str(BENCH / script), "--corpus", str(tmp_path), "--peers", ""],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2 and f"--corpus: {tmp_path}/manifest.json: no corpus here" in result.stderr, result.stderr
+    assert "music_analyzer.corpus build" in result.stderr and "Traceback" not in result.stderr
+
+
 def test_the_live_evaluation_scores_bar_lines_and_meter_after_lock_in() -> None:
     sys.path.insert(0, str(BENCH))
     import numpy as np
