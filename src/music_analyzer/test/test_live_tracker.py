@@ -71,6 +71,22 @@ def test_it_locks_in_and_predicts_every_beat_ahead(song: tuple[np.ndarray, Truth
     assert all(abs(b.tempo_bpm - 60 / np.median(np.diff(true))) < 0.15 * b.tempo_bpm for b in settled)
 
 
+def test_the_predicted_bar_lines_and_the_bars_start_on_the_true_bar_lines(song: tuple[np.ndarray, Truth]) -> None:
+    """Once settled, a predicted beat's bar position and a bar's start are the true ones: the live
+    dance starts its bars there."""
+    import mir_eval
+
+    y, truth = song
+    predictions, bars = _hear(y)
+    half, end = y.size / SR / 2, y.size / SR - 1.0
+    lines = np.array([p.time for p in final_predictions(predictions) if p.has_beat and p.bar_position == 0 and half < p.time < end])
+    true = truth.downbeats[(truth.downbeats > half) & (truth.downbeats < end)]
+    f = mir_eval.beat.f_measure(true, lines)
+    assert f >= 0.8, f"predicted bar lines {lines.round(2).tolist()} against the true {true.round(2).tolist()}: F {f:.2f}"
+    starts = np.array([b.start for b in bars if half < b.start < end])
+    assert starts.size >= 3 and np.all(np.min(np.abs(starts[:, None] - truth.downbeats[None, :]), axis=1) <= 0.07), starts
+
+
 @pytest.mark.parametrize("song_id", ["folk-ryansMammoth-MorningfairHornpipe", "folk-ryansMammoth-ExilesLamentJig"])
 def test_it_finds_the_beat_of_a_melody_without_drums(song_id: str, tmp_path: Path) -> None:
     """Tunes played on one instrument (development part). The hornpipe: the causal network alone

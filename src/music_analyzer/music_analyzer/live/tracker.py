@@ -137,7 +137,7 @@ class OnlineBeatTracker:
         self.beats: list[float] = []  # beat times found (s), the last HISTORY_SECONDS of them
         self.beat_count = 0
         self.bar_positions: deque[int] = deque(maxlen=16)
-        self._stepped = -1  # beat_count of the last beat the bar filter has read
+        self._stepped = -1  # the number of the last beat the bar filter has read (-1: none yet)
         self._expected: float | None = None
         self._period = 0.5
         self._strength: deque[float] = deque(maxlen=STRENGTH_BEATS)
@@ -317,7 +317,7 @@ class OnlineBeatTracker:
                                 rhythm=self._bar_rhythm)[:, column: column + 1]
         downbeat = float(self.bar_network.push(features)[0, 0])
         self.bar_filter.step(downbeat)
-        self._stepped = self.beat_count - 1
+        self._stepped = self.beat_count - 2  # the number of the beat it read, beats[-2] (the last found is beat_count - 1)
         position, _, _ = self.bar_filter.ahead(0)
         self.bar_positions.append(position)
         beat_time = self.beats[-2]
