@@ -6,7 +6,8 @@ predicted after lock-in, their F-measure against the true ones and whether the m
 predicted is the true one (the live dance starts its bars there). Beside it:
 madmom's online beat tracker (RNN online + forward DBN: beats only) and BeatNet's (causal CRNN +
 particle filter: beats and bar lines) when installed, and chance (a beat grid at the true median
-tempo with a random phase, bar lines every true meter's beats from a random one). The part's no-beat sounds (speech, applause,
+tempo with a random phase, bar lines every true meter's beats from a random one; its meter is
+the true one, so not scored). The part's no-beat sounds (speech, applause,
 noise) are streamed too: the beats the tracker says they have. Prints a Markdown table and one
 JSON line.
 
@@ -87,8 +88,7 @@ def ours(y: np.ndarray, look_back: bool = True) -> tuple[Tracked, np.ndarray]:
 
 def chance_with_bars(truth: Truth, rng: np.random.Generator, end: float) -> Tracked:
     beats = chance(truth.beats, rng, end)
-    return Tracked(beats, beats[int(rng.integers(truth.beats_per_bar)):: truth.beats_per_bar],
-                   np.full(beats.size, truth.beats_per_bar))
+    return Tracked(beats, beats[int(rng.integers(truth.beats_per_bar)):: truth.beats_per_bar])  # the true meter: none to score
 
 
 def false_beats(y: np.ndarray, look_back: bool = True) -> float:

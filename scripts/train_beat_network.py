@@ -3,9 +3,12 @@ from beat-synchronous features) on the development part of the evaluation corpus
 
     make train-env
     .venv/bin/python -m music_analyzer.corpus build --out corpus --part dev
-    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz [--causal]
-    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz [--causal]
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --causal --out src/music_analyzer/music_analyzer/models/beat_tcn_causal.npz
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --causal --no-rhythm --out src/music_analyzer/music_analyzer/models/bar_tcn_causal.npz
     for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn.$n.npz; done
+    for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --causal --no-rhythm --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn_causal.$n.npz; done
 
 The bar network is trained on the beat network's outputs: train the beat network first. A
 network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_paths) differ in
@@ -168,8 +171,9 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
     return x, y, mask
 
 
-def bar_data(data: list[dict], beat_models: list[Path]) -> list[dict]:
-    """Each song as beat-synchronous features of its true beats and the bar-line flag of each beat."""
+def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True) -> list[dict]:
+    """Each song as beat-synchronous features of its true beats (``rhythm``: with each beat's
+    rhythm pattern) and the bar-line flag of each beat."""
     from music_analyzer.bar_features import bar_features
     from music_analyzer.beat_network import Ensemble
 
@@ -181,7 +185,7 @@ def bar_data(data: list[dict], beat_models: list[Path]) -> list[dict]:
         if beats.size < 8:
             continue
         flags = np.min(np.abs(beats[:, None] - d["downbeats"][None, :]), axis=1) < 0.5 if d["downbeats"].size else np.zeros(beats.size, bool)
-        out.append({"features": bar_features(d["features"], beat, downbeat, beats), "targets": flags[None, :].astype(np.float32),
+        out.append({"features": bar_features(d["features"], beat, downbeat, beats, rhythm=rhythm), "targets": flags[None, :].astype(np.float32),
                     "val": d["val"]})
     return out
 
@@ -212,6 +216,8 @@ def main() -> None:
                              "network reads (default: the shipped beat_tcn*.npz, or beat_tcn_causal*.npz with --causal)")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/beat_features"))
     parser.add_argument("--causal", action="store_true")
+    parser.add_argument("--no-rhythm", dest="rhythm", action="store_false",
+                        help="with --network bar: the bar features without each beat's rhythm pattern (what the shipped causal one reads)")
     parser.add_argument("--epochs", type=int, help="default: 40 for the beat network, 150 for the bar network (the shipped ones)")
     parser.add_argument("--batch", type=int, default=8)
     parser.add_argument("--jobs", type=int, default=2)
@@ -234,7 +240,7 @@ def main() -> None:
     bar = args.network == "bar"
     beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:
-        data = bar_data(data, beat_models)
+        data = bar_data(data, beat_models, rhythm=args.rhythm)
     train = [d for d in data if not d["val"]]
     val = [d for d in data if d["val"]]
     stacked = np.concatenate([d["features"] for d in train], axis=1)
@@ -303,7 +309,7 @@ def main() -> None:
             "train_amount": f"{amount} {unit}", "causal": args.causal, "seed": args.seed,
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight),
-            **({"beat_model": [p.name for p in beat_models]} if bar else {})}
+            **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))
 
