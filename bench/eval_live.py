@@ -59,17 +59,17 @@ def scored(tracked: Tracked, truth: Truth) -> dict:
     if not near:
         return {"lock_in_s": None, "f_after_lock": 0.0, "downbeat_f_after_lock": 0.0 if tracked.bar_lines is not None else None,
                 "meter": 0.0 if tracked.meters is not None else None}
-    lock = float(near[0]) - LOCK_WINDOW
-    after = truth.beats[truth.beats >= lock]
-    f = float(mir_eval.beat.f_measure(after, predicted[predicted >= lock])) if after.size else 0.0
-    row: dict = {"lock_in_s": round(lock + LOCK_WINDOW, 3), "f_after_lock": round(f, 3),
-                 "downbeat_f_after_lock": None, "meter": None}
+    lock = float(near[0])
+    since = lock - LOCK_WINDOW  # what counts: from the true beat the tracker locked in on
+    after = truth.beats[truth.beats >= since]
+    f = float(mir_eval.beat.f_measure(after, predicted[predicted >= since])) if after.size else 0.0
+    row: dict = {"lock_in_s": round(lock, 3), "f_after_lock": round(f, 3), "downbeat_f_after_lock": None, "meter": None}
     if tracked.bar_lines is not None:
-        bar_lines = truth.downbeats[truth.downbeats >= lock]
-        row["downbeat_f_after_lock"] = round(float(mir_eval.beat.f_measure(bar_lines, tracked.bar_lines[tracked.bar_lines >= lock]))
+        bar_lines = truth.downbeats[truth.downbeats >= since]
+        row["downbeat_f_after_lock"] = round(float(mir_eval.beat.f_measure(bar_lines, tracked.bar_lines[tracked.bar_lines >= since]))
                                              if bar_lines.size else 0.0, 3)
     if tracked.meters is not None:
-        meters = tracked.meters[predicted >= lock]
+        meters = tracked.meters[predicted >= since]
         row["meter"] = float(meters.size > 0 and np.bincount(meters).argmax() == truth.beats_per_bar)
     return row
 

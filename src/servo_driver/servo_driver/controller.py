@@ -71,6 +71,16 @@ class ControlLoop:
     torque_off_when_idle: bool = False
     messages: list[str] = field(default_factory=list)  # every fault and error, in order
     last_goal: np.ndarray | None = None
+    pacer: PeriodPacer = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.pacer = PeriodPacer(self.executor.dt)
+
+    def periods_due(self, now: float) -> np.ndarray:
+        """The instants a caller whose timer paces the loop ticks at ``now``: ``now`` alone on
+        hardware, whose time passes by itself; on a simulator, the pacer's (each to be followed by
+        ``backend.step`` of one period)."""
+        return self.pacer.instants(now) if self.backend.simulated else np.array([now])
 
     def tick(self, now: float) -> tuple[JointStates | None, list[Fault]]:
         """One control period at ``now``: the states read (None unless the goal was written: then

@@ -33,7 +33,7 @@ from dance_description import RobotDescription
 from dance_interfaces.action import ExecuteTrajectory
 from dance_nodes.qos import latched
 from servo_driver.backend import Backend
-from servo_driver.controller import ControlLoop, PeriodPacer
+from servo_driver.controller import ControlLoop
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
@@ -60,7 +60,6 @@ class DriverInterface:
         self.loop = ControlLoop(backend, self.executor)
         self.lock = threading.Lock()
         self.goals: list[Goal] = []
-        self.pacer = PeriodPacer(self.executor.dt)
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # the simulator's time for nodes run with use_sim_time:=true (mujoco_sim's publish_clock)
@@ -178,9 +177,7 @@ class DriverInterface:
         return response
 
     def tick(self) -> None:
-        now = self.now()
-        # hardware's time passes by itself; a simulator's passes in backend.step, a period per instant
-        instants = self.pacer.instants(now) if self.backend.simulated else np.array([now])
+        instants = self.loop.periods_due(self.now())
         if len(instants) >= LATE_PERIODS:
             self.node.get_logger().warning(f"control tick late: {len(instants)} periods of physics made up",
                                            throttle_duration_sec=1.0)
@@ -194,7 +191,7 @@ class DriverInterface:
                 if read is None:
                     break
                 state = read
-                self.backend.step(self.executor.dt)
+                self.backend.step(self.executor.dt)  # a simulator's physics; nothing on hardware
         for fault in faults:
             self.node.get_logger().error(fault.message)
         if state is None:
