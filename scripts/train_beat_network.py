@@ -14,6 +14,9 @@ The bar network is trained on the beat network's outputs: train the beat network
 network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_paths) differ in
 --seed (initial weights, sampling, augmentation); the tracker averages them.
 
+The frame features of each song, and a bar network's beat-synchronous features (named by the
+beat networks they come from), are kept in --cache: a second training skips the beat network's pass.
+
 Reads only the ``dev`` part (the held-out part is for the evaluation alone); a seventh of it,
 chosen by a hash of each song's source unit, is the validation set that picks the epoch.
 Features come from ``music_analyzer.beat_features`` (numpy, the same function the tracker
@@ -27,8 +30,10 @@ Deterministic for a given seed and --threads on one machine (torch's CPU kernels
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
+import os
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -86,7 +91,7 @@ def targets(frames: int, times: np.ndarray) -> np.ndarray:
 
 
 def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel: int = KERNEL, blocks: int = BLOCKS,  # noqa: ANN201 - torch is imported here only
-                seed: int = 0):
+                seed: int = 0, dropout: float = 0.2):
     import torch
     from torch import nn
 
@@ -107,7 +112,7 @@ def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel
             self.convs = nn.ModuleList([Conv(CHANNELS, CHANNELS, kernel, 2**i) for i in range(blocks)])
             self.mixes = nn.ModuleList([Conv(CHANNELS, CHANNELS, 1) for _ in range(blocks)])
             self.head = Conv(CHANNELS, outputs, 1)
-            self.drop = nn.Dropout1d(0.2)
+            self.drop = nn.Dropout1d(dropout)
 
         def forward(self, x):  # noqa: ANN001, ANN202
             x = nn.functional.elu(self.front(x))
@@ -171,22 +176,35 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
     return x, y, mask
 
 
-def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True) -> list[dict]:
+def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cache_dir: Path | None = None) -> list[dict]:
     """Each song as beat-synchronous features of its true beats (``rhythm``: with each beat's
-    rhythm pattern) and the bar-line flag of each beat."""
+    rhythm pattern) and the bar-line flag of each beat. With ``cache_dir``, each song's bar
+    features are kept there, named by the beat networks, the rows and the beats they come from
+    (the beat network's pass over the corpus is most of a bar network's training time)."""
     from music_analyzer.bar_features import bar_features
     from music_analyzer.beat_network import Ensemble
 
     network = Ensemble.load(beat_models)
+    models = hashlib.sha1(b"".join(p.read_bytes() for p in beat_models) + bytes([rhythm])).hexdigest()[:12]
     out = []
     for d in data:
-        beat, downbeat = network.activations(d["features"])
         beats = d["beats"][d["beats"] < d["features"].shape[1] - 1]
         if beats.size < 8:
             continue
+        key = hashlib.sha1(models.encode() + beats.tobytes()).hexdigest()[:16]
+        cached = cache_dir / f"{d['stem']}.bar-{key}.npy" if cache_dir is not None else None
+        if cached is not None and cached.is_file():
+            features = np.load(cached)
+        else:
+            beat, downbeat = network.activations(d["features"])
+            features = bar_features(d["features"], beat, downbeat, beats, rhythm=rhythm)
+            if cached is not None:  # written whole, then renamed: two trainings may share the cache
+                partial = cached.with_suffix(f".{os.getpid()}.part")
+                with partial.open("wb") as f:
+                    np.save(f, features)
+                partial.replace(cached)
         flags = np.min(np.abs(beats[:, None] - d["downbeats"][None, :]), axis=1) < 0.5 if d["downbeats"].size else np.zeros(beats.size, bool)
-        out.append({"features": bar_features(d["features"], beat, downbeat, beats, rhythm=rhythm), "targets": flags[None, :].astype(np.float32),
-                    "val": d["val"]})
+        out.append({"features": features, "targets": flags[None, :].astype(np.float32), "val": d["val"]})
     return out
 
 
@@ -220,6 +238,8 @@ def main() -> None:
                         help="with --network bar: the bar features without each beat's rhythm pattern (what the shipped causal one reads)")
     parser.add_argument("--epochs", type=int, help="default: 40 for the beat network, 150 for the bar network (the shipped ones)")
     parser.add_argument("--batch", type=int, default=8)
+    parser.add_argument("--dropout", type=float, default=0.2, help="of each residual block's channels")
+    parser.add_argument("--weight-decay", type=float, default=1e-3, help="AdamW's")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2, help="torch's threads (one leaves a core for an evaluation)")
@@ -236,11 +256,12 @@ def main() -> None:
         truth = json.loads(truth_path.read_text())
         with np.load(path) as z:
             data.append({"features": z["features"], "beats": np.asarray(truth["beats"]) * FPS,
-                         "downbeats": np.asarray(truth["downbeats"]) * FPS, "val": is_validation(truth["origin"])})
+                         "downbeats": np.asarray(truth["downbeats"]) * FPS, "val": is_validation(truth["origin"]),
+                         "stem": truth_path.stem})
     bar = args.network == "bar"
     beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:
-        data = bar_data(data, beat_models, rhythm=args.rhythm)
+        data = bar_data(data, beat_models, rhythm=args.rhythm, cache_dir=args.cache)
     train = [d for d in data if not d["val"]]
     val = [d for d in data if d["val"]]
     stacked = np.concatenate([d["features"] for d in train], axis=1)
@@ -257,15 +278,15 @@ def main() -> None:
 
     if bar:
         model = build_model(args.causal, inputs=data[0]["features"].shape[0], outputs=1, kernel=BAR["kernel"], blocks=BAR["blocks"],
-                            seed=args.seed)
+                            seed=args.seed, dropout=args.dropout)
 
         def draw(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
             return sample_bar(song, rng, augment, chunk)
     else:
-        model = build_model(args.causal, seed=args.seed)
+        model = build_model(args.causal, seed=args.seed, dropout=args.dropout)
         draw = sample
     weight_tensor = torch.tensor([[w] for w in pos_weight])
-    optimiser = torch.optim.AdamW(model.parameters(), lr=2e-3, weight_decay=1e-3)
+    optimiser = torch.optim.AdamW(model.parameters(), lr=2e-3, weight_decay=args.weight_decay)
     steps_per_epoch = max(1, math.ceil(frames / chunk / args.batch))
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, max_lr=2e-3, total_steps=args.epochs * steps_per_epoch, pct_start=0.1)
     rng = np.random.default_rng(args.seed)
@@ -308,7 +329,7 @@ def main() -> None:
     info = {"epochs": args.epochs, "best_validation_loss": round(best, 5), "train_songs": len(train), "validation_songs": len(val),
             "train_amount": f"{amount} {unit}", "causal": args.causal, "seed": args.seed,
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
-            "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight),
+            "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
             **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))

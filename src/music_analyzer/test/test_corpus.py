@@ -11,7 +11,7 @@ import pretty_midi
 import pytest
 
 from music_analyzer.corpus import blupi, folk, mma, render
-from music_analyzer.corpus.build import PARTS, make, plan, split
+from music_analyzer.corpus.build import FOLK_TUNES, PARTS, make, plan, split
 from music_analyzer.corpus.truth import Truth
 
 
@@ -40,6 +40,10 @@ def test_split_is_fixed_disjoint_and_holds_out_about_a_third() -> None:
     assert [i.id for i in plan("heldout", folk_paths=moved) if i.source == "folk"] == \
         [i.id for i in held if i.source == "folk"], "where music21 is installed does not move a tune across the split"
     assert set(PARTS) == {"dev", "heldout"}
+    folk_at = [k for k, i in enumerate(dev) if i.source == "folk"]
+    last_other = max(k for k, i in enumerate(dev) if i.source != "folk")
+    assert len(folk_at) > FOLK_TUNES["dev"] and all(k > last_other for k in folk_at[FOLK_TUNES["dev"]:]), \
+        "the dev side's other tune files come after the sample, so that a prefix of the plan is the sample"
 
 
 def _onsets_near(truth_times: np.ndarray, notes: list[float], tolerance: float) -> float:

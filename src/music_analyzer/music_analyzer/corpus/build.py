@@ -28,6 +28,9 @@ from music_analyzer.corpus.truth import Truth
 PARTS = ("dev", "heldout")
 MMA_SONGS = {"dev": 3, "heldout": 1}  # songs per groove file
 FOLK_TUNES = {"dev": 500, "heldout": 60}
+# every other tune file of the dev side (292), listed after the sample above so that a prefix of
+# the plan stays the sample it is: more melodies to learn bar lines from
+MORE_FOLK_TUNES = {"dev": 300, "heldout": 0}
 BLUPI_EXCERPTS = {"dev": 10, "heldout": 4}  # per song
 NO_BEAT = {"dev": 80, "heldout": 20}  # speech, applause, noise: sound with no beat
 LICENCES = {"mma": "GPL-2+ (MMA groove library, Bob van der Poel and contributors)",
@@ -82,11 +85,14 @@ def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = Non
     folk_parts = split(list(units.values()), {unit: p.parent.name for p, unit in units.items()})
     chosen = [p for p in paths if folk_parts[units[p]] == part]
     chosen.sort(key=lambda p: digest(p.name))
-    for p in chosen[: FOLK_TUNES[part]]:
+
+    def folk_item(p: Path) -> Item:
         seed = digest(f"folk:{p.parent.name}/{p.name}")
         synth, effect = _rendering(seed, fast_only)
-        items.append(Item(id=f"folk-{p.parent.name}-{p.stem}", source="folk", origin=f"{p.parent.name}/{p.name}", part=part,
-                          seed=seed, synth=synth, effect=effect))
+        return Item(id=f"folk-{p.parent.name}-{p.stem}", source="folk", origin=f"{p.parent.name}/{p.name}", part=part,
+                    seed=seed, synth=synth, effect=effect)
+
+    items += [folk_item(p) for p in chosen[: FOLK_TUNES[part]]]
     songs = blupi.songs()
     blupi_parts = split([p.name for p in songs])
     for p in songs:
@@ -105,7 +111,8 @@ def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = Non
                           synth="none", effect=effect, meter="none", beats_per_bar=0))
     rng = random.Random(part)
     rng.shuffle(items)  # sources interleaved: a prefix samples all of them
-    return items
+    more = FOLK_TUNES[part] + MORE_FOLK_TUNES[part]
+    return items + [folk_item(p) for p in chosen[FOLK_TUNES[part]: more]]
 
 
 def _crop(audio: np.ndarray, truth: Truth, rng: random.Random, sr: int) -> tuple[np.ndarray, Truth]:

@@ -1,0 +1,60 @@
+"""scripts/train_beat_network.py without torch: the bar network's data and its cache."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS
+from music_analyzer.beat_features import FPS, N_FEATURES
+from music_analyzer.beat_network import model_paths
+
+SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "train_beat_network.py"
+
+
+def _script():  # noqa: ANN202 - the module loaded from its file
+    spec = importlib.util.spec_from_file_location("train_beat_network", SCRIPT)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault("train_beat_network", module)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _song(stem: str, seconds: float, rng: np.random.Generator) -> dict:
+    frames = int(seconds * FPS)
+    beats = np.arange(0.3, seconds - 0.5, 0.5) * FPS
+    return {"features": rng.normal(size=(N_FEATURES, frames)).astype(np.float32), "beats": beats,
+            "downbeats": beats[::4], "val": False, "stem": stem}
+
+
+def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp_path: Path) -> None:
+    script = _script()
+    rng = np.random.default_rng(0)
+    songs = [_song("a", 12.0, rng), _song("b", 9.0, rng)]
+    beat_models = model_paths("beat")
+    first = script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
+    cached = sorted(tmp_path.glob("*.bar-*.npy"))
+    assert [p.name.split(".")[0] for p in cached] == ["a", "b"], "one file a song"
+    assert not list(tmp_path.glob("*.part")), "no partial file is left"
+
+    # the cache is what is read the second time: a changed file changes the result
+    marked = np.load(cached[0])
+    marked[0, 0] = 123.0
+    np.save(cached[0], marked)
+    second = script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
+    assert second[0]["features"][0, 0] == 123.0
+    np.testing.assert_array_equal(second[1]["features"], first[1]["features"])
+    np.testing.assert_array_equal(second[0]["targets"], first[0]["targets"])
+    assert first[0]["features"].shape == (N_BAR_FEATURES, songs[0]["beats"].size)
+    assert first[0]["targets"][0, ::4].all() and not first[0]["targets"][0, 1::4].any(), "bar lines every fourth beat"
+
+    # other rows or other beats are another entry, never the cached one
+    no_rhythm = script.bar_data(songs, beat_models, rhythm=False, cache_dir=tmp_path)
+    assert no_rhythm[0]["features"].shape[0] == N_BAR_FEATURES - SUBDIVISIONS
+    songs[1]["beats"] = songs[1]["beats"][1:]
+    script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
+    assert len(list(tmp_path.glob("*.bar-*.npy"))) == 5
