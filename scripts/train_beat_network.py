@@ -36,8 +36,10 @@ import math
 import os
 import sys
 import time
+from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
+from typing import BinaryIO
 
 import numpy as np
 
@@ -56,12 +58,20 @@ EPOCHS = {"beat": 40, "bar": 150}
 BAR = {"kernel": 3, "blocks": 5, "chunk": 256, "pos_weight": (2.0,)}  # the bar network: a step is a beat
 
 
+def _write_whole(path: Path, write: Callable[[BinaryIO], None]) -> None:
+    """``write`` into a file of this process, then renamed to ``path``: trainings running side by
+    side share the cache and never read a file half written."""
+    partial = path.with_name(f"{path.name}.{os.getpid()}.part")
+    with partial.open("wb") as f:
+        write(f)
+    partial.replace(path)
+
+
 def _features(args: tuple[Path, Path]) -> str:
     audio, cache = args
-    if cache.is_file():
-        return str(cache)
-    y = load_audio(audio, ANALYSIS_SR)
-    np.savez(cache, features=beat_features(y, ANALYSIS_SR).values)
+    if not cache.is_file():
+        values = beat_features(load_audio(audio, ANALYSIS_SR), ANALYSIS_SR).values
+        _write_whole(cache, lambda f: np.savez(f, features=values))
     return str(cache)
 
 
@@ -198,11 +208,8 @@ def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cac
         else:
             beat, downbeat = network.activations(d["features"])
             features = bar_features(d["features"], beat, downbeat, beats, rhythm=rhythm)
-            if cached is not None:  # written whole, then renamed: two trainings may share the cache
-                partial = cached.with_suffix(f".{os.getpid()}.part")
-                with partial.open("wb") as f:
-                    np.save(f, features)
-                partial.replace(cached)
+            if cached is not None:
+                _write_whole(cached, lambda f, x=features: np.save(f, x))
         flags = np.min(np.abs(beats[:, None] - d["downbeats"][None, :]), axis=1) < 0.5 if d["downbeats"].size else np.zeros(beats.size, bool)
         out.append({"features": features, "targets": flags[None, :].astype(np.float32), "val": d["val"]})
     return out
