@@ -115,8 +115,10 @@ def test_the_same_client_drives_either_driver(ros_graph: Any, ros_node: Any, nam
         assert wait_for(ros_node, lambda: abs(client.states[-1][ARM] - (JOINTS.rest[ARM] + 0.4)) < 0.05, 5.0), "the arm is up"
         assert done.tracking_error_max < 0.3
 
-        first = client.send(client.trajectory(0.0, seconds=3.0))
-        second = client.send(client.trajectory(0.2, seconds=3.0))
+        # Long enough that the second goal reaches the driver before the first can end, however
+        # loaded the machine is.
+        first = client.send(client.trajectory(0.0, seconds=20.0))
+        second = client.send(client.trajectory(0.2, seconds=20.0))
         assert client.result(first).outcome == Result.PREEMPTED
         assert client.wait(second.cancel_goal_async()) is not None
         canceled = client.result(second)
