@@ -8,7 +8,7 @@ status=0
 step() { printf '\n== %s\n' "$1"; }
 
 step "ruff"
-"$venv/bin/ruff" check src test bench || status=1
+"$venv/bin/ruff" check src test bench scripts || status=1
 
 step "mypy (the ROS-free cores)"
 "$venv/bin/mypy" --config-file pyproject.toml || status=1

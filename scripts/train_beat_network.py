@@ -189,13 +189,16 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
 def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cache_dir: Path | None = None) -> list[dict]:
     """Each song as beat-synchronous features of its true beats (``rhythm``: with each beat's
     rhythm pattern) and the bar-line flag of each beat. With ``cache_dir``, each song's bar
-    features are kept there, named by the beat networks, the rows and the beats they come from
-    (the beat network's pass over the corpus is most of a bar network's training time)."""
+    features are kept there, named by the beat networks, the feature code, the rows and the beats
+    they come from (the beat network's pass over the corpus is most of a bar network's training time)."""
+    import music_analyzer.bar_features as bar_features_module
     from music_analyzer.bar_features import bar_features
     from music_analyzer.beat_network import Ensemble
 
     network = Ensemble.load(beat_models)
-    models = hashlib.sha1(b"".join(p.read_bytes() for p in beat_models) + bytes([rhythm])).hexdigest()[:12]
+    # the code that computes the features is part of the name: an edited bar_features.py never reads old files
+    code = Path(bar_features_module.__file__).read_bytes()
+    models = hashlib.sha1(b"".join(p.read_bytes() for p in beat_models) + bytes([rhythm]) + code).hexdigest()[:12]
     out = []
     for d in data:
         beats = d["beats"][d["beats"] < d["features"].shape[1] - 1]

@@ -7,7 +7,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
+import music_analyzer.bar_features as bar_features_module
 from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS
 from music_analyzer.beat_features import FPS, N_FEATURES
 from music_analyzer.beat_network import model_paths
@@ -31,7 +33,7 @@ def _song(stem: str, seconds: float, rng: np.random.Generator) -> dict:
             "downbeats": beats[::4], "val": False, "stem": stem}
 
 
-def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp_path: Path) -> None:
+def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     script = _script()
     rng = np.random.default_rng(0)
     songs = [_song("a", 12.0, rng), _song("b", 9.0, rng)]
@@ -58,3 +60,11 @@ def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp
     songs[1]["beats"] = songs[1]["beats"][1:]
     script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
     assert len(list(tmp_path.glob("*.bar-*.npy"))) == 5
+
+    # so is an edit of the code that computes the features
+    edited = tmp_path / "edited" / "bar_features.py"
+    edited.parent.mkdir()
+    edited.write_text(Path(bar_features_module.__file__).read_text() + "\n# edited\n")
+    monkeypatch.setattr(bar_features_module, "__file__", str(edited))
+    script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
+    assert len(list(tmp_path.glob("*.bar-*.npy"))) == 7
