@@ -115,7 +115,7 @@ def test_the_same_client_drives_either_driver(ros_graph: Any, ros_node: Any, nam
         assert wait_for(ros_node, lambda: abs(client.states[-1][ARM] - (JOINTS.rest[ARM] + 0.4)) < 0.05, 5.0), "the arm is up"
         assert done.tracking_error_max < 0.3
 
-        # Long enough that the second goal reaches the driver before the first can end, however
+        # Goals long enough that the next request reaches the driver before one can end, however
         # loaded the machine is.
         first = client.send(client.trajectory(0.0, seconds=20.0))
         second = client.send(client.trajectory(0.2, seconds=20.0))
@@ -125,7 +125,7 @@ def test_the_same_client_drives_either_driver(ros_graph: Any, ros_node: Any, nam
         assert canceled.outcome == Result.PREEMPTED and "canceled" in canceled.message
 
         wait_for(ros_node, lambda: False, 0.5)  # the cancel's braking settles
-        third = client.send(client.trajectory(0.3, seconds=3.0, delay=0.0, start=client.states[-1]))
+        third = client.send(client.trajectory(0.3, seconds=10.0, delay=0.0, start=client.states[-1]))
         time.sleep(0.5)
         stopped = client.wait(client.stop.call_async(Trigger.Request()))
         assert stopped.success
@@ -152,7 +152,7 @@ def test_diagnostics_report_faults_and_recovery_on_the_bus(ros_graph: Any, ros_n
     client = Client(ros_node)
     with driver(ros_graph, "dynamixel_driver") as bus:
         assert client.action.wait_for_server(timeout_sec=60.0), ros_graph.log("dynamixel_driver")[-2000:]
-        handle = client.send(client.trajectory(0.3, seconds=4.0, delay=0.0))
+        handle = client.send(client.trajectory(0.3, seconds=10.0, delay=0.0))  # still running when the cable is pulled
         time.sleep(0.5)
         bus.unplug()
         aborted = client.result(handle)
