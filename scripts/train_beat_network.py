@@ -15,7 +15,8 @@ network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_pat
 --seed (initial weights, sampling, augmentation); the tracker averages them.
 
 The frame features of each song, and a bar network's beat-synchronous features (named by the
-beat networks they come from), are kept in --cache: a second training skips the beat network's pass.
+beat networks and the feature code they come from), are kept in --cache: a second training skips
+the beat network's pass.
 
 Reads only the ``dev`` part (the held-out part is for the evaluation alone); a seventh of it,
 chosen by a hash of each song's source unit, is the validation set that picks the epoch.
@@ -191,26 +192,25 @@ def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cac
     rhythm pattern) and the bar-line flag of each beat. With ``cache_dir``, each song's bar
     features are kept there, named by the beat networks, the feature code, the rows and the beats
     they come from (the beat network's pass over the corpus is most of a bar network's training time)."""
-    import music_analyzer.bar_features as bar_features_module
-    from music_analyzer.bar_features import bar_features
+    import music_analyzer.bar_features as feature_code
     from music_analyzer.beat_network import Ensemble
 
     network = Ensemble.load(beat_models)
     # the code that computes the features is part of the name: an edited bar_features.py never reads old files
-    code = Path(bar_features_module.__file__).read_bytes()
-    models = hashlib.sha1(b"".join(p.read_bytes() for p in beat_models) + bytes([rhythm]) + code).hexdigest()[:12]
+    code = Path(feature_code.__file__).read_bytes()
+    made_by = hashlib.sha1(b"".join(p.read_bytes() for p in beat_models) + bytes([rhythm]) + code).hexdigest()[:12]
     out = []
     for d in data:
         beats = d["beats"][d["beats"] < d["features"].shape[1] - 1]
         if beats.size < 8:
             continue
-        key = hashlib.sha1(models.encode() + beats.tobytes()).hexdigest()[:16]
+        key = hashlib.sha1(made_by.encode() + beats.tobytes()).hexdigest()[:16]
         cached = cache_dir / f"{d['stem']}.bar-{key}.npy" if cache_dir is not None else None
         if cached is not None and cached.is_file():
             features = np.load(cached)
         else:
             beat, downbeat = network.activations(d["features"])
-            features = bar_features(d["features"], beat, downbeat, beats, rhythm=rhythm)
+            features = feature_code.bar_features(d["features"], beat, downbeat, beats, rhythm=rhythm)
             if cached is not None:
                 _write_whole(cached, lambda f, x=features: np.save(f, x))
         flags = np.min(np.abs(beats[:, None] - d["downbeats"][None, :]), axis=1) < 0.5 if d["downbeats"].size else np.zeros(beats.size, bool)
