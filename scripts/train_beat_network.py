@@ -4,13 +4,17 @@ from beat-synchronous features) on the development part of the evaluation corpus
     make train-env
     .venv/bin/python -m music_analyzer.corpus build --out corpus --part dev
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz
+    for n in 1 2; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --seed $((n - 1)) --out src/music_analyzer/music_analyzer/models/beat_tcn.$n.npz; done
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --causal --out src/music_analyzer/music_analyzer/models/beat_tcn_causal.npz
-    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --out src/music_analyzer/music_analyzer/models/bar_tcn.npz
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --beat-model src/music_analyzer/music_analyzer/models/beat_tcn.npz --out src/music_analyzer/music_analyzer/models/bar_tcn.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --causal --no-rhythm --out src/music_analyzer/music_analyzer/models/bar_tcn_causal.npz
-    for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn.$n.npz; done
+    for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --beat-model src/music_analyzer/music_analyzer/models/beat_tcn.npz --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn.$n.npz; done
     for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --causal --no-rhythm --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn_causal.$n.npz; done
 
-The bar network is trained on the beat network's outputs: train the beat network first. A
+The bar network is trained on the beat network's outputs: train the beat network first (the
+shipped bar members read its first member's, ``--beat-model .../beat_tcn.npz``). The shipped
+beat_tcn.npz comes from the first line on an earlier, smaller build of the corpus (930 training
+songs); on this build that line gives beat_tcn.1.npz's weights. A
 network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_paths) differ in
 --seed (initial weights, sampling, augmentation); the tracker averages them.
 

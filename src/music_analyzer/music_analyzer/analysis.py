@@ -19,8 +19,9 @@ from music_analyzer.structure import SegmentClusterer
 
 HOP_LENGTH = WINDOW
 # a sound has no beat when the beats found are both unsteady and weakly heard: on the development
-# corpus every no-beat sound (speech, applause, noise) is under both floors; the 0.8 % of its songs
-# under MIN_STEADINESS (melodies with a dotted or wandering pulse) all have a beat strength over 0.17
+# corpus 79 of its 80 no-beat sounds (speech, applause, noise) are under both floors or get no beats;
+# the 0.7 % of its songs under MIN_STEADINESS (melodies with a dotted or wandering pulse) all have a
+# beat strength over 0.18
 MIN_STEADINESS = 0.1  # beats.steadiness of the beats found
 MIN_BEAT_STRENGTH = 0.15  # BeatTrack.beat_strength: the median beat probability at the beats found
 
