@@ -4,7 +4,8 @@ from beat-synchronous features) on the development part of the evaluation corpus
     make train-env
     .venv/bin/python -m music_analyzer.corpus build --out corpus --part dev
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --out src/music_analyzer/music_analyzer/models/beat_tcn.npz
-    for n in 1 2; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --seed $((n - 1)) --out src/music_analyzer/music_analyzer/models/beat_tcn.$n.npz; done
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --seed 0 --out src/music_analyzer/music_analyzer/models/beat_tcn.1.npz
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --seed 1 --out src/music_analyzer/music_analyzer/models/beat_tcn.2.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --causal --out src/music_analyzer/music_analyzer/models/beat_tcn_causal.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --beat-model src/music_analyzer/music_analyzer/models/beat_tcn.npz --out src/music_analyzer/music_analyzer/models/bar_tcn.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --causal --no-rhythm --out src/music_analyzer/music_analyzer/models/bar_tcn_causal.npz

@@ -15,12 +15,12 @@ from music_analyzer.evaluation import SONGS, build, render, score
 # AMLt 0.98, beat F 0.66, its bar lines on no beat of the song's)
 FLOORS = {"pop_120": 0.95, "ramp_96_128": 0.95, "waltz_3_4": 0.95, "five_4": 0.95,
           "fast_176": 0.95, "swing_108": 0.95, "jig_6_8": 0.95}
+BEAT_F_FLOORS = {"fast_176": 0.6}  # beat F where it is not FLOORS' (AMLt always is)
+BAR_FLOORS = {"five_4": 0.0, "fast_176": 0.0}  # downbeat F and segment starts on bar lines; 0.9 elsewhere
 # the three-member beat network hears the 6/8 song every two eighths (102 BPM, 3 beats a bar: beat F
 # 0.40, AMLt 0), where its first member alone hears the dotted quarter; on the corpus's 24 compound-
 # meter development validation songs the three score beat F 0.96 against that member's 0.94
 JIG_MISS = pytest.mark.xfail(strict=True, raises=AssertionError, reason="the 6/8 song is heard every two eighths")
-BEAT_F_FLOORS = {"fast_176": 0.6}  # beat F where it is not FLOORS' (AMLt always is)
-BAR_FLOORS = {"five_4": 0.0, "fast_176": 0.0}  # downbeat F and segment starts on bar lines; 0.9 elsewhere
 
 
 def test_ground_truth_is_exact() -> None:
