@@ -258,6 +258,9 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2, help="torch's threads (one leaves a core for an evaluation)")
+    parser.add_argument("--flush-denormal", action="store_true",
+                        help="treat subnormal floats as zero: the ELUs of a trained network make many, and the CPU is "
+                             "slow on them (the members trained without it keep their recipe lines without it)")
     args = parser.parse_args()
     if args.epochs is None:
         args.epochs = EPOCHS[args.network]
@@ -265,6 +268,7 @@ def main() -> None:
     import torch
 
     torch.set_num_threads(args.threads)
+    torch.set_flush_denormal(args.flush_denormal)
     songs = prepare(args.corpus, args.cache, args.jobs)
     data = []
     for path, truth_path in songs:
