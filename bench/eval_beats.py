@@ -3,7 +3,7 @@ music_analyzer.corpus), and on the project's own ten songs as a regression set. 
 ``dance analyze``) beside librosa's default, and madmom and BeatNet when installed; means per source and
 overall; prints a Markdown table and one JSON line.
 
-    .venv/bin/python -m music_analyzer.corpus build --out corpus          # once (about half an hour)
+    .venv/bin/python -m music_analyzer.corpus build --out corpus          # once (29-36 min here)
     .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom,beatnet,chance] [--limit N] [--every K]
     .venv/bin/python bench/eval_beats.py --part own
 """

@@ -259,8 +259,8 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2, help="torch's threads (one leaves a core for an evaluation)")
     parser.add_argument("--flush-denormal", action="store_true",
-                        help="treat subnormal floats as zero: the ELUs of a trained network make many, and the CPU is "
-                             "slow on them (the members trained without it keep their recipe lines without it)")
+                        help="treat subnormal floats as zero: a trained network's ELUs make many, and the CPU is slow on "
+                             "them (the shipped members were trained without it)")
     args = parser.parse_args()
     if args.epochs is None:
         args.epochs = EPOCHS[args.network]
