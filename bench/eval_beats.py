@@ -83,7 +83,7 @@ def peer(name: str, path: Path, truth: Truth) -> dict:
 def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path, Truth]]:
     if args.part == "own":
         out = []
-        for spec in SONGS:
+        for spec in SONGS[:: args.every][: args.limit]:
             midi, truth = build(spec)
             out.append((spec.name, "own", render(midi, scratch / f"{spec.name}.wav"), truth))
         return out

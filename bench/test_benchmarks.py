@@ -54,3 +54,62 @@ def test_the_live_evaluation_scores_bar_lines_and_meter_after_lock_in() -> None:
     assert half_bar_off["f_after_lock"] == 1.0 and half_bar_off["downbeat_f_after_lock"] == 0.0 and half_bar_off["meter"] == 0.0
     beats_only = scored(Tracked(late), truth)
     assert beats_only["downbeat_f_after_lock"] is None and beats_only["meter"] is None
+
+
+def _eval_bars(*arguments: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(BENCH / "eval_bars.py"), *arguments], capture_output=True, text=True, timeout=600)
+
+
+def test_the_bar_comparison_without_a_corpus_or_with_a_bad_candidate_says_what_is_wrong(tmp_path: Path) -> None:
+    no_corpus = _eval_bars("--corpus", str(tmp_path))
+    assert no_corpus.returncode == 2 and f"--corpus: {tmp_path}/manifest.json: no corpus here" in no_corpus.stderr, no_corpus.stderr
+    missing = _eval_bars("--part", "own", "--candidate", f"new={tmp_path / 'gone.npz'}")
+    assert missing.returncode == 2 and f"--candidate new: {tmp_path / 'gone.npz'}: no such file" in missing.stderr
+    malformed = _eval_bars("--part", "own", "--candidate", "new")
+    assert malformed.returncode == 2 and "expected NAME=member.npz" in malformed.stderr
+    from music_analyzer.beat_network import model_path
+
+    beat_network = _eval_bars("--part", "own", "--candidate", f"frames={model_path('beat')}")
+    assert beat_network.returncode == 2 and "--candidate frames: not a bar network" in beat_network.stderr
+    for result in (no_corpus, missing, malformed, beat_network):
+        assert "Traceback" not in result.stderr
+
+
+def test_the_bar_comparison_scores_each_candidate_beside_the_shipped_network(tmp_path: Path) -> None:
+    """On a real song (an own song, rendered and decoded): the shipped members under another name
+    differ by exactly nothing; a member that never hears a bar line finds none; the beat pass is cached."""
+    import numpy as np
+
+    from music_analyzer.beat_network import model_paths
+
+    members = model_paths("bar")
+    with np.load(members[0]) as z:
+        deaf = {k: z[k] for k in z.files}
+    deaf["head.bias"] = deaf["head.bias"] - 50.0
+    np.savez(tmp_path / "deaf.npz", **deaf)
+    arguments = ("--part", "own", "--limit", "1", "--cache", str(tmp_path / "cache"),
+                 "--candidate", "same=" + ",".join(str(p) for p in members), "--candidate", f"deaf={tmp_path / 'deaf.npz'}")
+    result = _eval_bars(*arguments)
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout.strip().splitlines()[-1])
+    assert data["benchmark"] == "bar_evaluation" and data["songs"] == 1
+    assert data["mean"]["same"] == data["mean"]["shipped"]
+    assert all(d == [0.0, 0.0, 0.0] for d in data["difference"]["same"].values())
+    assert data["mean"]["shipped"]["downbeat_f"] > 0.5, "the regression song's bar lines are found"
+    assert data["mean"]["deaf"]["downbeat_f"] < data["mean"]["shipped"]["downbeat_f"] - 0.3
+    assert data["difference"]["deaf"]["downbeat_f"][2] < 0.0, "the interval of a loss on every song is below zero"
+    assert len(list((tmp_path / "cache").glob("*.npz"))) == 1
+    again = _eval_bars(*arguments)
+    assert json.loads(again.stdout.strip().splitlines()[-1])["mean"] == data["mean"]
+
+
+def test_the_paired_interval_holds_the_mean_difference_and_is_zero_wide_for_a_constant_one() -> None:
+    sys.path.insert(0, str(BENCH))
+    import numpy as np
+    from eval_bars import paired_interval
+
+    lo, hi = paired_interval(np.full((30, 3), 0.1))
+    assert np.allclose(lo, 0.1) and np.allclose(hi, 0.1)
+    difference = np.random.default_rng(0).normal(0.05, 0.2, size=(200, 1))
+    lo, hi = paired_interval(difference)
+    assert lo[0] < difference.mean() < hi[0] and 0.03 < hi[0] - lo[0] < 0.08

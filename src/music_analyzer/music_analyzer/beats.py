@@ -23,9 +23,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from music_analyzer.bar_features import bar_features
+from music_analyzer.bar_features import N_BAR_FEATURES, bar_features
 from music_analyzer.beat_features import FPS, BeatFeatures, beat_features
-from music_analyzer.beat_network import load_network
+from music_analyzer.beat_network import Ensemble, load_network
 from music_analyzer.dbn import BarDecoder, BeatDecoder
 from music_analyzer.errors import AnalysisError
 
@@ -78,14 +78,25 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None) ->
     return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values)
 
 
-def bar_line_probabilities(act: Activations, beat_frames: np.ndarray) -> np.ndarray:
-    """The bar network's probability that each beat (at ``beat_frames``) is a bar line."""
-    return load_network("bar").activations(bar_features(act.features, act.beat, act.downbeat, beat_frames))[0]
+def bar_line_probabilities(act: Activations, beat_frames: np.ndarray, network: Ensemble | None = None) -> np.ndarray:
+    """The bar network's probability that each beat (at ``beat_frames``) is a bar line; ``network``:
+    other members than the shipped ones (with or without the rhythm pattern rows)."""
+    network = network or load_network("bar")
+    rhythm = int(network.mean.size) == N_BAR_FEATURES
+    return network.activations(bar_features(act.features, act.beat, act.downbeat, beat_frames, rhythm=rhythm))[0]
 
 
 def _audible(level_db: np.ndarray) -> tuple[int, int]:
     loud = np.flatnonzero(level_db > level_db.max() + AUDIBLE_DB)
     return (int(loud[0]), int(loud[-1])) if loud.size else (0, -1)
+
+
+def beat_frames(act: Activations, beat_decoder: BeatDecoder | None = None) -> np.ndarray:
+    """The (fractional) frames of the beats in the audible part of the activations."""
+    # the activation of a beat and of a bar line are both evidence of a beat
+    frames = (beat_decoder or BeatDecoder(fps=FPS)).decode(np.maximum(act.beat, act.downbeat))
+    first, last = _audible(act.level_db)
+    return frames[(frames >= first - 0.5) & (frames <= last + 0.5)]
 
 
 def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decoder: BarDecoder | None = None) -> BeatTrack:
@@ -110,15 +121,11 @@ def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decode
     AnalysisError
         Fewer than two beats are found in the audible part.
     """
-    beat_decoder = beat_decoder or BeatDecoder(fps=FPS)
     bar_decoder = bar_decoder or BarDecoder()
-    # the activation of a beat and of a bar line are both evidence of a beat
-    evidence = np.maximum(act.beat, act.downbeat)
-    frames = beat_decoder.decode(evidence)
-    first, last = _audible(act.level_db)
-    frames = frames[(frames >= first - 0.5) & (frames <= last + 0.5)]
+    frames = beat_frames(act, beat_decoder)
     if frames.size < 2:
         raise AnalysisError("fewer than two beats found")
+    evidence = np.maximum(act.beat, act.downbeat)
     index = np.round(frames).astype(int)
     bars = bar_decoder.decode(bar_line_probabilities(act, frames))
     times = frames / FPS

@@ -1,0 +1,160 @@
+"""Bar networks compared with the beats held fixed. Each candidate's members (``.npz`` files written
+by scripts/train_beat_network.py --network bar) read the bar features at the beats the shipped
+tracker finds, and their bar lines, meter and segment starts are scored against the truth beside
+the shipped bar network's, with a paired bootstrap 95 % interval of each difference (the songs
+resampled 2000 times): a difference whose interval holds 0 is not one the songs can tell apart.
+With --cache, each song's beat network pass (most of the time) is kept, and a second comparison
+on the 210 development validation songs takes about a minute here.
+
+    .venv/bin/python bench/eval_bars.py --corpus corpus --part dev --validation --cache /tmp/bar-eval --candidate new=a.npz,b.npz [--candidate ...]
+    .venv/bin/python bench/eval_bars.py --part own --candidate new=a.npz
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from eval_beats import _segments_of, _songs  # noqa: E402
+
+from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
+from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS  # noqa: E402
+from music_analyzer.beat_features import FPS  # noqa: E402
+from music_analyzer.beat_network import Ensemble, load_network, model_paths  # noqa: E402
+from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames  # noqa: E402
+from music_analyzer.corpus.score import score  # noqa: E402
+from music_analyzer.corpus.truth import Truth  # noqa: E402
+from music_analyzer.dbn import BarDecoder  # noqa: E402
+
+METRICS = ("downbeat_f", "meter", "starts_on_bars")
+SHIPPED = "shipped"
+DRAWS = 2000
+
+
+@dataclass(frozen=True)
+class Candidate:
+    name: str
+    network: Ensemble
+
+
+def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
+    """``NAME=member.npz[,member.npz...]`` as a bar network, or a parser error naming what is wrong."""
+    name, _, files = text.partition("=")
+    if not name or not files or name == SHIPPED:
+        parser.error(f"--candidate {text}: expected NAME=member.npz[,member.npz...] with a NAME other than {SHIPPED!r}")
+    paths = [Path(f) for f in files.split(",")]
+    for path in paths:
+        if not path.is_file():
+            parser.error(f"--candidate {name}: {path}: no such file")
+    try:
+        network = Ensemble.load(paths)
+    except (OSError, KeyError, ValueError) as error:
+        parser.error(f"--candidate {name}: not a network written by scripts/train_beat_network.py ({error})")
+    if network.members[0].head.weight.shape[0] != 1 or int(network.mean.size) not in (N_BAR_FEATURES, N_BAR_FEATURES - SUBDIVISIONS):
+        parser.error(f"--candidate {name}: not a bar network (one output over {N_BAR_FEATURES} or "
+                     f"{N_BAR_FEATURES - SUBDIVISIONS} bar feature rows; this one reads {network.mean.size})")
+    return Candidate(name, network)
+
+
+def tracked(path: Path, cache: Path | None) -> tuple[Activations, np.ndarray]:
+    """The shipped beat network's activations of the song at ``path`` and the beats found in them."""
+    stored = None
+    if cache is not None:
+        made_by = hashlib.sha1(b"".join(p.read_bytes() for p in model_paths("beat"))).hexdigest()[:12]
+        stored = cache / f"{path.stem}.{made_by}.npz"
+        if stored.is_file():
+            with np.load(stored) as z:
+                act = Activations(beat=z["beat"], downbeat=z["downbeat"], level_db=z["level_db"], features=z["features"])
+                return act, z["frames"]
+    act = activations(load_audio(path, ANALYSIS_SR), ANALYSIS_SR)
+    frames = beat_frames(act)
+    if stored is not None:
+        cache.mkdir(parents=True, exist_ok=True)
+        np.savez(stored, beat=act.beat, downbeat=act.downbeat, level_db=act.level_db, features=act.features, frames=frames)
+    return act, frames
+
+
+def bar_scores(network: Ensemble, act: Activations, frames: np.ndarray, truth: Truth) -> dict[str, float]:
+    bars = BarDecoder().decode(bar_line_probabilities(act, frames, network))
+    times = frames / FPS
+    downbeats = times[bars.positions == 0]
+    result = score(truth, times, downbeats, _segments_of(times, downbeats) or None, bars.beats_per_bar)
+    return {m: result[m] for m in METRICS}
+
+
+def paired_interval(difference: np.ndarray, draws: int = DRAWS, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """The 2.5 and 97.5 percentiles of the mean of ``difference`` ((songs, metrics)) over songs
+    resampled with replacement ``draws`` times."""
+    rng = np.random.default_rng(seed)
+    picks = rng.integers(0, difference.shape[0], size=(draws, difference.shape[0]))
+    means = difference[picks].mean(axis=1)
+    return np.percentile(means, 2.5, axis=0), np.percentile(means, 97.5, axis=0)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
+    parser.add_argument("--part", choices=("dev", "heldout", "own"), default="dev")
+    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
+    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only")
+    parser.add_argument("--limit", type=int)
+    parser.add_argument("--candidate", action="append", default=[], metavar="NAME=FILES",
+                        help="a bar network to compare with the shipped one: its members' .npz files, comma-separated")
+    parser.add_argument("--cache", type=Path, help="keep each song's beat network pass here")
+    parser.add_argument("--json", type=Path, help="also write the result here")
+    args = parser.parse_args()
+    candidates = [Candidate(SHIPPED, load_network("bar")), *(parse_candidate(parser, c) for c in args.candidate)]
+    names = [c.name for c in candidates]
+    if len(set(names)) != len(names):
+        parser.error(f"--candidate: each NAME once, got {', '.join(names[1:])}")
+    rows = []
+    started = time.perf_counter()
+    with tempfile.TemporaryDirectory() as scratch:
+        try:
+            songs = _songs(args, Path(scratch))
+        except FileNotFoundError as error:
+            parser.error(f"--corpus: {error}")
+        for name, source, path, truth in songs:
+            act, frames = tracked(path, args.cache)
+            if truth.beats.size < 2 or frames.size < 2:
+                continue
+            rows.append({"song": name, "source": source, **{c.name: bar_scores(c.network, act, frames, truth) for c in candidates}})
+            print(f"{name}: " + " ".join(f"{c.name} {rows[-1][c.name]['downbeat_f']:.2f}" for c in candidates), file=sys.stderr, flush=True)
+    if not rows:
+        parser.error("no song with beats to score")
+    values = {n: np.array([[r[n][m] for m in METRICS] for r in rows]) for n in names}
+    sources = sorted({r["source"] for r in rows})
+    result: dict = {"benchmark": "bar_evaluation", "part": args.part, "songs": len(rows), "metrics": list(METRICS),
+                    "mean": {n: dict(zip(METRICS, np.round(values[n].mean(axis=0), 3).tolist())) for n in names},
+                    "by_source": {s: {n: dict(zip(METRICS, np.round(values[n][[r["source"] == s for r in rows]].mean(axis=0), 3).tolist()))
+                                      for n in names} for s in sources},
+                    "difference": {}, "seconds": round(time.perf_counter() - started, 1), "rows": rows}
+    lines = ["| bar network | songs | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
+    for n in names:
+        cells = [f"{v:.3f}" for v in values[n].mean(axis=0)]
+        if n != SHIPPED:
+            difference = values[n] - values[SHIPPED]
+            lo, hi = paired_interval(difference)
+            result["difference"][n] = {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)]
+                                       for k, m in enumerate(METRICS)}
+            cells = [f"{c} ({d:+.3f} [{a:+.3f}, {b:+.3f}])" for c, d, a, b in zip(cells, difference.mean(axis=0), lo, hi)]
+        lines.append(f"| {n} | {len(rows)} | " + " | ".join(cells) + " |")
+    print("\n".join(lines))
+    text = json.dumps(result)
+    if args.json:
+        args.json.write_text(text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    main()
