@@ -4,7 +4,9 @@ tracker finds, and their bar lines, meter and segment starts are scored against 
 the shipped bar network's, with a paired bootstrap 95 % interval of each difference (the songs
 resampled 2000 times): a difference whose interval holds 0 is not one the songs can tell apart.
 With --cache, each song's beat network pass (most of the time) is kept, and a second comparison
-on the 210 development validation songs takes about a minute here.
+on the 210 development validation songs takes 11 s here instead of 66 s. A song the analysis
+refuses as having no steady beat (the organ hymn held out) is scored here as tracked, where
+bench/eval_beats.py scores it 0, so the two agree where no song is refused.
 
     .venv/bin/python bench/eval_bars.py --corpus corpus --part dev --validation --cache /tmp/bar-eval --candidate new=a.npz,b.npz [--candidate ...]
     .venv/bin/python bench/eval_bars.py --part own --candidate new=a.npz

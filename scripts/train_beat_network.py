@@ -29,7 +29,9 @@ Features come from ``music_analyzer.beat_features`` (numpy, the same function th
 runs), so the training venv needs the workspace on its path (this script adds it). Targets:
 1 on the frame of a beat (bar line), 0.5 on its two neighbours; positive frames weigh
 POS_WEIGHT, and the network's outputs are mapped back to probabilities at inference. Augmentation:
-time stretch of the features by 0.75-1.33 (the targets stretched with them), band shifts, band masks.
+time stretch of the features by 0.75-1.33 (the targets stretched with them), band shifts, band masks;
+the bar network's chunks: a key change, and with --frame-network-noise, noise on the frame network's
+probabilities (on the songs it was trained on it is surer of its bar lines than on new ones).
 Deterministic for a given seed and --threads on one machine (torch's CPU kernels).
 """
 
@@ -53,6 +55,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src" / "music_analyzer")]
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
+from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS  # noqa: E402
 from music_analyzer.beat_features import FPS, N_FEATURES, N_MELS, beat_features  # noqa: E402
 from music_analyzer.beat_network import model_paths  # noqa: E402
 from music_analyzer.corpus.split import is_validation  # noqa: E402
@@ -223,7 +226,11 @@ def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cac
     return out
 
 
-def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+FRAME_NETWORK_ROWS = slice(N_BAR_FEATURES - SUBDIVISIONS - 2, N_BAR_FEATURES - SUBDIVISIONS)  # its beat and bar-line probabilities
+
+
+def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int,
+               frame_network_noise: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     features, targets = song["features"], song["targets"]
     start = int(rng.integers(0, max(1, features.shape[1] - chunk))) if augment else 0
     x = np.zeros((features.shape[0], chunk), dtype=np.float32)
@@ -236,6 +243,8 @@ def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int) 
     if augment:  # a key change moves the chroma and the bass chroma alike
         k = int(rng.integers(0, 12))
         x[0:12], x[12:24] = np.roll(x[0:12], k, axis=0), np.roll(x[12:24], k, axis=0)
+        if frame_network_noise:  # the frame network is surer on the songs it was trained on than on new ones
+            x[FRAME_NETWORK_ROWS] += rng.normal(0.0, frame_network_noise, size=x[FRAME_NETWORK_ROWS].shape).astype(np.float32)
     return x, y, mask
 
 
@@ -251,6 +260,9 @@ def main() -> None:
     parser.add_argument("--causal", action="store_true")
     parser.add_argument("--no-rhythm", dest="rhythm", action="store_false",
                         help="with --network bar: the bar features without each beat's rhythm pattern (what the shipped causal one reads)")
+    parser.add_argument("--frame-network-noise", type=float, default=0.0, metavar="SIGMA",
+                        help="with --network bar: Gaussian noise of SIGMA standard deviations on the frame network's "
+                             "probabilities in each training chunk (the shipped members: none)")
     parser.add_argument("--epochs", type=int, help="default: 40 for the beat network, 150 for the bar network (the shipped ones)")
     parser.add_argument("--batch", type=int, default=8)
     parser.add_argument("--dropout", type=float, default=0.2, help="of each residual block's channels")
@@ -300,7 +312,7 @@ def main() -> None:
                             seed=args.seed, dropout=args.dropout)
 
         def draw(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-            return sample_bar(song, rng, augment, chunk)
+            return sample_bar(song, rng, augment, chunk, args.frame_network_noise)
     else:
         model = build_model(args.causal, seed=args.seed, dropout=args.dropout)
         draw = sample
@@ -349,7 +361,7 @@ def main() -> None:
             "train_amount": f"{amount} {unit}", "causal": args.causal, "seed": args.seed,
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
-            **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm} if bar else {})}
+            **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))
 

@@ -68,3 +68,24 @@ def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp
     monkeypatch.setattr(bar_features_module, "__file__", str(edited))
     script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
     assert len(list(tmp_path.glob("*.bar-*.npy"))) == 7
+
+
+def test_frame_network_noise_blurs_the_frame_network_s_probabilities_and_nothing_else() -> None:
+    script = _script()
+    rng = np.random.default_rng(3)
+    features = rng.normal(size=(N_BAR_FEATURES, 300)).astype(np.float32)
+    song = {"features": features, "targets": (rng.random((1, 300)) < 0.25).astype(np.float32)}
+    plain = script.sample_bar(song, np.random.default_rng(7), True, 256)
+    noisy = script.sample_bar(song, np.random.default_rng(7), True, 256, frame_network_noise=1.0)
+    rows = np.zeros(N_BAR_FEATURES, bool)
+    rows[script.FRAME_NETWORK_ROWS] = True
+    frames = 400
+    computed = bar_features_module.bar_features(rng.random((N_FEATURES, frames)).astype(np.float32), np.full(frames, 0.3),
+                                                np.full(frames, 0.7), np.arange(10.0, 390.0, 25.0))
+    assert np.allclose(computed[rows], [[0.3], [0.7]]), "the rows are the frame network's beat and bar-line probabilities"
+    np.testing.assert_array_equal(noisy[0][~rows], plain[0][~rows])
+    np.testing.assert_array_equal(noisy[1], plain[1])
+    change = noisy[0][rows] - plain[0][rows]
+    assert 0.8 < change.std() < 1.2, "one standard deviation of the standardised rows"
+    held = script.sample_bar(song, np.random.default_rng(7), False, 256, frame_network_noise=1.0)
+    np.testing.assert_array_equal(held[0][:, :256], features[:, :256]), "validation chunks are never blurred"
