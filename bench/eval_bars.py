@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import hashlib
-import json
 import sys
 import tempfile
 import time
@@ -28,6 +27,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from eval_beats import _segments_of, _songs  # noqa: E402
+from report import emit  # noqa: E402
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS  # noqa: E402
@@ -151,11 +151,7 @@ def main() -> None:
                                        for k, m in enumerate(METRICS)}
             cells = [f"{c} ({d:+.3f} [{a:+.3f}, {b:+.3f}])" for c, d, a, b in zip(cells, difference.mean(axis=0), lo, hi)]
         lines.append(f"| {n} | {len(rows)} | " + " | ".join(cells) + " |")
-    print("\n".join(lines))
-    text = json.dumps(result)
-    if args.json:
-        args.json.write_text(text + "\n")
-    print(text)
+    emit(lines, result, args.json)
 
 
 if __name__ == "__main__":

@@ -11,7 +11,6 @@ overall; prints a Markdown table and one JSON line.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import tempfile
 import time
@@ -23,6 +22,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from peers import beatnet_track, chance, librosa_track, madmom_track, parse_peers  # noqa: E402
+from report import emit  # noqa: E402
 
 from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
@@ -137,11 +137,7 @@ def main() -> None:
             means = result["mean"][who] if s == "all" else result["by_source"][s][who]
             count = len(rows) if s == "all" else sum(1 for r in rows if r["source"] == s)
             lines.append(f"| {who} ({s}) | {count} | " + " | ".join(f"{means[m]:.2f}" if m in means else "–" for m in METRICS) + " |")
-    print("\n".join(lines))
-    text = json.dumps(result)
-    if args.json:
-        args.json.write_text(text + "\n")
-    print(text)
+    emit(lines, result, args.json)
 
 
 if __name__ == "__main__":

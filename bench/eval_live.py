@@ -17,7 +17,6 @@ JSON line.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from dataclasses import dataclass
@@ -28,6 +27,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from peers import beatnet_online, chance, load_madmom, parse_peers  # noqa: E402
+from report import emit  # noqa: E402
 
 from music_analyzer.audio import load_audio  # noqa: E402
 from music_analyzer.beat_features import SR  # noqa: E402
@@ -191,11 +191,7 @@ def main() -> None:
     nb = result["no_beat"]
     lines.append(f"\nno-beat sound (speech, applause, noise): {nb['with_any_beat']} of {nb['songs']} get any beat "
                  f"({nb['beats_per_second_mean']} beats a second on average)")
-    print("\n".join(lines))
-    text = json.dumps(result)
-    if args.json:
-        args.json.write_text(text + "\n")
-    print(text)
+    emit(lines, result, args.json)
 
 
 if __name__ == "__main__":
