@@ -15,6 +15,8 @@ import sys
 import tempfile
 import time
 import zlib
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -92,6 +94,18 @@ def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path
     return [(item.id, item.source, args.corpus / item.audio, truth) for item, truth in items]
 
 
+@contextmanager
+def corpus_songs(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Iterator[list[tuple[str, str, Path, Truth]]]:
+    """The songs ``args`` select (own songs rendered into a scratch folder kept while in use), or
+    a parser error saying how to build the corpus."""
+    with tempfile.TemporaryDirectory() as scratch:
+        try:
+            songs = _songs(args, Path(scratch))
+        except FileNotFoundError as error:
+            parser.error(f"--corpus: {error}")
+        yield songs
+
+
 def _means(rows: list[dict], who: str) -> dict:
     return {m: round(float(np.mean([r[who][m] for r in rows if m in r[who]])), 3) for m in METRICS if any(m in r[who] for r in rows)}
 
@@ -108,11 +122,7 @@ def main() -> None:
     args = parser.parse_args()
     peers = parse_peers(parser, args.peers, PEERS)
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
-    with tempfile.TemporaryDirectory() as scratch:
-        try:
-            songs = _songs(args, Path(scratch))
-        except FileNotFoundError as error:
-            parser.error(f"--corpus: {error}")
+    with corpus_songs(parser, args) as songs:
         for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
             started = time.perf_counter()

@@ -43,6 +43,14 @@ def rhythm_pattern(rise: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np
     return values / (rise.mean() + 1e-6)
 
 
+def reads_rhythm(inputs: int) -> bool:
+    """Whether a bar network reading ``inputs`` rows reads the rhythm pattern (the shipped causal
+    one does not); ValueError for a row count no bar network reads."""
+    if inputs not in (N_BAR_FEATURES, N_BAR_FEATURES - SUBDIVISIONS):
+        raise ValueError(f"a bar network reads {N_BAR_FEATURES} or {N_BAR_FEATURES - SUBDIVISIONS} rows, not {inputs}")
+    return inputs == N_BAR_FEATURES
+
+
 def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, beat_frames: np.ndarray,
                  rhythm: bool = True) -> np.ndarray:
     """(N_BAR_FEATURES, beats) from the beat features ``values`` ((N_FEATURES, frames)), the frame

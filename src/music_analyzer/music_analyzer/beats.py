@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from music_analyzer.bar_features import N_BAR_FEATURES, bar_features
+from music_analyzer.bar_features import bar_features, reads_rhythm
 from music_analyzer.beat_features import FPS, BeatFeatures, beat_features
 from music_analyzer.beat_network import Ensemble, load_network
 from music_analyzer.dbn import BarDecoder, BeatDecoder
@@ -78,12 +78,12 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None) ->
     return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values)
 
 
-def bar_line_probabilities(act: Activations, beat_frames: np.ndarray, network: Ensemble | None = None) -> np.ndarray:
-    """The bar network's probability that each beat (at ``beat_frames``) is a bar line; ``network``:
+def bar_line_probabilities(act: Activations, frames: np.ndarray, network: Ensemble | None = None) -> np.ndarray:
+    """The bar network's probability that each beat (at ``frames``) is a bar line; ``network``:
     other members than the shipped ones (with or without the rhythm pattern rows)."""
     network = network or load_network("bar")
-    rhythm = int(network.mean.size) == N_BAR_FEATURES
-    return network.activations(bar_features(act.features, act.beat, act.downbeat, beat_frames, rhythm=rhythm))[0]
+    rhythm = reads_rhythm(int(network.mean.size))
+    return network.activations(bar_features(act.features, act.beat, act.downbeat, frames, rhythm=rhythm))[0]
 
 
 def _audible(level_db: np.ndarray) -> tuple[int, int]:

@@ -36,3 +36,13 @@ def test_bar_features_hold_a_column_a_beat_for_beats_of_any_length() -> None:
     without = bar_features(values, rng.random(400), rng.random(400), beat_frames, rhythm=False)
     assert without.shape == (N_BAR_FEATURES - SUBDIVISIONS, beat_frames.size)
     assert np.array_equal(without[:24], features[:24]), "chroma rows do not depend on the pattern"
+
+
+def test_a_bar_network_s_row_count_tells_whether_it_reads_the_rhythm_pattern() -> None:
+    import pytest
+
+    from music_analyzer.bar_features import reads_rhythm
+
+    assert reads_rhythm(N_BAR_FEATURES) and not reads_rhythm(N_BAR_FEATURES - SUBDIVISIONS)
+    with pytest.raises(ValueError, match=f"reads {N_BAR_FEATURES} or {N_BAR_FEATURES - SUBDIVISIONS} rows, not 70"):
+        reads_rhythm(70)

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from music_analyzer.bar_features import N_BAR_FEATURES, bar_features
+from music_analyzer.bar_features import bar_features, reads_rhythm
 from music_analyzer.beat_features import FPS, N_FEATURES, SR
 from music_analyzer.beat_network import StreamingNetwork, load_network
 from music_analyzer.beats import regularity
@@ -119,7 +119,7 @@ class OnlineBeatTracker:
         self.features = StreamingBeatFeatures(sr)
         self.beat_network = StreamingNetwork(load_network("beat", causal=True))
         self.bar_network = StreamingNetwork(load_network("bar", causal=True))
-        self._bar_rhythm = self.bar_network.inputs == N_BAR_FEATURES  # the shipped causal one reads no rhythm pattern
+        self._bar_rhythm = reads_rhythm(self.bar_network.inputs)
         self.beat_filter = BeatFilter(fps=FPS)
         self.bar_filter = BarFilter()
         self.lookback_network = load_network("beat") if look_back else None
