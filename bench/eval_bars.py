@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import hashlib
 import sys
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,13 +25,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from eval_beats import _segments_of, _songs  # noqa: E402
+from eval_beats import _segments_of, corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
-from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS  # noqa: E402
+from music_analyzer.bar_features import reads_rhythm  # noqa: E402
 from music_analyzer.beat_features import FPS  # noqa: E402
-from music_analyzer.beat_network import Ensemble, load_network, model_paths  # noqa: E402
+from music_analyzer.beat_network import BeatNetwork, Ensemble, load_network, model_paths  # noqa: E402
 from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
@@ -58,13 +57,23 @@ def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
     for path in paths:
         if not path.is_file():
             parser.error(f"--candidate {name}: {path}: no such file")
+    members = []
+    for path in paths:
+        try:
+            members.append(BeatNetwork.load(path))
+        except (OSError, KeyError, ValueError) as error:
+            parser.error(f"--candidate {name}: {path}: not a network written by scripts/train_beat_network.py ({error})")
+    rows = {int(m.mean.size) for m in members}
+    if len(rows) > 1:
+        parser.error(f"--candidate {name}: its members read different feature rows ({', '.join(map(str, sorted(rows)))}): "
+                     "members of one network are the same network trained from other seeds")
+    network = Ensemble(tuple(members))
     try:
-        network = Ensemble.load(paths)
-    except (OSError, KeyError, ValueError) as error:
-        parser.error(f"--candidate {name}: not a network written by scripts/train_beat_network.py ({error})")
-    if network.members[0].head.weight.shape[0] != 1 or int(network.mean.size) not in (N_BAR_FEATURES, N_BAR_FEATURES - SUBDIVISIONS):
-        parser.error(f"--candidate {name}: not a bar network (one output over {N_BAR_FEATURES} or "
-                     f"{N_BAR_FEATURES - SUBDIVISIONS} bar feature rows; this one reads {network.mean.size})")
+        if network.members[0].head.weight.shape[0] != 1:
+            raise ValueError(f"it has {network.members[0].head.weight.shape[0]} outputs, not one")
+        reads_rhythm(int(network.mean.size))
+    except ValueError as error:
+        parser.error(f"--candidate {name}: not a bar network ({error})")
     return Candidate(name, network)
 
 
@@ -121,11 +130,7 @@ def main() -> None:
         parser.error(f"--candidate: each NAME once, got {', '.join(names[1:])}")
     rows = []
     started = time.perf_counter()
-    with tempfile.TemporaryDirectory() as scratch:
-        try:
-            songs = _songs(args, Path(scratch))
-        except FileNotFoundError as error:
-            parser.error(f"--corpus: {error}")
+    with corpus_songs(parser, args) as songs:
         for name, source, path, truth in songs:
             act, frames = tracked(path, args.cache)
             if truth.beats.size < 2 or frames.size < 2:

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 BENCH = Path(__file__).resolve().parent
+SCRIPT_README = BENCH.parent / "README.md"
 
 
 @pytest.mark.parametrize("script", ["bench_analysis.py", "bench_planner.py", "bench_mujoco.py", "bench_bus.py", "bench_clip_check.py",
@@ -71,7 +72,13 @@ def test_the_bar_comparison_without_a_corpus_or_with_a_bad_candidate_says_what_i
 
     beat_network = _eval_bars("--part", "own", "--candidate", f"frames={model_path('beat')}")
     assert beat_network.returncode == 2 and "--candidate frames: not a bar network" in beat_network.stderr
-    for result in (no_corpus, missing, malformed, beat_network):
+    from music_analyzer.beat_network import model_path as path_of
+
+    mixed = _eval_bars("--part", "own", "--candidate", f"mixed={path_of('bar')},{path_of('bar', causal=True)}")
+    assert mixed.returncode == 2 and "--candidate mixed: its members read different feature rows (52, 64)" in mixed.stderr
+    not_npz = _eval_bars("--part", "own", "--candidate", f"text={SCRIPT_README}")
+    assert not_npz.returncode == 2 and f"--candidate text: {SCRIPT_README}: not a network" in not_npz.stderr
+    for result in (no_corpus, missing, malformed, beat_network, mixed, not_npz):
         assert "Traceback" not in result.stderr
 
 
