@@ -25,6 +25,10 @@ the beat network's pass.
 
 Reads only the ``dev`` part (the held-out part is for the evaluation alone); a seventh of it,
 chosen by a hash of each song's source unit, is the validation set that picks the epoch.
+Stacking: beat networks trained with ``--folds N --leave-out k`` (k = 0 .. N-1) each miss one fold
+of the training songs; a bar network trained with ``--stack`` (those N networks in fold order)
+reads each training song's frame probabilities from the one that did not learn it, as new songs'
+are at analysis (a beat network is surer of the songs it was trained on).
 Features come from ``music_analyzer.beat_features`` (numpy, the same function the tracker
 runs), so the training venv needs the workspace on its path (this script adds it). Targets:
 1 on the frame of a beat (bar line), 0.5 on its two neighbours; positive frames weigh
@@ -58,7 +62,7 @@ from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS  # noqa: E402
 from music_analyzer.beat_features import FPS, N_FEATURES, N_MELS, beat_features  # noqa: E402
 from music_analyzer.beat_network import model_paths  # noqa: E402
-from music_analyzer.corpus.split import is_validation  # noqa: E402
+from music_analyzer.corpus.split import is_validation, training_fold  # noqa: E402
 
 CHANNELS, KERNEL, BLOCKS = 32, 5, 10
 CHUNK = 1500  # frames (30 s)
@@ -195,23 +199,34 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
     return x, y, mask
 
 
-def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cache_dir: Path | None = None) -> list[dict]:
+def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cache_dir: Path | None = None,
+             fold_models: list[Path] | None = None) -> list[dict]:
     """Each song as beat-synchronous features of its true beats (``rhythm``: with each beat's
-    rhythm pattern) and the bar-line flag of each beat. With ``cache_dir``, each song's bar
-    features are kept there, named by the beat networks, the feature code, the rows and the beats
-    they come from (the beat network's pass over the corpus is most of a bar network's training time)."""
+    rhythm pattern) and the bar-line flag of each beat. With ``fold_models``, a training song of
+    fold k reads the k-th beat network's outputs (one trained without fold k), and the validation
+    songs ``beat_models``'. With ``cache_dir``, each song's bar features are kept there, named by
+    the beat networks, the feature code, the rows and the beats they come from (the beat network's
+    pass over the corpus is most of a bar network's training time)."""
     import music_analyzer.bar_features as feature_code
     from music_analyzer.beat_network import Ensemble
 
-    network = Ensemble.load(beat_models)
     # the code that computes the features is part of the name: an edited bar_features.py never reads old files
     code = Path(feature_code.__file__).read_bytes()
-    made_by = hashlib.sha1(b"".join(p.read_bytes() for p in beat_models) + bytes([rhythm]) + code).hexdigest()[:12]
+    networks: dict[tuple[Path, ...], tuple[Ensemble, str]] = {}
+
+    def network_of(d: dict) -> tuple[Ensemble, str]:
+        models = tuple(beat_models) if fold_models is None or d["val"] else (fold_models[d["fold"]],)
+        if models not in networks:
+            made_by = hashlib.sha1(b"".join(p.read_bytes() for p in models) + bytes([rhythm]) + code).hexdigest()[:12]
+            networks[models] = (Ensemble.load(list(models)), made_by)
+        return networks[models]
+
     out = []
     for d in data:
         beats = d["beats"][d["beats"] < d["features"].shape[1] - 1]
         if beats.size < 8:
             continue
+        network, made_by = network_of(d)
         key = hashlib.sha1(made_by.encode() + beats.tobytes()).hexdigest()[:16]
         cached = cache_dir / f"{d['stem']}.bar-{key}.npy" if cache_dir is not None else None
         if cached is not None and cached.is_file():
@@ -263,6 +278,13 @@ def main() -> None:
     parser.add_argument("--frame-network-noise", type=float, default=0.0, metavar="SIGMA",
                         help="with --network bar: Gaussian noise of SIGMA standard deviations on the frame network's "
                              "probabilities in each training chunk (the shipped members: none)")
+    parser.add_argument("--folds", type=int, default=1, metavar="N",
+                        help="split the training songs into N folds by source unit (corpus.split.training_fold)")
+    parser.add_argument("--leave-out", type=int, metavar="K",
+                        help="with --network beat and --folds: train without fold K, for the bar network's --stack")
+    parser.add_argument("--stack", type=Path, nargs="+", metavar="MODEL",
+                        help="with --network bar: N beat networks, the k-th trained with --folds N --leave-out k; each "
+                             "training song reads the outputs of the one that did not learn it (the shipped members: none)")
     parser.add_argument("--epochs", type=int, help="default: 40 for the beat network, 150 for the bar network (the shipped ones)")
     parser.add_argument("--batch", type=int, default=8)
     parser.add_argument("--dropout", type=float, default=0.2, help="of each residual block's channels")
@@ -276,6 +298,18 @@ def main() -> None:
     args = parser.parse_args()
     if args.epochs is None:
         args.epochs = EPOCHS[args.network]
+    if args.stack is not None:
+        if args.network != "bar":
+            parser.error("--stack is for --network bar")
+        if args.folds == 1:
+            args.folds = len(args.stack)
+        if len(args.stack) != args.folds:
+            parser.error(f"--stack takes one beat network a fold: {args.folds} folds, {len(args.stack)} networks")
+        missing = [str(p) for p in args.stack if not p.is_file()]
+        if missing:
+            parser.error(f"--stack: no such file {', '.join(missing)}")
+    if args.leave_out is not None and (args.network != "beat" or not 0 <= args.leave_out < args.folds):
+        parser.error(f"--leave-out is for --network beat, a fold from 0 to --folds - 1 ({args.folds - 1}), not {args.leave_out}")
 
     import torch
 
@@ -288,11 +322,13 @@ def main() -> None:
         with np.load(path) as z:
             data.append({"features": z["features"], "beats": np.asarray(truth["beats"]) * FPS,
                          "downbeats": np.asarray(truth["downbeats"]) * FPS, "val": is_validation(truth["origin"]),
-                         "stem": truth_path.stem})
+                         "fold": training_fold(truth["origin"], args.folds), "stem": truth_path.stem})
     bar = args.network == "bar"
     beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:
-        data = bar_data(data, beat_models, rhythm=args.rhythm, cache_dir=args.cache)
+        data = bar_data(data, beat_models, rhythm=args.rhythm, cache_dir=args.cache, fold_models=args.stack)
+    elif args.leave_out is not None:
+        data = [d for d in data if d["val"] or d["fold"] != args.leave_out]
     train = [d for d in data if not d["val"]]
     val = [d for d in data if d["val"]]
     stacked = np.concatenate([d["features"] for d in train], axis=1)
@@ -358,10 +394,11 @@ def main() -> None:
     assert best_state is not None
     model.load_state_dict(best_state)
     info = {"epochs": args.epochs, "best_validation_loss": round(best, 5), "train_songs": len(train), "validation_songs": len(val),
-            "train_amount": f"{amount} {unit}", "causal": args.causal, "seed": args.seed,
+            "train_amount": f"{amount} {unit}", "folds": args.folds, "leave_out": args.leave_out, "causal": args.causal, "seed": args.seed,
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
-            **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise} if bar else {})}
+            **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise,
+                "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))
 

@@ -89,3 +89,49 @@ def test_frame_network_noise_blurs_the_frame_network_s_probabilities_and_nothing
     assert 0.8 < change.std() < 1.2, "one standard deviation of the standardised rows"
     held = script.sample_bar(song, np.random.default_rng(7), False, 256, frame_network_noise=1.0)
     np.testing.assert_array_equal(held[0][:, :256], features[:, :256]), "validation chunks are never blurred"
+
+
+def test_stacked_bar_data_reads_each_training_song_s_frame_rows_from_the_network_that_did_not_learn_it() -> None:
+    script = _script()
+    rng = np.random.default_rng(5)
+    shipped = model_paths("beat")
+    assert len(shipped) >= 3, "three distinct networks to tell apart"
+    songs = [_song("a", 10.0, rng), _song("b", 10.0, rng), _song("c", 10.0, rng)]
+    songs[0]["fold"], songs[1]["fold"], songs[2]["fold"] = 0, 1, 1
+    songs[2]["val"] = True
+    stacked = script.bar_data(songs, shipped[:1], fold_models=[shipped[1], shipped[2]])
+    rows = script.FRAME_NETWORK_ROWS
+    for song, result, models in zip(songs, stacked, ([shipped[1]], [shipped[2]], shipped[:1])):
+        alone = script.bar_data([song], models)[0]
+        np.testing.assert_array_equal(result["features"], alone["features"])
+    others = script.bar_data(songs, shipped[:1])
+    assert not np.allclose(stacked[0]["features"][rows], others[0]["features"][rows]), "a training song's rows change"
+    np.testing.assert_array_equal(stacked[2]["features"], others[2]["features"]), "a validation song reads --beat-model"
+
+
+def test_training_folds_split_by_source_unit_independently_of_the_validation_set() -> None:
+    from music_analyzer.corpus.split import is_validation, training_fold
+
+    origins = [f"stdlib/groove{i}" for i in range(700)]
+    folds = np.array([training_fold(o, 2) for o in origins])
+    assert {training_fold(o, 2) for o in ["folk/x"] * 3} == {training_fold("folk/x", 2)}, "one unit, one fold"
+    assert 0.4 < folds.mean() < 0.6
+    validation = np.array([is_validation(o) for o in origins])
+    assert 0.3 < folds[validation].mean() < 0.7, "the validation songs are not all of one fold"
+    with pytest.raises(ValueError, match="folds must be at least 1"):
+        training_fold("x", 0)
+
+
+@pytest.mark.parametrize(("arguments", "message"), [
+    (["--network", "beat", "--stack", "a.npz"], "--stack is for --network bar"),
+    (["--network", "bar", "--folds", "3", "--stack", "a.npz", "b.npz"], "one beat network a fold: 3 folds, 2 networks"),
+    (["--network", "bar", "--stack", "missing0.npz", "missing1.npz"], "no such file missing0.npz, missing1.npz"),
+    (["--network", "beat", "--folds", "2", "--leave-out", "2"], "a fold from 0 to --folds - 1 (1), not 2"),
+])
+def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
+    import subprocess
+
+    done = subprocess.run([sys.executable, str(SCRIPT), "--corpus", str(tmp_path), "--out", str(tmp_path / "o.npz"), *arguments],
+                          capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert done.returncode == 2, done.stderr
+    assert message in done.stderr

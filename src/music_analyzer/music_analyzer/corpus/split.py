@@ -18,6 +18,15 @@ def is_validation(origin: str) -> bool:
     return int(hashlib.sha1(origin.encode()).hexdigest()[:8], 16) % 7 == 0
 
 
+def training_fold(origin: str, folds: int) -> int:
+    """Which of ``folds`` folds of the training songs a source unit is in (other bits of the hash
+    than is_validation's, so every fold holds each kind of song): a network trained without fold k
+    gives fold k's songs outputs it did not learn them from (stacking)."""
+    if folds < 1:
+        raise ValueError(f"folds must be at least 1, not {folds}")
+    return int(hashlib.sha1(origin.encode()).hexdigest()[8:16], 16) % folds
+
+
 def split(units: Iterable[str], strata: dict[str, str] | None = None) -> dict[str, str]:
     """Each unit's part: within each stratum, units in hash order, every ~1/HELDOUT_SHARE-th held out
     (the first of a stratum too, so that a rare meter is on both sides when it has two units)."""
