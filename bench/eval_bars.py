@@ -10,6 +10,14 @@ bench/eval_beats.py scores it 0, so the two agree where no song is refused.
 
     .venv/bin/python bench/eval_bars.py --corpus corpus --part dev --validation --cache /tmp/bar-eval --candidate new=a.npz,b.npz [--candidate ...]
     .venv/bin/python bench/eval_bars.py --part own --candidate new=a.npz
+
+Cross-validation over the training songs (the shipped networks learnt them): with --folds N
+--fold K, the training songs of fold K are tracked with --beat-model (a beat network trained
+without them, scripts/train_beat_network.py --folds N --leave-out K), and the candidates are scored
+beside --baseline (a bar network trained without them the way the shipped one is) instead of the
+shipped bar network.
+
+    .venv/bin/python bench/eval_bars.py --corpus corpus --folds 2 --fold 0 --beat-model beat0.npz --baseline base0.npz --candidate new=new0.npz
 """
 
 from __future__ import annotations
@@ -30,7 +38,7 @@ from report import emit  # noqa: E402
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.bar_features import reads_rhythm  # noqa: E402
-from music_analyzer.beat_features import FPS  # noqa: E402
+from music_analyzer.beat_features import FPS, beat_features  # noqa: E402
 from music_analyzer.beat_network import BeatNetwork, Ensemble, load_network, model_paths  # noqa: E402
 from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
@@ -39,6 +47,7 @@ from music_analyzer.dbn import BarDecoder  # noqa: E402
 
 METRICS = ("downbeat_f", "meter", "starts_on_bars")
 SHIPPED = "shipped"
+BASELINE = "baseline"
 DRAWS = 2000
 
 
@@ -48,46 +57,62 @@ class Candidate:
     network: Ensemble
 
 
-def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
-    """``NAME=member.npz[,member.npz...]`` as a bar network, or a parser error naming what is wrong."""
-    name, _, files = text.partition("=")
-    if not name or not files or name == SHIPPED:
-        parser.error(f"--candidate {text}: expected NAME=member.npz[,member.npz...] with a NAME other than {SHIPPED!r}")
+def parse_members(parser: argparse.ArgumentParser, option: str, files: str, outputs: int) -> Ensemble:
+    """Comma-separated ``.npz`` files as one network of ``outputs`` outputs, or a parser error
+    naming ``option`` and what is wrong."""
     paths = [Path(f) for f in files.split(",")]
     for path in paths:
         if not path.is_file():
-            parser.error(f"--candidate {name}: {path}: no such file")
+            parser.error(f"{option}: {path}: no such file")
     members = []
     for path in paths:
         try:
             members.append(BeatNetwork.load(path))
         except (OSError, KeyError, ValueError) as error:
-            parser.error(f"--candidate {name}: {path}: not a network written by scripts/train_beat_network.py ({error})")
+            parser.error(f"{option}: {path}: not a network written by scripts/train_beat_network.py ({error})")
     rows = {int(m.mean.size) for m in members}
     if len(rows) > 1:
-        parser.error(f"--candidate {name}: its members read different feature rows ({', '.join(map(str, sorted(rows)))}): "
+        parser.error(f"{option}: its members read different feature rows ({', '.join(map(str, sorted(rows)))}): "
                      "members of one network are the same network trained from other seeds")
     network = Ensemble(tuple(members))
-    try:
-        if network.members[0].head.weight.shape[0] != 1:
-            raise ValueError(f"it has {network.members[0].head.weight.shape[0]} outputs, not one")
-        reads_rhythm(int(network.mean.size))
-    except ValueError as error:
-        parser.error(f"--candidate {name}: not a bar network ({error})")
-    return Candidate(name, network)
+    found = network.members[0].head.weight.shape[0]
+    kind = "a bar network" if outputs == 1 else "a beat network"
+    if found != outputs:
+        parser.error(f"{option}: not {kind} (it has {found} outputs, not {outputs})")
+    if outputs == 1:
+        try:
+            reads_rhythm(int(network.mean.size))
+        except ValueError as error:
+            parser.error(f"{option}: not a bar network ({error})")
+    return network
 
 
-def tracked(path: Path, cache: Path | None) -> tuple[Activations, np.ndarray]:
-    """The shipped beat network's activations of the song at ``path`` and the beats found in them."""
+def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
+    """``NAME=member.npz[,member.npz...]`` as a bar network, or a parser error naming what is wrong."""
+    name, _, files = text.partition("=")
+    if not name or not files or name in (SHIPPED, BASELINE):
+        parser.error(f"--candidate {text}: expected NAME=member.npz[,member.npz...] with a NAME other than {SHIPPED!r} and {BASELINE!r}")
+    return Candidate(name, parse_members(parser, f"--candidate {name}", files, outputs=1))
+
+
+def tracked(path: Path, cache: Path | None, beat_model: list[Path] | None = None) -> tuple[Activations, np.ndarray]:
+    """The beat network's (the shipped one, or ``beat_model``'s members) activations of the song at
+    ``path`` and the beats found in them."""
     stored = None
     if cache is not None:
-        made_by = hashlib.sha1(b"".join(p.read_bytes() for p in model_paths("beat"))).hexdigest()[:12]
+        made_by = hashlib.sha1(b"".join(p.read_bytes() for p in beat_model or model_paths("beat"))).hexdigest()[:12]
         stored = cache / f"{path.stem}.{made_by}.npz"
         if stored.is_file():
             with np.load(stored) as z:
                 act = Activations(beat=z["beat"], downbeat=z["downbeat"], level_db=z["level_db"], features=z["features"])
                 return act, z["frames"]
-    act = activations(load_audio(path, ANALYSIS_SR), ANALYSIS_SR)
+    y = load_audio(path, ANALYSIS_SR)
+    if beat_model is None:
+        act = activations(y, ANALYSIS_SR)
+    else:
+        features = beat_features(y, ANALYSIS_SR)
+        beat, downbeat = Ensemble.load(beat_model).activations(features.values)
+        act = Activations(beat=beat, downbeat=downbeat, level_db=features.level_db, features=features.values)
     frames = beat_frames(act)
     if stored is not None:
         cache.mkdir(parents=True, exist_ok=True)
@@ -121,10 +146,26 @@ def main() -> None:
     parser.add_argument("--limit", type=int)
     parser.add_argument("--candidate", action="append", default=[], metavar="NAME=FILES",
                         help="a bar network to compare with the shipped one: its members' .npz files, comma-separated")
+    parser.add_argument("--folds", type=int, default=2, metavar="N", help="with --fold: how many folds the training songs are in")
+    parser.add_argument("--fold", type=int, metavar="K", help="the training songs of fold K of the development part (cross-validation)")
+    parser.add_argument("--beat-model", metavar="FILES", help="the beat network's members, comma-separated (default: the shipped ones)")
+    parser.add_argument("--baseline", metavar="FILES", help="the bar network the candidates are compared with (default: the shipped one)")
     parser.add_argument("--cache", type=Path, help="keep each song's beat network pass here")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
-    candidates = [Candidate(SHIPPED, load_network("bar")), *(parse_candidate(parser, c) for c in args.candidate)]
+    if args.fold is not None:
+        if args.part != "dev" or args.validation:
+            parser.error("--fold scores training songs of the development part: --part dev, without --validation")
+        if args.folds < 2 or not 0 <= args.fold < args.folds:
+            parser.error(f"--fold takes --folds 2 or more and a fold from 0 to --folds - 1: --folds {args.folds}, --fold {args.fold}")
+        if args.beat_model is None or args.baseline is None:
+            parser.error("--fold needs --beat-model and --baseline trained without that fold: the shipped ones learnt its songs")
+    beat_model = [Path(f) for f in args.beat_model.split(",")] if args.beat_model else None
+    if args.beat_model:
+        parse_members(parser, "--beat-model", args.beat_model, outputs=2)
+    reference = (Candidate(BASELINE, parse_members(parser, "--baseline", args.baseline, outputs=1)) if args.baseline
+                 else Candidate(SHIPPED, load_network("bar")))
+    candidates = [reference, *(parse_candidate(parser, c) for c in args.candidate)]
     names = [c.name for c in candidates]
     if len(set(names)) != len(names):
         parser.error(f"--candidate: each NAME once, got {', '.join(names[1:])}")
@@ -132,7 +173,7 @@ def main() -> None:
     started = time.perf_counter()
     with corpus_songs(parser, args) as songs:
         for name, source, path, truth in songs:
-            act, frames = tracked(path, args.cache)
+            act, frames = tracked(path, args.cache, beat_model)
             if truth.beats.size < 2 or frames.size < 2:
                 continue
             rows.append({"song": name, "source": source, **{c.name: bar_scores(c.network, act, frames, truth) for c in candidates}})
@@ -149,8 +190,8 @@ def main() -> None:
     lines = ["| bar network | songs | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
     for n in names:
         cells = [f"{v:.3f}" for v in values[n].mean(axis=0)]
-        if n != SHIPPED:
-            difference = values[n] - values[SHIPPED]
+        if n != reference.name:
+            difference = values[n] - values[reference.name]
             lo, hi = paired_interval(difference)
             result["difference"][n] = {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)]
                                        for k, m in enumerate(METRICS)}

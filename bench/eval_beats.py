@@ -30,7 +30,7 @@ from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
-from music_analyzer.corpus.split import is_validation  # noqa: E402
+from music_analyzer.corpus.split import is_validation, training_fold  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.errors import AnalysisError  # noqa: E402
 from music_analyzer.evaluation import SONGS, build, render  # noqa: E402
@@ -89,8 +89,10 @@ def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path
             midi, truth = build(spec)
             out.append((spec.name, "own", render(midi, scratch / f"{spec.name}.wav"), truth))
         return out
+    fold = getattr(args, "fold", None)  # eval_bars' cross-validation: the training songs of one fold
     items = [(item, truth) for item, truth in load(args.corpus, args.part)
-             if not args.validation or is_validation(item.origin)][:: args.every][: args.limit]
+             if (not args.validation or is_validation(item.origin))
+             and (fold is None or (not is_validation(item.origin) and training_fold(item.origin, args.folds) == fold))][:: args.every][: args.limit]
     return [(item.id, item.source, args.corpus / item.audio, truth) for item, truth in items]
 
 

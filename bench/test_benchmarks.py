@@ -120,3 +120,59 @@ def test_the_paired_interval_holds_the_mean_difference_and_is_zero_wide_for_a_co
     difference = np.random.default_rng(0).normal(0.05, 0.2, size=(200, 1))
     lo, hi = paired_interval(difference)
     assert lo[0] < difference.mean() < hi[0] and 0.03 < hi[0] - lo[0] < 0.08
+
+
+def test_a_fold_is_the_training_songs_of_that_fold_and_never_a_validation_song(tmp_path: Path) -> None:
+    import argparse
+    from dataclasses import asdict
+
+    sys.path.insert(0, str(BENCH))
+    from eval_beats import _songs
+
+    from music_analyzer.corpus.build import Item
+    from music_analyzer.corpus.split import is_validation, training_fold
+    from music_analyzer.corpus.truth import Truth
+
+    entries = []
+    for k in range(60):
+        origin = f"stdlib/groove{k}"
+        (tmp_path / f"s{k}.json").write_text(json.dumps(Truth(beats=[0.0, 0.5], downbeats=[0.0], beats_per_bar=2).to_dict()))
+        entries.append(asdict(Item(id=f"s{k}", source="mma", origin=origin, part="dev", seed=0, synth="fluidr3", effect="clean",
+                                   audio=f"s{k}.wav", truth=f"s{k}.json")))
+    (tmp_path / "manifest.json").write_text(json.dumps(entries))
+    origins = {e["id"]: e["origin"] for e in entries}
+    chosen = {}
+    for fold in (0, 1):
+        args = argparse.Namespace(corpus=tmp_path, part="dev", validation=False, every=1, limit=None, fold=fold, folds=2)
+        chosen[fold] = {name for name, *_ in _songs(args, tmp_path)}
+        assert chosen[fold] and all(training_fold(origins[n], 2) == fold and not is_validation(origins[n]) for n in chosen[fold])
+    validation = {e["id"] for e in entries if is_validation(e["origin"])}
+    assert validation and chosen[0] | chosen[1] | validation == set(origins) and not chosen[0] & chosen[1]
+
+
+def test_the_bar_comparison_of_a_fold_takes_its_own_beat_network_and_baseline(tmp_path: Path) -> None:
+    from music_analyzer.beat_network import model_paths
+
+    beat, bar = model_paths("beat"), model_paths("bar")
+    refused = {
+        ("--fold", "0", "--baseline", str(bar[0])): "--fold needs --beat-model and --baseline",
+        ("--fold", "0", "--validation", "--beat-model", str(beat[0]), "--baseline", str(bar[0])): "--part dev, without --validation",
+        ("--fold", "2", "--beat-model", str(beat[0]), "--baseline", str(bar[0])): "--folds 2, --fold 2",
+        ("--part", "own", "--beat-model", str(bar[0])): "--beat-model: not a beat network (it has 1 outputs, not 2)",
+        ("--part", "own", "--baseline", str(beat[0])): "--baseline: not a bar network (it has 2 outputs, not 1)",
+    }
+    for arguments, message in refused.items():
+        result = _eval_bars("--corpus", str(tmp_path), *arguments)
+        assert result.returncode == 2 and message in result.stderr and "Traceback" not in result.stderr, (arguments, result.stderr)
+
+    # on a real song: the shipped networks given as --beat-model and --baseline score as the default does
+    common = ("--part", "own", "--limit", "1", "--cache", str(tmp_path / "cache"))
+    default = _eval_bars(*common, "--candidate", f"first={bar[0]}")
+    given = _eval_bars(*common, "--beat-model", ",".join(map(str, beat)), "--baseline", ",".join(map(str, bar)), "--candidate", f"first={bar[0]}")
+    one_member = _eval_bars(*common, "--beat-model", str(beat[1]), "--baseline", ",".join(map(str, bar)))
+    for result in (default, given, one_member):
+        assert result.returncode == 0, result.stderr
+    default_data, given_data = (json.loads(r.stdout.strip().splitlines()[-1]) for r in (default, given))
+    assert given_data["mean"]["baseline"] == default_data["mean"]["shipped"]
+    assert given_data["difference"]["first"] == default_data["difference"]["first"]
+    assert len(list((tmp_path / "cache").glob("*.npz"))) == 2, "another beat network is another cache entry"

@@ -28,7 +28,10 @@ chosen by a hash of each song's source unit, is the validation set that picks th
 Stacking: beat networks trained with ``--folds N --leave-out k`` (k = 0 .. N-1) each miss one fold
 of the training songs; a bar network trained with ``--stack`` (those N networks in fold order)
 reads each training song's frame probabilities from the one that did not learn it, as new songs'
-are at analysis (a beat network is surer of the songs it was trained on).
+are at analysis (a beat network is surer of the songs it was trained on). Cross-validation: bar
+networks trained with ``--folds N --leave-out k --beat-model <the beat network without fold k>``
+are compared on fold k by bench/eval_bars.py --folds N --fold k, several hundred songs a fold
+instead of the 210 validation songs.
 Features come from ``music_analyzer.beat_features`` (numpy, the same function the tracker
 runs), so the training venv needs the workspace on its path (this script adds it). Targets:
 1 on the frame of a beat (bar line), 0.5 on its two neighbours; positive frames weigh
@@ -281,7 +284,8 @@ def main() -> None:
     parser.add_argument("--folds", type=int, default=1, metavar="N",
                         help="split the training songs into N folds by source unit (corpus.split.training_fold)")
     parser.add_argument("--leave-out", type=int, metavar="K",
-                        help="with --network beat and --folds: train without fold K, for the bar network's --stack")
+                        help="with --folds: train without fold K (a beat network for the bar network's --stack; a bar "
+                             "network to be scored on fold K, bench/eval_bars.py --fold K)")
     parser.add_argument("--stack", type=Path, nargs="+", metavar="MODEL",
                         help="with --network bar: N beat networks, the k-th trained with --folds N --leave-out k; each "
                              "training song reads the outputs of the one that did not learn it (the shipped members: none)")
@@ -308,8 +312,9 @@ def main() -> None:
         missing = [str(p) for p in args.stack if not p.is_file()]
         if missing:
             parser.error(f"--stack: no such file {', '.join(missing)}")
-    if args.leave_out is not None and (args.network != "beat" or not 0 <= args.leave_out < args.folds):
-        parser.error(f"--leave-out is for --network beat, a fold from 0 to --folds - 1 ({args.folds - 1}), not {args.leave_out}")
+    if args.leave_out is not None and (args.folds < 2 or not 0 <= args.leave_out < args.folds):
+        parser.error(f"--leave-out takes --folds 2 or more and a fold from 0 to --folds - 1: --folds {args.folds}, "
+                     f"--leave-out {args.leave_out}")
 
     import torch
 
@@ -323,12 +328,12 @@ def main() -> None:
             data.append({"features": z["features"], "beats": np.asarray(truth["beats"]) * FPS,
                          "downbeats": np.asarray(truth["downbeats"]) * FPS, "val": is_validation(truth["origin"]),
                          "fold": training_fold(truth["origin"], args.folds), "stem": truth_path.stem})
+    if args.leave_out is not None:
+        data = [d for d in data if d["val"] or d["fold"] != args.leave_out]
     bar = args.network == "bar"
     beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:
         data = bar_data(data, beat_models, rhythm=args.rhythm, cache_dir=args.cache, fold_models=args.stack)
-    elif args.leave_out is not None:
-        data = [d for d in data if d["val"] or d["fold"] != args.leave_out]
     train = [d for d in data if not d["val"]]
     val = [d for d in data if d["val"]]
     stacked = np.concatenate([d["features"] for d in train], axis=1)

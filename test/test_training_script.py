@@ -126,7 +126,8 @@ def test_training_folds_split_by_source_unit_independently_of_the_validation_set
     (["--network", "beat", "--stack", "a.npz"], "--stack is for --network bar"),
     (["--network", "bar", "--folds", "3", "--stack", "a.npz", "b.npz"], "one beat network a fold: 3 folds, 2 networks"),
     (["--network", "bar", "--stack", "missing0.npz", "missing1.npz"], "no such file missing0.npz, missing1.npz"),
-    (["--network", "beat", "--folds", "2", "--leave-out", "2"], "a fold from 0 to --folds - 1 (1), not 2"),
+    (["--network", "bar", "--folds", "2", "--leave-out", "2"], "--folds 2, --leave-out 2"),
+    (["--network", "beat", "--leave-out", "0"], "--leave-out takes --folds 2 or more"),
 ])
 def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
     import subprocess
