@@ -17,13 +17,17 @@ without them, scripts/train_beat_network.py --folds N --leave-out K), and the ca
 beside --baseline (a bar network trained without them the way the shipped one is) instead of the
 shipped bar network.
 
-    .venv/bin/python bench/eval_bars.py --corpus corpus --folds 2 --fold 0 --beat-model beat0.npz --baseline base0.npz --candidate new=new0.npz
+    .venv/bin/python bench/eval_bars.py --corpus corpus --folds 2 --fold 0 --beat-model beat0.npz --baseline base0.npz --candidate new=new0.npz --json fold0.json
+    .venv/bin/python bench/eval_bars.py --pool fold0.json fold1.json
+
+--pool scores the folds' songs together: one mean and one interval over all of them.
 """
 
 from __future__ import annotations
 
 import argparse
 import hashlib
+import json
 import sys
 import time
 from dataclasses import dataclass
@@ -137,6 +141,48 @@ def paired_interval(difference: np.ndarray, draws: int = DRAWS, seed: int = 0) -
     return np.percentile(means, 2.5, axis=0), np.percentile(means, 97.5, axis=0)
 
 
+def summarise(rows: list[dict], names: list[str], part: str, seconds: float) -> tuple[list[str], dict]:
+    """The table and the result of ``rows`` (one a song, each of ``names`` scored), the first name
+    the reference each other's difference is taken from."""
+    reference = names[0]
+    values = {n: np.array([[r[n][m] for m in METRICS] for r in rows]) for n in names}
+    sources = sorted({r["source"] for r in rows})
+    result: dict = {"benchmark": "bar_evaluation", "part": part, "songs": len(rows), "metrics": list(METRICS), "reference": reference,
+                    "mean": {n: dict(zip(METRICS, np.round(values[n].mean(axis=0), 3).tolist())) for n in names},
+                    "by_source": {s: {n: dict(zip(METRICS, np.round(values[n][[r["source"] == s for r in rows]].mean(axis=0), 3).tolist()))
+                                      for n in names} for s in sources},
+                    "difference": {}, "seconds": round(seconds, 1), "rows": rows}
+    lines = ["| bar network | songs | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
+    for n in names:
+        cells = [f"{v:.3f}" for v in values[n].mean(axis=0)]
+        if n != reference:
+            difference = values[n] - values[reference]
+            lo, hi = paired_interval(difference)
+            result["difference"][n] = {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)]
+                                       for k, m in enumerate(METRICS)}
+            cells = [f"{c} ({d:+.3f} [{a:+.3f}, {b:+.3f}])" for c, d, a, b in zip(cells, difference.mean(axis=0), lo, hi)]
+        lines.append(f"| {n} | {len(rows)} | " + " | ".join(cells) + " |")
+    return lines, result
+
+
+def pooled(parser: argparse.ArgumentParser, paths: list[Path]) -> tuple[list[str], dict]:
+    """The folds' results (each written with --json) as one, the songs of every fold together."""
+    rows: list[dict] = []
+    names: list[str] | None = None
+    for path in paths:
+        try:
+            result = json.loads(path.read_text())
+            found = [result["reference"], *(n for n in result["mean"] if n != result["reference"])]
+            rows += result["rows"]
+        except (OSError, ValueError, KeyError, TypeError) as error:
+            parser.error(f"--pool: {path}: not a result written by eval_bars.py --json ({error})")
+        if names is not None and found != names:
+            parser.error(f"--pool: {path} compares {', '.join(found)}, the files before it {', '.join(names)}: pool the same comparison")
+        names = found
+    assert names is not None
+    return summarise(rows, names, "pooled", 0.0)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--corpus", type=Path, default=Path("corpus"))
@@ -152,7 +198,13 @@ def main() -> None:
     parser.add_argument("--baseline", metavar="FILES", help="the bar network the candidates are compared with (default: the shipped one)")
     parser.add_argument("--cache", type=Path, help="keep each song's beat network pass here")
     parser.add_argument("--json", type=Path, help="also write the result here")
+    parser.add_argument("--pool", type=Path, nargs="+", metavar="JSON",
+                        help="instead of scoring: the results of the folds (--json of each) as one")
     args = parser.parse_args()
+    if args.pool:
+        lines, result = pooled(parser, args.pool)
+        emit(lines, result, args.json)
+        return
     if args.fold is not None:
         if args.part != "dev" or args.validation:
             parser.error("--fold scores training songs of the development part: --part dev, without --validation")
@@ -180,23 +232,7 @@ def main() -> None:
             print(f"{name}: " + " ".join(f"{c.name} {rows[-1][c.name]['downbeat_f']:.2f}" for c in candidates), file=sys.stderr, flush=True)
     if not rows:
         parser.error("no song with beats to score")
-    values = {n: np.array([[r[n][m] for m in METRICS] for r in rows]) for n in names}
-    sources = sorted({r["source"] for r in rows})
-    result: dict = {"benchmark": "bar_evaluation", "part": args.part, "songs": len(rows), "metrics": list(METRICS),
-                    "mean": {n: dict(zip(METRICS, np.round(values[n].mean(axis=0), 3).tolist())) for n in names},
-                    "by_source": {s: {n: dict(zip(METRICS, np.round(values[n][[r["source"] == s for r in rows]].mean(axis=0), 3).tolist()))
-                                      for n in names} for s in sources},
-                    "difference": {}, "seconds": round(time.perf_counter() - started, 1), "rows": rows}
-    lines = ["| bar network | songs | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
-    for n in names:
-        cells = [f"{v:.3f}" for v in values[n].mean(axis=0)]
-        if n != reference.name:
-            difference = values[n] - values[reference.name]
-            lo, hi = paired_interval(difference)
-            result["difference"][n] = {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)]
-                                       for k, m in enumerate(METRICS)}
-            cells = [f"{c} ({d:+.3f} [{a:+.3f}, {b:+.3f}])" for c, d, a, b in zip(cells, difference.mean(axis=0), lo, hi)]
-        lines.append(f"| {n} | {len(rows)} | " + " | ".join(cells) + " |")
+    lines, result = summarise(rows, names, args.part, time.perf_counter() - started)
     emit(lines, result, args.json)
 
 

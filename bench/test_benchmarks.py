@@ -176,3 +176,27 @@ def test_the_bar_comparison_of_a_fold_takes_its_own_beat_network_and_baseline(tm
     assert given_data["mean"]["baseline"] == default_data["mean"]["shipped"]
     assert given_data["difference"]["first"] == default_data["difference"]["first"]
     assert len(list((tmp_path / "cache").glob("*.npz"))) == 2, "another beat network is another cache entry"
+
+
+def test_pooled_folds_are_scored_as_one_set_of_songs(tmp_path: Path) -> None:
+    def fold(songs: int, gain: float, names: tuple[str, str] = ("baseline", "new")) -> dict:
+        rows = [{"song": f"s{k}", "source": "mma", names[0]: {"downbeat_f": 0.5, "meter": 1.0, "starts_on_bars": 0.5},
+                 names[1]: {"downbeat_f": 0.5 + gain, "meter": 1.0, "starts_on_bars": 0.5}} for k in range(songs)]
+        return {"reference": names[0], "mean": {n: {} for n in names}, "rows": rows}
+
+    paths = []
+    for k, (songs, gain) in enumerate([(10, 0.1), (30, -0.1)]):
+        paths.append(tmp_path / f"fold{k}.json")
+        paths[-1].write_text(json.dumps(fold(songs, gain)))
+    result = _eval_bars("--pool", *map(str, paths))
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout.strip().splitlines()[-1])
+    assert data["songs"] == 40 and data["reference"] == "baseline"
+    assert data["difference"]["new"]["downbeat_f"][0] == -0.05, "each song counts once, whichever fold it is in"
+    (tmp_path / "other.json").write_text(json.dumps(fold(5, 0.0, ("baseline", "other"))))
+    (tmp_path / "broken.json").write_text("{")
+    mismatched = _eval_bars("--pool", str(paths[0]), str(tmp_path / "other.json"))
+    assert mismatched.returncode == 2 and "compares baseline, other, the files before it baseline, new" in mismatched.stderr
+    broken = _eval_bars("--pool", str(tmp_path / "broken.json"))
+    assert broken.returncode == 2 and f"--pool: {tmp_path / 'broken.json'}: not a result written by eval_bars.py --json" in broken.stderr
+    assert "Traceback" not in mismatched.stderr + broken.stderr
