@@ -42,10 +42,11 @@ from report import emit  # noqa: E402
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.bar_features import reads_rhythm  # noqa: E402
-from music_analyzer.beat_features import FPS, beat_features  # noqa: E402
+from music_analyzer.beat_features import FPS  # noqa: E402
 from music_analyzer.beat_network import BeatNetwork, Ensemble, load_network, model_paths  # noqa: E402
 from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
+from music_analyzer.corpus.split import fold_error  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.dbn import BarDecoder  # noqa: E402
 
@@ -99,24 +100,28 @@ def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
     return Candidate(name, parse_members(parser, f"--candidate {name}", files, outputs=1))
 
 
-def tracked(path: Path, cache: Path | None, beat_model: list[Path] | None = None) -> tuple[Activations, np.ndarray]:
-    """The beat network's (the shipped one, or ``beat_model``'s members) activations of the song at
-    ``path`` and the beats found in them."""
+@dataclass(frozen=True)
+class Tracker:
+    """The beat network the songs are tracked with (None: the shipped one) and the name its
+    activations are cached under."""
+    network: Ensemble | None
+    made_by: str
+
+    @classmethod
+    def of(cls, network: Ensemble | None, paths: list[Path]) -> Tracker:
+        return cls(network, hashlib.sha1(b"".join(p.read_bytes() for p in paths)).hexdigest()[:12])
+
+
+def tracked(path: Path, cache: Path | None, tracker: Tracker) -> tuple[Activations, np.ndarray]:
+    """The tracker's beat network's activations of the song at ``path`` and the beats found in them."""
     stored = None
     if cache is not None:
-        made_by = hashlib.sha1(b"".join(p.read_bytes() for p in beat_model or model_paths("beat"))).hexdigest()[:12]
-        stored = cache / f"{path.stem}.{made_by}.npz"
+        stored = cache / f"{path.stem}.{tracker.made_by}.npz"
         if stored.is_file():
             with np.load(stored) as z:
                 act = Activations(beat=z["beat"], downbeat=z["downbeat"], level_db=z["level_db"], features=z["features"])
                 return act, z["frames"]
-    y = load_audio(path, ANALYSIS_SR)
-    if beat_model is None:
-        act = activations(y, ANALYSIS_SR)
-    else:
-        features = beat_features(y, ANALYSIS_SR)
-        beat, downbeat = Ensemble.load(beat_model).activations(features.values)
-        act = Activations(beat=beat, downbeat=downbeat, level_db=features.level_db, features=features.values)
+    act = activations(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, network=tracker.network)
     frames = beat_frames(act)
     if stored is not None:
         cache.mkdir(parents=True, exist_ok=True)
@@ -208,13 +213,12 @@ def main() -> None:
     if args.fold is not None:
         if args.part != "dev" or args.validation:
             parser.error("--fold scores training songs of the development part: --part dev, without --validation")
-        if args.folds < 2 or not 0 <= args.fold < args.folds:
-            parser.error(f"--fold takes --folds 2 or more and a fold from 0 to --folds - 1: --folds {args.folds}, --fold {args.fold}")
+        if error := fold_error("--fold", args.fold, args.folds):
+            parser.error(error)
         if args.beat_model is None or args.baseline is None:
             parser.error("--fold needs --beat-model and --baseline trained without that fold: the shipped ones learnt its songs")
-    beat_model = [Path(f) for f in args.beat_model.split(",")] if args.beat_model else None
-    if args.beat_model:
-        parse_members(parser, "--beat-model", args.beat_model, outputs=2)
+    tracker = (Tracker.of(parse_members(parser, "--beat-model", args.beat_model, outputs=2), [Path(f) for f in args.beat_model.split(",")])
+               if args.beat_model else Tracker.of(None, model_paths("beat")))
     reference = (Candidate(BASELINE, parse_members(parser, "--baseline", args.baseline, outputs=1)) if args.baseline
                  else Candidate(SHIPPED, load_network("bar")))
     candidates = [reference, *(parse_candidate(parser, c) for c in args.candidate)]
@@ -225,7 +229,7 @@ def main() -> None:
     started = time.perf_counter()
     with corpus_songs(parser, args) as songs:
         for name, source, path, truth in songs:
-            act, frames = tracked(path, args.cache, beat_model)
+            act, frames = tracked(path, args.cache, tracker)
             if truth.beats.size < 2 or frames.size < 2:
                 continue
             rows.append({"song": name, "source": source, **{c.name: bar_scores(c.network, act, frames, truth) for c in candidates}})

@@ -65,7 +65,7 @@ from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS  # noqa: E402
 from music_analyzer.beat_features import FPS, N_FEATURES, N_MELS, beat_features  # noqa: E402
 from music_analyzer.beat_network import model_paths  # noqa: E402
-from music_analyzer.corpus.split import is_validation, training_fold  # noqa: E402
+from music_analyzer.corpus.split import fold_error, is_validation, training_fold  # noqa: E402
 
 CHANNELS, KERNEL, BLOCKS = 32, 5, 10
 CHUNK = 1500  # frames (30 s)
@@ -312,9 +312,8 @@ def main() -> None:
         missing = [str(p) for p in args.stack if not p.is_file()]
         if missing:
             parser.error(f"--stack: no such file {', '.join(missing)}")
-    if args.leave_out is not None and (args.folds < 2 or not 0 <= args.leave_out < args.folds):
-        parser.error(f"--leave-out takes --folds 2 or more and a fold from 0 to --folds - 1: --folds {args.folds}, "
-                     f"--leave-out {args.leave_out}")
+    if args.leave_out is not None and (error := fold_error("--leave-out", args.leave_out, args.folds)):
+        parser.error(error)
 
     import torch
 

@@ -55,7 +55,7 @@ class Activations:
     features: np.ndarray  # (N_FEATURES, frames): what the network heard (the bar features read it)
 
 
-def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None) -> Activations:
+def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None) -> Activations:
     """The beat and bar-line networks' probabilities for mono audio ``y``.
 
     Parameters
@@ -66,6 +66,8 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None) ->
         Sample rate of ``y`` in Hz (resampled to 22 050 Hz when different).
     features : BeatFeatures, optional
         Precomputed ``beat_features(y, sr)``, to share between calls.
+    network : Ensemble, optional
+        Other members than the shipped beat network's.
 
     Returns
     -------
@@ -74,7 +76,7 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None) ->
         level (dB) and the features the network read.
     """
     features = beat_features(y, sr) if features is None else features
-    out = load_network("beat").activations(features.values)
+    out = (network or load_network("beat")).activations(features.values)
     return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values)
 
 

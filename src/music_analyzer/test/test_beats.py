@@ -148,3 +148,17 @@ def test_a_fast_swing_and_a_hymn_get_their_beats(song: str, tmp_path: Path) -> N
     organ with few onsets), rendered as the corpus renders them: beats, and at least two segments."""
     result, analysis = _analysed("heldout", lambda i: i.id == song, tmp_path, fast_only=False)
     assert len(analysis.segments) >= 2 and result["amlt"] >= 0.9, result  # type: ignore[attr-defined]
+
+
+def test_activations_read_the_beat_network_they_are_given() -> None:
+    from music_analyzer.beat_features import beat_features
+    from music_analyzer.beat_network import Ensemble, model_paths
+    from music_analyzer.beats import activations
+
+    y = click_track(8.0, 120.0)
+    features = beat_features(y, ANALYSIS_SR)
+    shipped = activations(y, ANALYSIS_SR, features)
+    first = Ensemble.load(model_paths("beat")[:1])
+    alone = activations(y, ANALYSIS_SR, features, network=first)
+    np.testing.assert_array_equal(alone.beat, first.activations(features.values)[0])
+    assert not np.array_equal(alone.beat, shipped.beat), "one member is not the ensemble"

@@ -27,6 +27,14 @@ def training_fold(origin: str, folds: int) -> int:
     return int(hashlib.sha1(origin.encode()).hexdigest()[8:16], 16) % folds
 
 
+def fold_error(option: str, fold: int, folds: int) -> str | None:
+    """What is wrong with ``option`` naming fold ``fold`` of ``folds`` (None: nothing): leaving out
+    or scoring one fold takes two folds or more."""
+    if folds >= 2 and 0 <= fold < folds:
+        return None
+    return f"{option} takes --folds 2 or more and a fold from 0 to --folds - 1: --folds {folds}, {option} {fold}"
+
+
 def split(units: Iterable[str], strata: dict[str, str] | None = None) -> dict[str, str]:
     """Each unit's part: within each stratum, units in hash order, every ~1/HELDOUT_SHARE-th held out
     (the first of a stratum too, so that a rare meter is on both sides when it has two units)."""
