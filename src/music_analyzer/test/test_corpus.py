@@ -149,3 +149,10 @@ def test_songs_whose_names_hold_a_dot_get_files_of_their_own(tmp_path: Path) -> 
         assert (tmp_path / b.audio).is_file()
     kept = sorted(Path(name).name for b in built for name in (b.audio, b.truth))
     assert sorted(p.name for p in (tmp_path / "dev").iterdir()) == kept, "no intermediate file is left"
+
+
+def test_a_song_mma_cannot_render_is_reported_and_leaves_no_file(tmp_path: Path) -> None:
+    item = next(i for i in plan("dev", fast_only=True) if i.id == "mma-stdlib-none-0")  # a groove file with no sequence
+    with pytest.raises(RuntimeError, match="mma failed on the chart of stdlib/none"):
+        make(item, tmp_path)
+    assert list((tmp_path / "dev").iterdir()) == [], "no chart or MIDI file is left behind"
