@@ -17,6 +17,16 @@ def run(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "dance.cli", *args], capture_output=True, text=True, timeout=300)
 
 
+def run_alone(*args: str) -> tuple[subprocess.CompletedProcess, list[str]]:
+    """``run`` in a session of its own, and the processes left in that session once it has exited
+    (its own children only: other runs of dance on the machine are not its leftovers)."""
+    with subprocess.Popen([sys.executable, "-m", "dance.cli", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                          text=True, start_new_session=True) as process:
+        stdout, stderr = process.communicate(timeout=300)
+    left = subprocess.run(["pgrep", "-s", str(process.pid)], capture_output=True, text=True).stdout.split()
+    return subprocess.CompletedProcess(process.args, process.returncode, stdout, stderr), left
+
+
 def test_calibration_brings_the_beat_offsets_within_target(tmp_path: Path) -> None:
     config = tmp_path / "music_player.yaml"
     shutil.copy(CONFIG_FILE, config)
@@ -63,9 +73,8 @@ def test_bad_input_end_to_end_is_one_line_and_leaves_nothing_running(tmp_path: P
         (("calibrate", str(SONG), "--write", str(tmp_path / "absent.yaml")), "absent.yaml"),
     ]
     for args, expected in cases:
-        result = run(*args)
+        result, leftover = run_alone(*args)
         assert result.returncode == 1, (args, result.stderr)
         assert "Traceback" not in result.stderr and expected in result.stderr, (args, result.stderr)
         assert len(result.stderr.strip().splitlines()) == 1, result.stderr
-    leftover = subprocess.run(["pgrep", "-f", "dance.cli"], capture_output=True, text=True).stdout.split()
-    assert not leftover, "no dance process left running"
+        assert not leftover, (args, "no process it started is left running")
