@@ -13,15 +13,18 @@ from dance.calibration import CONFIG_FILE, read_latency_offset
 SONG = Path(__file__).resolve().parents[1] / "dance" / "songs" / "default.ogg"
 
 
+def dance(*args: str) -> list[str]:
+    return [sys.executable, "-m", "dance.cli", *args]
+
+
 def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "dance.cli", *args], capture_output=True, text=True, timeout=300)
+    return subprocess.run(dance(*args), capture_output=True, text=True, timeout=300)
 
 
 def run_alone(*args: str) -> tuple[subprocess.CompletedProcess, list[str]]:
     """``run`` in a session of its own, and the processes left in that session once it has exited
     (its own children only: other runs of dance on the machine are not its leftovers)."""
-    with subprocess.Popen([sys.executable, "-m", "dance.cli", *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          text=True, start_new_session=True) as process:
+    with subprocess.Popen(dance(*args), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True) as process:
         stdout, stderr = process.communicate(timeout=300)
     left = subprocess.run(["pgrep", "-s", str(process.pid)], capture_output=True, text=True).stdout.split()
     return subprocess.CompletedProcess(process.args, process.returncode, stdout, stderr), left

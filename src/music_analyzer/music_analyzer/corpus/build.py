@@ -124,17 +124,11 @@ def _crop(audio: np.ndarray, truth: Truth, rng: random.Random, sr: int) -> tuple
     return audio[first:], truth.within(first / sr, audio.size / sr + 1.0)
 
 
-def make(item: Item, folder: Path) -> Item:
-    """Render one item into ``folder`` (skipped when its files exist); returns it with its paths."""
-    stem = folder / item.part / item.id
-    truth_path = render.with_extension(stem, ".json")
-    existing = [p for p in (render.with_extension(stem, ".wav"), render.with_extension(stem, ".mp3")) if p.is_file()]
-    if truth_path.is_file() and existing:
-        data = json.loads(truth_path.read_text())
-        return Item(**{**asdict(item), "audio": str(existing[0].relative_to(folder)), "truth": str(truth_path.relative_to(folder)),
-                       "meter": data.get("meter", item.meter), "beats_per_bar": data["beats_per_bar"]})
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    rng = random.Random(item.seed)
+INTERMEDIATES = (".mid", ".mma", ".render.wav")  # what the renderers write beside a song: MIDI, MMA's chart, the synthesiser's audio
+
+
+def _sound(item: Item, stem: Path, rng: random.Random) -> tuple[np.ndarray, Truth, str]:
+    """The item's audio at render.SR before cropping and degrading, its truth and its meter."""
     meter = item.meter
     if item.source == "mma":
         groove = next(g for g in mma.catalog() if g.name == item.origin)
@@ -157,11 +151,26 @@ def make(item: Item, folder: Path) -> Item:
         truth = Truth(beats=np.zeros(0), downbeats=np.zeros(0), beats_per_bar=0)
         meter = "none"
     else:
-        rendered = render.with_extension(stem, ".render.wav")
-        audio = render.synthesize(midi_source, rendered, item.synth)  # type: ignore[arg-type]
-        rendered.unlink()
-    render.with_extension(stem, ".mid").unlink(missing_ok=True)
-    render.with_extension(stem, ".mma").unlink(missing_ok=True)
+        audio = render.synthesize(midi_source, render.with_extension(stem, ".render.wav"), item.synth)  # type: ignore[arg-type]
+    return audio, truth, meter
+
+
+def make(item: Item, folder: Path) -> Item:
+    """Render one item into ``folder`` (skipped when its files exist); returns it with its paths."""
+    stem = folder / item.part / item.id
+    truth_path = render.with_extension(stem, ".json")
+    existing = [p for p in (render.with_extension(stem, ".wav"), render.with_extension(stem, ".mp3")) if p.is_file()]
+    if truth_path.is_file() and existing:
+        data = json.loads(truth_path.read_text())
+        return Item(**{**asdict(item), "audio": str(existing[0].relative_to(folder)), "truth": str(truth_path.relative_to(folder)),
+                       "meter": data.get("meter", item.meter), "beats_per_bar": data["beats_per_bar"]})
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    rng = random.Random(item.seed)
+    try:
+        audio, truth, meter = _sound(item, stem, rng)
+    finally:  # a song leaves only its audio and truth, whether its rendering succeeds or fails
+        for intermediate in INTERMEDIATES:
+            render.with_extension(stem, intermediate).unlink(missing_ok=True)
     if item.source != "nobeat":
         audio, truth = _crop(audio, truth, rng, render.SR)
     end = audio.size / render.SR

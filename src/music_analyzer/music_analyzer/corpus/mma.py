@@ -214,8 +214,6 @@ def render_midi(song: MmaSong, midi_path: Path) -> Truth:
     chart.write_text(song.chart)
     result = subprocess.run([mma, str(chart), "-f", str(midi_path)], capture_output=True, text=True, check=False)
     if result.returncode != 0 or not midi_path.is_file():
-        chart.unlink()  # a failed song leaves nothing in the corpus folder
-        midi_path.unlink(missing_ok=True)
         raise RuntimeError(f"mma failed on the chart of {song.groove.name}: {result.stdout[-300:]} {result.stderr[-300:]}")
     midi = pretty_midi.PrettyMIDI(str(midi_path))
     groove = song.groove
