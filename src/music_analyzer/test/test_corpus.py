@@ -103,6 +103,33 @@ def test_folk_beats_stay_on_one_grid_through_a_repeat_with_a_pickup() -> None:
     assert np.allclose(np.diff(truth.downbeats), 2 * intervals[0]), "a bar line every two beats, the short bars' included"
 
 
+def test_a_repeat_that_plays_its_pickup_again_keeps_the_beats_on_one_grid() -> None:
+    """Arkansas Traveller (Ryan's Mammoth Collection, 2/4): each section starts with a half-beat
+    pickup and ends in a full bar, and music21's expanded repeat plays the pickup again after it.
+    A player plays the pickup over the last half beat of that bar: the beats stay one grid."""
+    path = next(p for p in folk.tune_paths() if p.name == "ArkansasTravellerReel.abc")
+    tune = folk.read_tunes(path)[0]
+    assert [b[1] for b in tune.bars[1:-1]] == [2.0] * (len(tune.bars) - 2), "every bar but the first pickup and the last is whole"
+    _, truth = folk.to_midi(tune, random.Random(0))
+    intervals = np.diff(truth.beats)
+    assert np.allclose(intervals, intervals[0]), "one beat every quarter note, none cut short"
+    assert np.allclose(np.diff(truth.downbeats), 2 * intervals[0])
+
+
+def test_short_bars_between_whole_ones_are_made_whole_as_a_player_would() -> None:
+    """A 2/4 tune (a bar is two quarter notes): a section ending in a bar of one and a half beats
+    whose pickup the repeat leaves out gets the half beat as a rest; a pickup played again after
+    a full bar takes the end of that bar; the first pickup and the last short bar stay."""
+    bars = [(0.0, 0.5, 0), (0.5, 2.0, 2), (2.5, 1.5, 2), (4.0, 2.0, 2), (6.0, 0.5, 0), (6.5, 2.0, 2), (8.5, 1.0, 1)]
+    notes = [(0.0, 0.5, 60), (0.5, 2.0, 62), (2.5, 1.5, 64), (4.0, 1.0, 65), (5.0, 1.0, 67), (6.0, 0.5, 69), (6.5, 2.0, 71), (8.5, 1.0, 72)]
+    played_bars, played_notes = folk.as_played(bars, notes, bar_length=2.0, beat_length=1.0)
+    assert played_bars == [(0.0, 0.5, 0), (0.5, 2.0, 2), (2.5, 2.0, 2), (4.5, 2.0, 2), (6.5, 2.0, 2), (8.5, 1.0, 1)]
+    assert played_notes == [(0.0, 0.5, 60), (0.5, 2.0, 62), (2.5, 1.5, 64), (4.5, 1.0, 65), (5.5, 0.5, 67), (6.0, 0.5, 69),
+                            (6.5, 2.0, 71), (8.5, 1.0, 72)], "a rest after the short bar; the pickup over the end of the bar before it"
+    whole = [(0.0, 1.0, 1), (1.0, 3.0, 2), (4.0, 2.5, 2), (6.5, 0.5, 0), (7.0, 3.0, 2), (10.0, 3.0, 2)]
+    assert folk.as_played(whole, notes, bar_length=3.0, beat_length=1.5) == (whole, notes), "short bars that add up to whole ones stay"
+
+
 def test_blupi_excerpt_starts_off_the_bar_line_with_its_truth() -> None:
     midi, truth = blupi.excerpt(blupi.songs()[0], random.Random(1), seconds=20.0)
     assert truth.beats[0] >= 0 and truth.beats[-1] < 20.0

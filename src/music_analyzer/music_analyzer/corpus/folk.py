@@ -3,8 +3,9 @@ O'Neill's Music of Ireland (1850), the Nottingham folk-music database and the Es
 collection. Jigs in 6/8, slip jigs in 9/8, reels and hornpipes in 2/4 and 2/2, waltzes in 3/4:
 melodies alone, with no drums and no chords, the hard case for a beat tracker.
 
-A tune is read from its ABC or kern source, its repeats expanded, and written as MIDI at a
-tempo drawn for its meter; the truth is its bar lines and the notated beat grid.
+A tune is read from its ABC or kern source, its repeats expanded as a player takes them, and
+written as MIDI at a tempo drawn for its meter; the truth is its bar lines and the notated beat
+grid.
 """
 
 from __future__ import annotations
@@ -23,14 +24,18 @@ PROGRAMS = (40, 73, 21, 0, 78, 46, 24, 71, 105, 22, 68, 41, 110, 11)  # fiddle, 
 MIN_BARS, MAX_BARS = 12, 64
 
 
+Bar = tuple[float, float, int]  # (offset, duration, notated beats), in quarter notes
+Note = tuple[float, float, int]  # (offset, duration, MIDI pitch), in quarter notes
+
+
 @dataclass(frozen=True)
 class Tune:
     """One tune of a collection: ``origin`` names the file and its index in it."""
 
     origin: str
     collection: str
-    notes: tuple[tuple[float, float, int], ...]  # (offset, duration, MIDI pitch), in quarter notes
-    bars: tuple[tuple[float, float, int], ...]  # (offset, duration, notated beats) of every bar, in quarter notes
+    notes: tuple[Note, ...]
+    bars: tuple[Bar, ...]  # every bar
     beat_length: float  # quarter notes in one notated beat
     beats_per_bar: int
     meter: str
@@ -51,6 +56,58 @@ def _beat_length(numerator: int, denominator: int) -> tuple[float, int] | None:
     if denominator == 2 and numerator in (2, 3, 4):
         return 2.0, numerator
     return None
+
+
+def as_played(bars: list[Bar], notes: list[Note], bar_length: float, beat_length: float) -> tuple[list[Bar], list[Note]]:
+    """The tune with its repeats as a player takes them. Expanded by music21, a section's repeat
+    may leave out the pickup that completes its short last bar, or play the pickup again after a
+    full last bar: the bar lines after it then move off the grid of the bars before (a beat cut
+    short, about one tune in eight). A stretch of short bars between two full bars that does not
+    add up to whole bars is made whole: the time it lacks is a rest at its end, the time it has
+    over is taken from just before its last bar (the pickup played over the end of the bar before
+    it). The tune's first and last bars stay as written."""
+    bars, notes = list(bars), list(notes)
+
+    def full(bar: Bar) -> bool:
+        return abs(bar[1] - bar_length) < 1e-6
+
+    runs, k = [], 0
+    while k < len(bars):
+        if full(bars[k]):
+            k += 1
+            continue
+        end = k
+        while end + 1 < len(bars) and not full(bars[end + 1]):
+            end += 1
+        if k > 0 and end < len(bars) - 1:
+            runs.append((k, end))
+        k = end + 1
+    for first, last in reversed(runs):  # each edit moves only what comes after it
+        total = sum(b[1] for b in bars[first: last + 1])
+        over = total % bar_length
+        if over < 1e-6 or bar_length - over < 1e-6:
+            continue
+        start = bars[first][0]
+        if over < bar_length / 2:
+            cut_to, cut_from = bars[last][0] - over, bars[last][0]
+            kept = []
+            for offset, duration, pitch in notes:
+                if offset >= cut_from:
+                    kept.append((offset - over, duration, pitch))
+                elif offset < cut_to:
+                    kept.append((offset, min(duration, cut_to - offset), pitch))
+            notes = kept
+            start = start - over if start >= cut_from else min(start, cut_to)
+            shift, whole = -over, total - over
+        else:
+            at = bars[last][0] + bars[last][1]
+            notes = [(o + (bar_length - over) if o >= at else o, d, p) for o, d, p in notes]
+            shift, whole = bar_length - over, total + bar_length - over
+        count = int(round(whole / bar_length))
+        beats = int(round(bar_length / beat_length))
+        bars = bars[:first] + [(start + bar_length * n, bar_length, beats) for n in range(count)] + \
+            [(o + shift, d, b) for o, d, b in bars[last + 1:]]
+    return bars, notes
 
 
 def read_tunes(path: Path, limit: int = 8) -> list[Tune]:
@@ -89,6 +146,7 @@ def read_tunes(path: Path, limit: int = 8) -> list[Tune]:
             for element in measure.notesAndRests:
                 if isinstance(element, note.Note) and element.duration.quarterLength > 0:
                     notes.append((offset + float(element.offset), float(element.duration.quarterLength), int(element.pitch.midi)))
+        bars, notes = as_played(bars, notes, bar_length, grid[0])
         full = [b for b in bars if abs(b[1] - bar_length) < 1e-6]
         if len(full) < MIN_BARS or len(notes) < 16:
             continue
