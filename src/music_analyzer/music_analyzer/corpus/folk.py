@@ -62,7 +62,7 @@ def as_played(bars: list[Bar], notes: list[Note], bar_length: float, beat_length
     """The tune with its repeats as a player takes them. Expanded by music21, a section's repeat
     may leave out the pickup that completes its short last bar, or play the pickup again after a
     full last bar: the bar lines after it then move off the grid of the bars before (a beat cut
-    short, about one tune in eight). A stretch of short bars between two full bars that does not
+    short, about one tune in seven). A stretch of short bars between two full bars that does not
     add up to whole bars is made whole: the time it lacks is a rest at its end, the time it has
     over is taken from just before its last bar (the pickup played over the end of the bar before
     it). The tune's first and last bars stay as written."""
