@@ -58,6 +58,10 @@ def _beat_length(numerator: int, denominator: int) -> tuple[float, int] | None:
     return None
 
 
+def _is_whole(bar: Bar, bar_length: float) -> bool:
+    return abs(bar[1] - bar_length) < 1e-6
+
+
 def as_played(bars: list[Bar], notes: list[Note], bar_length: float, beat_length: float) -> tuple[list[Bar], list[Note]]:
     """The tune with its repeats as a player takes them. Expanded by music21, a section's repeat
     may leave out the pickup that completes its short last bar, or play the pickup again after a
@@ -67,17 +71,15 @@ def as_played(bars: list[Bar], notes: list[Note], bar_length: float, beat_length
     over is taken from just before its last bar (the pickup played over the end of the bar before
     it). The tune's first and last bars stay as written."""
     bars, notes = list(bars), list(notes)
-
-    def full(bar: Bar) -> bool:
-        return abs(bar[1] - bar_length) < 1e-6
+    beats = int(round(bar_length / beat_length))
 
     runs, k = [], 0
     while k < len(bars):
-        if full(bars[k]):
+        if _is_whole(bars[k], bar_length):
             k += 1
             continue
         end = k
-        while end + 1 < len(bars) and not full(bars[end + 1]):
+        while end + 1 < len(bars) and not _is_whole(bars[end + 1], bar_length):
             end += 1
         if k > 0 and end < len(bars) - 1:
             runs.append((k, end))
@@ -104,7 +106,6 @@ def as_played(bars: list[Bar], notes: list[Note], bar_length: float, beat_length
             notes = [(o + (bar_length - over) if o >= at else o, d, p) for o, d, p in notes]
             shift, whole = bar_length - over, total + bar_length - over
         count = int(round(whole / bar_length))
-        beats = int(round(bar_length / beat_length))
         bars = bars[:first] + [(start + bar_length * n, bar_length, beats) for n in range(count)] + \
             [(o + shift, d, b) for o, d, b in bars[last + 1:]]
     return bars, notes
@@ -147,7 +148,7 @@ def read_tunes(path: Path, limit: int = 8) -> list[Tune]:
                 if isinstance(element, note.Note) and element.duration.quarterLength > 0:
                     notes.append((offset + float(element.offset), float(element.duration.quarterLength), int(element.pitch.midi)))
         bars, notes = as_played(bars, notes, bar_length, grid[0])
-        full = [b for b in bars if abs(b[1] - bar_length) < 1e-6]
+        full = [b for b in bars if _is_whole(b, bar_length)]
         if len(full) < MIN_BARS or len(notes) < 16:
             continue
         tunes.append(Tune(origin=f"{collection}/{path.name}#{index}", collection=collection, notes=tuple(notes),
