@@ -325,6 +325,10 @@ def cmd_live(args: argparse.Namespace) -> int:
     print(f"{audio.name}: fell {report['fell']}, {report['predicted_beats']} beats predicted"
           + (f", lead median {lead['median']:.0f} ms (min {lead['min']:.0f} ms)" if lead["median"] is not None else "")
           + f", {report['bars_heard']} bars heard, clips: {', '.join(report['clips']) or 'none'}")
+    if report["min_margin_ms"] is not None and report["min_margin_ms"] < 0:
+        print(f"warning: the listener fell up to {report['max_lag_ms']:.0f} ms behind the music and beats reached"
+              " the choreographer after they were due (skipped): this machine is too slow for live mode",
+              file=sys.stderr)
     truth = report["reference"]
     if truth is not None:
         motion = (truth.get("motion_offset_ms") or {}).get("median")

@@ -11,6 +11,7 @@ played (a file's time zero).
 
 from __future__ import annotations
 
+import math
 import queue
 import threading
 from dataclasses import dataclass, field
@@ -48,6 +49,8 @@ class LiveRun:
     faults: list[str] = field(default_factory=list)
     fell: bool = False
     late_blocks: int = 0  # blocks the worker took longer than their own duration to handle
+    max_lag_s: float = 0.0  # the most the worker fell behind the music: a block's last sample to its handling's end
+    min_margin_s: float = math.inf  # the least time from a beat reaching the choreographer to the beat itself
     choices: list[tuple[float, str]] = field(default_factory=list)  # (bar line, clip) in music time
     input_error: str = ""
     heard: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.float32))  # with keep_audio: the samples, at SR
@@ -91,8 +94,10 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
                 stream_start = clock.start_of(samples.size, stamp)
                 for event in tracker.push(samples):
                     _handle(event, stream_start)
-                if backend.now() - begun > samples.size / SR:
+                done = backend.now()
+                if done - begun > samples.size / SR:
                     run.late_blocks += 1
+                run.max_lag_s = max(run.max_lag_s, done - stamp - samples.size / SR)
         except Exception as error:  # noqa: BLE001 - the dance stops safely and says why
             run.faults.append(f"live tracking stopped: {type(error).__name__}: {error}")
             audio.stop()
@@ -105,6 +110,8 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
             return
         run.predictions.append(_shifted(event, stream_start - run.start))
         now = backend.now()
+        if event.has_beat:
+            run.min_margin_s = min(run.min_margin_s, event.time + stream_start + latency_offset - now)
         with lock:
             current = executor.command
         trajectory = choreographer.on_beat(event.time + stream_start + latency_offset, event.index, event.bar_position,
@@ -180,6 +187,8 @@ def live_report(run: LiveRun, library: MotionLibrary, reference: np.ndarray | No
     commanded = motion_beat_times(run.times, run.commanded, library.kinematics) if run.times.size > 1 else np.zeros(0)
     report: dict[str, Any] = {
         "input": run.input_name, "fell": run.fell, "faults": run.faults, "late_blocks": run.late_blocks,
+        "max_lag_ms": run.max_lag_s * 1000,
+        "min_margin_ms": run.min_margin_s * 1000 if math.isfinite(run.min_margin_s) else None,
         "input_error": run.input_error,
         "predicted_beats": int(predicted.size),
         "lead_ms": {"median": float(np.median(leads) * 1000) if leads.size else None,

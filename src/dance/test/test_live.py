@@ -61,7 +61,10 @@ def test_it_dances_on_the_beat_and_rests_in_the_stop(stopped_song: tuple[Path, n
         backend.close()
     assert not run.fell, run.faults
     assert not [f for f in run.faults if " slid " not in f], run.faults  # a sole may slide up to the library's bound
-    assert run.late_blocks == 0 or run.late_blocks < 0.05 * audio.duration * SR / 1024
+    # a block may take longer than its own duration to handle (a bar's analysis): what must hold is that
+    # the worker catches up, so that every beat reaches the choreographer before its command is due
+    assert run.min_margin_s > 0.0, (run.min_margin_s, run.max_lag_s, run.late_blocks)
+    assert run.max_lag_s < 0.5, (run.max_lag_s, run.late_blocks)
 
     beats = [p for p in final_predictions(run.predictions) if p.has_beat]
     predicted = np.array([p.time for p in beats])

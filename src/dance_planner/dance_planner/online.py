@@ -259,6 +259,8 @@ class OnlineChoreographer:
                 self.choices.append((line, self.pieces(self.meter)[0][self.bar_piece[b]].clip.name))
         start = now + LEAD_IN
         knots = self._knots(time, bar, bar_position, period, start)
+        if knots[-1].time < start + 2.0 / self.rate_hz:  # heard too late to dance: the running trajectory stands
+            return None
         return self._trajectory(knots, start, current, fade_in=not self.dancing)
 
     def _knots(self, time: float, bar: int, position: int, period: float, start: float) -> list[Knot]:

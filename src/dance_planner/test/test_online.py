@@ -72,6 +72,22 @@ def test_a_tempo_change_retimes_the_rest_of_the_bar(library: MotionLibrary) -> N
     assert np.allclose(gaps, 60 / 116.0)
 
 
+def test_a_beat_heard_after_its_bars_are_over_changes_nothing_and_the_dance_goes_on(library: MotionLibrary) -> None:
+    robot = library.robot
+    choreographer = OnlineChoreographer(library.entries, robot)
+    executor = TrajectoryExecutor(robot.joints, 100.0, initial=robot.joints.rest)
+    _dance(choreographer, executor, 112.0, 6)
+    period = 60 / 112
+    beat = 1.0 + 6 * period
+    # the listener fell behind: the prediction reaches the choreographer three bars after its beat
+    assert choreographer.on_beat(beat, 6, 2, 4, 112.0, True, beat + 12 * period, executor.command) is None
+    assert choreographer.dancing
+    now = beat + 12 * period + 0.3
+    again = choreographer.on_beat(now + 0.3, 19, 3, 4, 112.0, True, now, executor.command)
+    assert again is not None
+    executor.submit(again, now)
+
+
 def test_a_lost_beat_brings_the_robot_to_rest_within_two_bars(library: MotionLibrary) -> None:
     robot = library.robot
     choreographer = OnlineChoreographer(library.entries, robot)
