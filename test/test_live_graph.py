@@ -59,3 +59,38 @@ def test_a_missing_sound_device_is_one_line_and_the_node_stays_up(ros_graph: Any
     assert len(errors) == 1 and "no such sound card" in errors[0], log
     assert "Traceback" not in log
     assert ros_graph.alive() == {"music_listener": True}
+
+
+def test_beat_predictions_that_arrive_after_their_beat_are_reported_and_the_planner_dances_on(
+        ros_graph: Any, ros_node: Any) -> None:
+    from trajectory_msgs.msg import JointTrajectory
+
+    from dance_interfaces.msg import BeatPrediction
+
+    trajectories: list[JointTrajectory] = []
+    ros_node.create_subscription(JointTrajectory, "/dance_controller/joint_trajectory", trajectories.append, 10)
+    publisher = ros_node.create_publisher(BeatPrediction, "/music/beat_prediction", 10)
+    ros_graph.start(select(["motion_library", "online_planner"], live=True), {"live": "true"})
+    assert wait_for(ros_node, lambda: "ready:" in ros_graph.log("online_planner"), 60.0), ros_graph.log("online_planner")
+    period = 60.0 / 112.0
+
+    def predict(index: int, at: float) -> None:
+        now = ros_node.get_clock().now()
+        msg = BeatPrediction(index=index, bar_position=index % 4, beats_per_bar=4, tempo_bpm=112.0, confidence=0.9,
+                             has_beat=True, issued=now.to_msg())
+        msg.header.stamp = Time(nanoseconds=now.nanoseconds + int(at * 1e9)).to_msg()
+        publisher.publish(msg)
+
+    # a listener that fell behind: each beat heard three bars after it sounded
+    for i in range(4):
+        predict(i, -12 * period + i * period)
+        wait_for(ros_node, lambda: False, 0.05)
+    assert wait_for(ros_node, lambda: "after its beat" in ros_graph.log("online_planner"), 10.0), ros_graph.log("online_planner")
+    assert not trajectories, "a beat already past moves nothing"
+    for i in range(4, 8):  # caught up: beats ahead again are danced
+        predict(i, 0.4)
+        wait_for(ros_node, lambda: False, period)
+    assert wait_for(ros_node, lambda: len(trajectories) > 0, 10.0), ros_graph.log("online_planner")
+    log = ros_graph.log("online_planner")
+    assert "Traceback" not in log and log.count("after its beat") == 1, log  # throttled: one line, not one a beat
+    assert all(ros_graph.alive().values()), {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}

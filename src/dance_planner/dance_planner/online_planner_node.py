@@ -90,8 +90,12 @@ class OnlinePlannerNode(Node):
             if self.choreographer is None:
                 return
             beat = _seconds(msg.header.stamp) + float(self.get_parameter("latency_offset").value)
+            now = self.now()
+            if msg.has_beat and beat < now:
+                self.get_logger().warning(f"a beat prediction arrived {1000 * (now - beat):.0f} ms after its beat: the "
+                                          "listener or the network is falling behind", throttle_duration_sec=5.0)
             trajectory = self.choreographer.on_beat(beat, msg.index, msg.bar_position,
-                                                    msg.beats_per_bar, msg.tempo_bpm, msg.has_beat, self.now(),
+                                                    msg.beats_per_bar, msg.tempo_bpm, msg.has_beat, now,
                                                     self.current.copy())
         if trajectory is not None and trajectory.times.size > 1:
             self.trajectory_pub.publish(joint_trajectory_msg(trajectory))
