@@ -85,7 +85,7 @@ def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: in
                 continue  # the library holds the mocap clips already: the same as ours
             clips = _with_mocap(library)
         baseline = None if method.startswith("ours") else method
-        standing = plan_standing(analysis, clips, None, baseline=baseline, seed=seed)
+        standing = plan_standing(analysis, clips, None, baseline=baseline, seed=seed, accept_falling=True)
         plan = standing.plan
         report = perform_in_sim(analysis, plan, library, latency_offset=latency_offset, reference_beats=reference).report
         mocap = {e.clip.name for e in clips.entries if section_of(e.clip.source) == "mocap"}

@@ -5,7 +5,8 @@ warps them by up to 10 % and re-times them onto the beats; a join can still tip 
 plan is simulated whole (headless, as fast as the CPU allows); if the robot falls, the clip of
 the segment it fell in (and, when the fall comes within a beat of that segment's start, the
 clip before it: the join) is excluded there, and the song is planned again, up to MAX_ROUNDS
-times.
+times. A plan that still falls then is refused (PlanningError), so that nothing dances it on a
+robot; the experiment, which measures falls, asks for it anyway.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from dance_planner.errors import PlanningError
 from dance_planner.planner import ClipSource, Plan, plan_dance, plan_trajectory
 from music_analyzer.analysis import MusicAnalysis
 
@@ -63,10 +65,11 @@ def fall_time(plan: Plan, library: ClipSource) -> float | None:
 
 def plan_standing(analysis: MusicAnalysis, library: ClipSource, weights: dict[str, float] | None = None,
                   solver: str = "auto", baseline: str | None = None, seed: int = 0,
-                  rounds: int = MAX_ROUNDS) -> StandingPlan:
+                  rounds: int = MAX_ROUNDS, accept_falling: bool = False) -> StandingPlan:
     """``plan_dance``, then simulated: a plan whose dance falls is planned again without the clip
     it fell in (see the module's text). Raises PlanningError as plan_dance does, also when the
-    exclusions leave a segment no clip."""
+    exclusions leave a segment no clip, and when the plan of the last round still falls (unless
+    ``accept_falling``: then it is returned with ``fell`` set)."""
     excluded: dict[int, set[str]] = {}
     fallen: list[tuple[str, float]] = []
     plan = plan_dance(analysis, library, weights, solver, baseline, seed=seed)
@@ -84,4 +87,9 @@ def plan_standing(analysis: MusicAnalysis, library: ClipSource, weights: dict[st
             excluded[i - 1].add(plan.segments[i - 1].clip)
         if round_ < rounds:
             plan = plan_dance(analysis, library, weights, solver, baseline, seed=seed, exclude=excluded)
-    return StandingPlan(plan, rounds, excluded, fell=True, fallen=fallen)
+    standing = StandingPlan(plan, rounds, excluded, fell=True, fallen=fallen)
+    if not accept_falling:
+        raise PlanningError(f"no plan stands after {rounds} rounds of the physics check ({standing.summary()}); "
+                            "dance fewer or calmer clips, or turn the check off (dance --no-physics-check, the "
+                            "planner's physics_check:=false) to watch the fall in the simulator")
+    return standing

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import pytest
 
 from dance_description import RobotDescription, load_robot
+from dance_planner.errors import PlanningError
 from dance_planner.physics_check import fall_time, plan_standing
 from dance_planner.planner import plan_dance
 from motion_library.clip import clip_from_dict
@@ -57,6 +58,15 @@ def test_a_plan_that_falls_is_planned_again_without_the_clip(with_a_toppling_cli
     assert "topple" not in {s.clip for s in standing.plan.segments}
     assert fall_time(standing.plan, with_a_toppling_clip) is None
     assert "physics check: the robot fell in topple" in standing.summary()
+
+
+def test_a_plan_that_still_falls_when_the_rounds_run_out_is_refused(with_a_toppling_clip: Clips,
+                                                                    default_analysis: MusicAnalysis) -> None:
+    weights = {"intensity": 10.0}
+    with pytest.raises(PlanningError, match=r"no plan stands after 1 rounds .*the robot fell in topple"):
+        plan_standing(default_analysis, with_a_toppling_clip, weights, rounds=1)
+    measured = plan_standing(default_analysis, with_a_toppling_clip, weights, rounds=1, accept_falling=True)
+    assert measured.fell and "topple" in {s.clip for s in measured.plan.segments}
 
 
 def test_a_plan_that_stands_is_simulated_once(default_analysis: MusicAnalysis) -> None:
