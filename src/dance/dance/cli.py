@@ -327,7 +327,7 @@ def cmd_live(args: argparse.Namespace) -> int:
           + f", {report['bars_heard']} bars heard, clips: {', '.join(report['clips']) or 'none'}")
     if report["min_margin_ms"] is not None and report["min_margin_ms"] < 0:
         print(f"warning: the listener fell up to {report['max_lag_ms']:.0f} ms behind the music and beats reached"
-              " the choreographer after they were due (skipped): this machine is too slow for live mode",
+              " the choreographer after they were due, so they were skipped: the machine was too slow or too busy",
               file=sys.stderr)
     truth = report["reference"]
     if truth is not None:

@@ -245,6 +245,9 @@ class OnlineChoreographer:
             self.meter, self.bar_piece, self.bar_first_beat, self.knots = beats_per_bar, {}, {}, []
         period = 60.0 / tempo_bpm
         self.last_tempo = tempo_bpm
+        start = now + LEAD_IN
+        if time + (2 * self.meter - bar_position) * period < start + 2.0 / self.rate_hz:
+            return None  # heard after this bar and the next are over: nothing to dance, the running trajectory stands
         first = index - bar_position
         bar = next((b for b, f in self.bar_first_beat.items() if f == first), None)
         if bar is None:
@@ -257,10 +260,7 @@ class OnlineChoreographer:
                 self.bar_piece[b] = self.choose(self.meter, tempo_bpm, planned)
                 line = time + ((b - bar) * self.meter - bar_position) * period
                 self.choices.append((line, self.pieces(self.meter)[0][self.bar_piece[b]].clip.name))
-        start = now + LEAD_IN
         knots = self._knots(time, bar, bar_position, period, start)
-        if knots[-1].time < start + 2.0 / self.rate_hz:  # heard too late to dance: the running trajectory stands
-            return None
         return self._trajectory(knots, start, current, fade_in=not self.dancing)
 
     def _knots(self, time: float, bar: int, position: int, period: float, start: float) -> list[Knot]:

@@ -89,7 +89,7 @@ def plan_standing(analysis: MusicAnalysis, library: ClipSource, weights: dict[st
             plan = plan_dance(analysis, library, weights, solver, baseline, seed=seed, exclude=excluded)
     standing = StandingPlan(plan, rounds, excluded, fell=True, fallen=fallen)
     if not accept_falling:
-        raise PlanningError(f"no plan stands after {rounds} rounds of the physics check ({standing.summary()}); "
+        raise PlanningError(f"no plan stands: the physics check tried {rounds} ({standing.summary()}); "
                             "dance fewer or calmer clips, or turn the check off (dance --no-physics-check, the "
                             "planner's physics_check:=false) to watch the fall in the simulator")
     return standing

@@ -80,8 +80,9 @@ def test_a_beat_heard_after_its_bars_are_over_changes_nothing_and_the_dance_goes
     period = 60 / 112
     beat = 1.0 + 6 * period
     # the listener fell behind: the prediction reaches the choreographer three bars after its beat
+    chosen = list(choreographer.choices)
     assert choreographer.on_beat(beat, 6, 2, 4, 112.0, True, beat + 12 * period, executor.command) is None
-    assert choreographer.dancing
+    assert choreographer.dancing and choreographer.choices == chosen, "no piece is chosen for bars already over"
     now = beat + 12 * period + 0.3
     again = choreographer.on_beat(now + 0.3, 19, 3, 4, 112.0, True, now, executor.command)
     assert again is not None

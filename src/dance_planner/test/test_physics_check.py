@@ -63,7 +63,7 @@ def test_a_plan_that_falls_is_planned_again_without_the_clip(with_a_toppling_cli
 def test_a_plan_that_still_falls_when_the_rounds_run_out_is_refused(with_a_toppling_clip: Clips,
                                                                     default_analysis: MusicAnalysis) -> None:
     weights = {"intensity": 10.0}
-    with pytest.raises(PlanningError, match=r"no plan stands after 1 rounds .*the robot fell in topple"):
+    with pytest.raises(PlanningError, match=r"no plan stands: the physics check tried 1 .*the robot fell in topple"):
         plan_standing(default_analysis, with_a_toppling_clip, weights, rounds=1)
     measured = plan_standing(default_analysis, with_a_toppling_clip, weights, rounds=1, accept_falling=True)
     assert measured.fell and "topple" in {s.clip for s in measured.plan.segments}
