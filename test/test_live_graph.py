@@ -72,6 +72,8 @@ def test_beat_predictions_that_arrive_after_their_beat_are_reported_and_the_plan
     publisher = ros_node.create_publisher(BeatPrediction, "/music/beat_prediction", 10)
     ros_graph.start(select(["motion_library", "online_planner"], live=True), {"live": "true"})
     assert wait_for(ros_node, lambda: "ready:" in ros_graph.log("online_planner"), 60.0), ros_graph.log("online_planner")
+    # a prediction published before the planner's subscription is matched is lost (volatile QoS)
+    assert wait_for(ros_node, lambda: publisher.get_subscription_count() > 0, 30.0), "online_planner subscribes the predictions"
     period = 60.0 / 112.0
 
     def predict(index: int, at: float) -> None:
