@@ -37,9 +37,10 @@ def test_analysis_crosses_to_the_planner_and_a_plan_comes_back(ros_graph: Any, r
     ros_node.create_subscription(DancePlan, "/dance/plan", plans.append, LATCHED)
     ros_node.create_subscription(MusicAnalysis, "/music/analysis", analyses.append, LATCHED)
     ros_graph.start(select(["music_analyzer", "motion_library", "dance_planner"]), {"music": SONG})
-    assert wait_for(ros_node, lambda: bool(plans), 90.0), {n: ros_graph.log(n)[-2000:] for n in ros_graph.processes}
+    # both latched messages: the executor takes one callback a spin, so the plan can be taken before the analysis
+    assert wait_for(ros_node, lambda: bool(plans) and bool(analyses), 90.0), {n: ros_graph.log(n)[-2000:] for n in ros_graph.processes}
     plan = plans[0]
-    assert analyses and analyses[0].labels == "ABACABB"
+    assert analyses[0].labels == "ABACABB"
     assert [s.label for s in plan.segments] == list(analyses[0].labels)
     assert all(s.clip for s in plan.segments) and plan.score > 0
     assert all(ros_graph.alive().values())
