@@ -110,11 +110,12 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
             return
         run.predictions.append(_shifted(event, stream_start - run.start))
         now = backend.now()
+        due = event.time + stream_start + latency_offset  # the beat's command, on the executor's clock
         if event.has_beat:
-            run.min_margin_s = min(run.min_margin_s, event.time + stream_start + latency_offset - now)
+            run.min_margin_s = min(run.min_margin_s, due - now)
         with lock:
             current = executor.command
-        trajectory = choreographer.on_beat(event.time + stream_start + latency_offset, event.index, event.bar_position,
+        trajectory = choreographer.on_beat(due, event.index, event.bar_position,
                                            event.beats_per_bar, event.tempo_bpm, event.has_beat, now, current)
         if trajectory is not None:
             with lock:
