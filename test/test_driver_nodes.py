@@ -5,6 +5,7 @@ torque and stop services, and /diagnostics during faults."""
 from __future__ import annotations
 
 import contextlib
+import threading
 import time
 from collections.abc import Iterator
 from typing import Any
@@ -223,3 +224,47 @@ def test_a_late_tick_in_simulation_moves_the_robot_as_the_trajectory_says(ros_no
     finally:
         interface.destroy()
         backend.close()
+
+
+def test_a_newer_goal_replaces_an_older_one_however_their_threads_are_scheduled(ros_node: Any) -> None:
+    """Goals replace each other in the order the driver accepted them, even when the older goal's
+    execute thread starts last (as happens on a loaded machine)."""
+    import rclpy
+    from rclpy.executors import MultiThreadedExecutor
+
+    from dance_interfaces.action import ExecuteTrajectory
+    from servo_driver.driver_node import THREADS, DriverInterface
+    from servo_driver.dummy_backend import DummyBackend
+
+    class FirstGoalStartsLate(DriverInterface):
+        started = 0
+
+        def execute_goal(self, handle: Any) -> Any:
+            self.started += 1
+            if self.started == 1:
+                time.sleep(1.5)
+            return super().execute_goal(handle)
+
+    backend = DummyBackend()
+    backend.connect()
+    backend.set_torque(True)
+    node = rclpy.create_node(f"goal_order_driver_{id(backend)}", context=ros_node.context)
+    interface = FirstGoalStartsLate(node, backend, load_robot(), 50.0)
+    executor = MultiThreadedExecutor(num_threads=THREADS, context=ros_node.context)
+    executor.add_node(node)
+    spinner = threading.Thread(target=executor.spin, daemon=True)
+    spinner.start()
+    try:
+        client = Client(ros_node)
+        assert client.action.wait_for_server(timeout_sec=30.0)
+        first = client.send(client.trajectory(0.1, seconds=2.0))
+        second = client.send(client.trajectory(0.2, seconds=2.0))
+        Result = ExecuteTrajectory.Result
+        assert client.result(first).outcome == Result.PREEMPTED
+        done = client.result(second)
+        assert done.outcome == Result.SUCCEEDED, done.message
+        assert abs(backend.read_states().position[ARM] - (JOINTS.rest[ARM] + 0.2)) < 0.02, "the newer goal's pose"
+    finally:
+        executor.shutdown()
+        interface.destroy()
+        node.destroy_node()

@@ -60,6 +60,9 @@ class DriverInterface:
         self.loop = ControlLoop(backend, self.executor)
         self.lock = threading.Lock()
         self.goals: list[Goal] = []
+        # submitted at acceptance, in acceptance order: execute callbacks run in threads of their
+        # own and may start in either order, so submitting there could let an older goal replace a newer
+        self.accepted: dict[bytes, Goal | str] = {}
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # the simulator's time for nodes run with use_sim_time:=true (mujoco_sim's publish_clock)
@@ -78,7 +81,8 @@ class DriverInterface:
             node.create_timer(RECOVER_PERIOD, self.try_recover, callback_group=housekeeping),
         ]
         self.action_server = ActionServer(node, ExecuteTrajectory, "dance_controller/execute_trajectory",
-                                          execute_callback=self.execute_goal, cancel_callback=lambda _: CancelResponse.ACCEPT,
+                                          execute_callback=self.execute_goal, handle_accepted_callback=self.accept_goal,
+                                          cancel_callback=lambda _: CancelResponse.ACCEPT,
                                           callback_group=ReentrantCallbackGroup())
 
     def destroy(self) -> None:
@@ -111,18 +115,27 @@ class DriverInterface:
                 return
         self.node.get_logger().info(f"trajectory of {active.duration:.1f} s starts in {active.start_time - self.now():.2f} s")
 
-    def execute_goal(self, handle: ServerGoalHandle) -> ExecuteTrajectory.Result:
-        result = ExecuteTrajectory.Result()
+    def accept_goal(self, handle: ServerGoalHandle) -> None:
         with self.lock:
             try:
                 if self.stopped:
                     raise TrajectoryRejected("commanding is stopped after a fault")
                 goal = Goal.submitted(self.loop, trajectory_from_msg(handle.request.trajectory), self.now())
+                self.goals.append(goal)
+                submission: Goal | str = goal
             except TrajectoryRejected as error:
-                result.outcome, result.message = Outcome.REJECTED, f"trajectory rejected, holding the pose: {error}"
-                handle.abort()
-                return result
-            self.goals.append(goal)
+                submission = f"trajectory rejected, holding the pose: {error}"
+            self.accepted[bytes(handle.goal_id.uuid)] = submission
+        handle.execute()
+
+    def execute_goal(self, handle: ServerGoalHandle) -> ExecuteTrajectory.Result:
+        result = ExecuteTrajectory.Result()
+        with self.lock:
+            goal = self.accepted.pop(bytes(handle.goal_id.uuid))
+        if isinstance(goal, str):
+            result.outcome, result.message = Outcome.REJECTED, goal
+            handle.abort()
+            return result
         try:
             while True:
                 with self.lock:
