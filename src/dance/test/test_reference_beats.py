@@ -17,9 +17,8 @@ def test_the_dance_lands_on_the_true_beats(meter: str, tmp_path: Path) -> None:
     item = next(i for i in plan("dev", fast_only=True) if i.source == "mma" and i.meter == meter and i.effect == "clean")
     built = make(item, tmp_path)
     report = tmp_path / "report.json"
-    # the exact solver: auto's time budget would make the plan depend on how busy the machine is
     assert main(["perform", str(tmp_path / built.audio), "--reference-beats", str(tmp_path / built.truth),
-                 "--solver", "exact", "--report", str(report)]) == 0
+                 "--report", str(report)]) == 0
     truth = json.loads(report.read_text())["reference"]
     assert truth["beats"] >= 16
     assert truth["bas"] >= 0.5 and truth["bas"] >= truth["bas_chance"] + 0.25, truth

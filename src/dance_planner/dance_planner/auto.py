@@ -1,29 +1,59 @@
-"""``auto``: the exact solver when it proves the optimum in time, else the genetic algorithm too,
-with the gap to the best bound."""
+"""``auto``: the exact solver when it proves the optimum within its budget, else the genetic
+algorithm too, with the gap to the best bound.
+
+The budget counts work, not seconds (as CP-SAT's deterministic time and Gurobi's WorkLimit do):
+Lagrangian table entries at the root, search nodes weighted by their size, fitness entries of the
+genetic algorithm. So a song gives the same plan on any machine, in about 1.2 s on the reference
+machine for the largest problems; ``seconds`` is only a ceiling, for a machine many times slower.
+"""
 
 from __future__ import annotations
 
 import time
+from dataclasses import dataclass
 
-from dance_planner.exact import exact
+from dance_planner.exact import ROOT_ITERATIONS, exact
 from dance_planner.objective import Objective
 from dance_planner.search import EPS, SolverResult
 from dance_planner.solvers import genetic
 
-EXACT_NODE_LIMIT = 200_000
-POLISH_SECONDS = 0.3  # the genetic algorithm's final local search, past its own budget
+DUAL_WORK = 1.2e8  # table entries, (segments + pairs) x K x K an iteration: about 0.5 s here
+MIN_ITERATIONS = 4  # a few steps make the bound useful even where one costs much of the budget
+SEARCH_WORK = 1.5e7  # node units, NODE_UNITS + K x (1 + pairs a segment) a node: about 0.4 s
+NODE_UNITS = 500  # a node's fixed cost (Python), in the units of one candidate
+GENETIC_WORK = 1.5e7  # population x segments x (K + 60) a generation: about 0.3 s
+POPULATION = 32
+CEILING_SECONDS = 30.0
 
 
-def auto(objective: Objective, seconds: float = 1.5) -> SolverResult:
-    """Exact when it proves the optimum within 60 % of the time budget; else the better of that
-    search's point and the genetic algorithm's in the time left, with the gap to the best bound.
-    (Seeded with the exact search's polished point the genetic algorithm stays in its basin; from
-    the Viterbi point it finds better ones.)"""
+@dataclass(frozen=True)
+class Budget:
+    iterations: int  # the exact solver's subgradient iterations at the root
+    nodes: int  # its branch-and-bound nodes
+    generations: int  # the genetic algorithm's
+
+
+def budget(objective: Objective) -> Budget:
+    """The work ``auto`` may spend on ``objective``: a function of its size alone."""
+    n, k = objective.n, objective.k
+    pairs = len(objective.pairs.reshape(-1, 2))
+    iterations = int(DUAL_WORK // ((n + pairs) * k * k))
+    nodes = int(SEARCH_WORK // (NODE_UNITS + k * (1 + 2 * pairs / n)))
+    generations = int(GENETIC_WORK // (POPULATION * n * (k + 60)))
+    return Budget(max(MIN_ITERATIONS, min(ROOT_ITERATIONS, iterations)), max(256, nodes), max(10, min(300, generations)))
+
+
+def auto(objective: Objective, seconds: float = CEILING_SECONDS) -> SolverResult:
+    """Exact when it proves the optimum within its budget; else the better of that search's point
+    and the genetic algorithm's, with the gap to the best bound. (Seeded with the exact search's
+    polished point the genetic algorithm stays in its basin; from the Viterbi point it finds
+    better ones.)"""
     start = time.perf_counter()
-    result = exact(objective, node_limit=EXACT_NODE_LIMIT, seconds=0.6 * seconds)
-    left = seconds - (time.perf_counter() - start) - POLISH_SECONDS
-    if not result.proven_optimal and left > 0.05:
-        searched = genetic(objective, seconds=left, population=32, patience=200)
+    work = budget(objective)
+    result = exact(objective, node_limit=work.nodes, iterations=work.iterations, seconds=0.6 * seconds)
+    if not result.proven_optimal:
+        left = seconds - (time.perf_counter() - start)
+        searched = genetic(objective, seconds=left, population=POPULATION, generations=work.generations, patience=200)
         if searched.value > result.value + EPS:
             result = SolverResult(searched.assignment, searched.value, "auto", False,
                                   min(result.upper_bound, searched.upper_bound), 0.0, result.nodes)

@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+import time
+
 import numpy as np
 import pytest
 
@@ -48,6 +50,30 @@ def test_exact_proves_a_realistic_instance_and_beats_the_others() -> None:
 
 
 def test_auto_reports_a_gap_when_it_cannot_prove() -> None:
-    result = auto(Objective.of(random_problem(40, 120, 2)), seconds=0.3)
+    result = auto(Objective.of(random_problem(40, 120, 2)))
     assert result.upper_bound >= result.value - 1e-9
     assert 0.0 <= result.gap < 0.5
+
+
+class _SlowMachine:
+    """A clock that runs ``factor`` times fast: every step seems to take that much longer."""
+
+    def __init__(self, factor: float) -> None:
+        self.factor, self.origin = factor, time.perf_counter()
+
+    def perf_counter(self) -> float:
+        return self.origin + self.factor * (time.perf_counter() - self.origin)
+
+
+@pytest.mark.parametrize("size", [(16, 125), (32, 196), (8, 640)])
+def test_auto_plans_the_same_on_a_machine_ten_times_slower(size: tuple[int, int], monkeypatch: pytest.MonkeyPatch) -> None:
+    import dance_planner.auto
+    import dance_planner.exact
+
+    objective = Objective.of(random_problem(*size, seed=7))
+    here = auto(objective)
+    assert not here.proven_optimal, "a problem where the budget binds"
+    for module in (dance_planner.auto, dance_planner.exact, solvers):
+        monkeypatch.setattr(module, "time", _SlowMachine(10.0))
+    slow = auto(objective)
+    assert np.array_equal(slow.assignment, here.assignment) and slow.value == here.value
