@@ -17,11 +17,11 @@ from dance_planner.objective import Objective
 from dance_planner.search import EPS, SolverResult
 from dance_planner.solvers import genetic
 
-DUAL_WORK = 1.2e8  # table entries, (segments + pairs) x K x K an iteration: about 0.5 s here
+DUAL_WORK = 2.4e8  # table entries, (segments + pairs) x K x K an iteration: about 0.6 s here
 MIN_ITERATIONS = 4  # a few steps make the bound useful even where one costs much of the budget
-SEARCH_WORK = 1.5e7  # node units, NODE_UNITS + K x (1 + pairs a segment) a node: about 0.4 s
+SEARCH_WORK = 3e7  # node units, NODE_UNITS + K x (1 + pairs a segment) a node: about 0.5 s
 NODE_UNITS = 500  # a node's fixed cost (Python), in the units of one candidate
-GENETIC_WORK = 1.5e7  # population x segments x (K + 60) a generation: about 0.3 s
+GENETIC_WORK = 3e7  # population x segments x (K + 60) a generation: about 0.4 s
 POPULATION = 32
 CEILING_SECONDS = 30.0
 
