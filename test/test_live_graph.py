@@ -1,5 +1,7 @@
 """live:=true on real rclpy over DDS: music_listener hears a file played in real time,
-online_planner dances it on mujoco_sim; a missing sound device is one line, and the node stays up."""
+online_planner dances it on mujoco_sim; a missing sound device is one line, and the node stays up;
+when online_planner dies mid-dance the robot ends what it was sent and holds, standing, and the
+other nodes run on."""
 
 from __future__ import annotations
 
@@ -96,3 +98,38 @@ def test_beat_predictions_that_arrive_after_their_beat_are_reported_and_the_plan
     log = ros_graph.log("online_planner")
     assert "Traceback" not in log and log.count("after its beat") == 1, log  # throttled: one line, not one a beat
     assert all(ros_graph.alive().values()), {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}
+
+
+def test_the_online_planner_dying_mid_dance_leaves_the_robot_standing_still_and_the_rest_running(
+        ros_graph: Any, ros_node: Any) -> None:
+    import os
+    import signal
+
+    from sensor_msgs.msg import JointState
+
+    from dance_interfaces.msg import BeatPrediction
+
+    predictions: list[BeatPrediction] = []
+    states: list[np.ndarray] = []
+    ros_node.create_subscription(BeatPrediction, "/music/beat_prediction", predictions.append, 50)
+    ros_node.create_subscription(JointState, "/joint_states", lambda m: states.append(np.array(m.position)), 50)
+    ros_graph.start(select(LIVE, live=True), {"live": "true", "input": SONG})
+    logs = lambda: {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}  # noqa: E731
+    assert wait_for(ros_node, lambda: sum(p.has_beat for p in predictions) >= 8, 60.0), logs()
+    moving_from = len(states)
+    assert wait_for(ros_node, lambda: len(states) - moving_from > 100
+                    and float(np.ptp(np.array(states[moving_from:]), axis=0).max()) > 0.15, 20.0), logs()
+
+    os.killpg(ros_graph.processes["online_planner"].pid, signal.SIGKILL)
+    # what the planner sent reaches at most two bars ahead (4.3 s at 112 BPM); then the driver holds
+    wait_for(ros_node, lambda: False, 6.0)
+    heard = len(predictions)
+    held_from = len(states)
+    wait_for(ros_node, lambda: False, 2.0)
+    held = np.array(states[held_from:])
+    assert held.shape[0] > 50, "the driver goes on publishing its joint states"
+    assert float(np.ptp(held, axis=0).max()) < 0.01, "the robot holds its pose"
+    assert len(predictions) > heard, "the listener goes on hearing the song"
+    alive = ros_graph.alive()
+    assert not alive.pop("online_planner") and all(alive.values()), logs()
+    assert "fell" not in ros_graph.log("mujoco_sim"), ros_graph.log("mujoco_sim")[-1500:]
