@@ -6,6 +6,10 @@ overall; prints a Markdown table and one JSON line.
     .venv/bin/python -m music_analyzer.corpus build --out corpus          # once (29-36 min here)
     .venv/bin/python bench/eval_beats.py --corpus corpus --part heldout [--peers librosa,madmom,beatnet,chance] [--limit N] [--every K]
     .venv/bin/python bench/eval_beats.py --part own
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --tempo-drift 0.03,30
+
+``--tempo-drift A,P`` lays a slow tempo drift over each song and its truth (corpus.drift: the
+tempo wanders by up to A of it, over P s), the phase of the drift chosen by the song's name.
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ from report import emit  # noqa: E402
 from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
+from music_analyzer.corpus.drift import TempoDrift  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
 from music_analyzer.corpus.split import is_validation, training_fold  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
@@ -93,7 +98,29 @@ def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path
     items = [(item, truth) for item, truth in load(args.corpus, args.part)
              if (not args.validation or is_validation(item.origin))
              and (fold is None or (not is_validation(item.origin) and training_fold(item.origin, args.folds) == fold))][:: args.every][: args.limit]
-    return [(item.id, item.source, args.corpus / item.audio, truth) for item, truth in items]
+    songs = [(item.id, item.source, args.corpus / item.audio, truth) for item, truth in items]
+    drift = getattr(args, "tempo_drift", None)  # eval_bars has no such option
+    return songs if drift is None else [_drifted(song, drift, scratch) for song in songs]
+
+
+def _drifted(song: tuple[str, str, Path, Truth], drift: tuple[float, float], scratch: Path) -> tuple[str, str, Path, Truth]:
+    import soundfile as sf
+
+    name, source, path, truth = song
+    phase = 2.0 * np.pi * (zlib.crc32(name.encode()) % 1000) / 1000.0
+    audio, drifted = TempoDrift(*drift, phase=phase).apply(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, truth)
+    out = scratch / f"{name}.flac"
+    sf.write(out, audio, ANALYSIS_SR)
+    return name, source, out, drifted
+
+
+def _drift_argument(text: str) -> tuple[float, float]:
+    try:
+        amplitude, period = (float(x) for x in text.split(","))
+        TempoDrift(amplitude, period)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(f"expected AMPLITUDE,PERIOD such as 0.03,30 ({error})") from None
+    return amplitude, period
 
 
 @contextmanager
@@ -120,6 +147,8 @@ def main() -> None:
     parser.add_argument("--limit", type=int)
     parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
+    parser.add_argument("--tempo-drift", type=_drift_argument, metavar="A,P",
+                        help="lay a tempo drift over each corpus song: up to A of the tempo, over P s")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
     peers = parse_peers(parser, args.peers, PEERS)

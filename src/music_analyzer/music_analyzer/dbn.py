@@ -88,7 +88,11 @@ class BeatDecoder:
     fps: float = 50.0
     min_bpm: float = 50.0
     max_bpm: float = 230.0
-    transition_lambda: float = 100.0
+    # madmom's 100 gives a tempo change too cheaply for a song at a steady tempo: a path slips to the
+    # off-beat and back mid-song. 200, on the corpus's validation songs as rendered and with a tempo
+    # drift of 3 % over 30 s and of 6 % over 20 s laid over them (bench/eval_beats.py --tempo-drift),
+    # gains on beat F, CMLt and AMLt in all three and is even on the bar lines; 450 breaks down.
+    transition_lambda: float = 200.0
     observation_lambda: float = 16.0
     threshold: float = 0.15
     # each beat of tempo b adds w log p(b), p log-normal (PRIOR_BPM, PRIOR_OCTAVES): without it a path

@@ -183,3 +183,23 @@ def test_a_song_mma_cannot_render_is_reported_and_leaves_no_file(tmp_path: Path)
     with pytest.raises(RuntimeError, match="mma failed on the chart of stdlib/none"):
         make(item, tmp_path)
     assert list((tmp_path / "dev").iterdir()) == [], "no chart or MIDI file is left behind"
+
+
+def test_a_tempo_drift_moves_the_clicks_and_the_truth_alike() -> None:
+    from music_analyzer.corpus.drift import TempoDrift
+
+    sr = 8000
+    beats = np.arange(0.5, 40.0, 0.5)
+    audio = np.zeros(int(41.0 * sr))
+    for b in beats:
+        audio[int(round(b * sr)): int(round(b * sr)) + 40] = 1.0
+    drift = TempoDrift(amplitude=0.05, period=20.0, phase=1.0)
+    drifted, truth = drift.apply(audio, sr, Truth(beats, beats[::4], 4, [(0.0, 40.0, "A")]))
+    clicks = np.flatnonzero(np.diff((drifted > 0.5).astype(int)) == 1) / sr
+    assert clicks.size == beats.size
+    assert np.max(np.abs(clicks - truth.beats)) < 2.0 / sr
+    intervals = np.diff(truth.beats)
+    assert intervals.max() / intervals.min() > 1.08, "the tempo wanders"
+    assert np.allclose(truth.downbeats, truth.beats[::4]) and truth.sections[0][1] > 39.0
+    with pytest.raises(ValueError, match="amplitude"):
+        TempoDrift(amplitude=0.7, period=20.0)

@@ -17,10 +17,6 @@ FLOORS = {"pop_120": 0.95, "ramp_96_128": 0.95, "waltz_3_4": 0.95, "five_4": 0.9
           "fast_176": 0.95, "swing_108": 0.95, "jig_6_8": 0.95}
 BEAT_F_FLOORS = {"fast_176": 0.6}  # beat F where it is not FLOORS' (AMLt always is)
 BAR_FLOORS = {"five_4": 0.0, "fast_176": 0.0}  # downbeat F and segment starts on bar lines; 0.9 elsewhere
-# the three-member beat network hears the 6/8 song every two eighths (102 BPM, 3 beats a bar: beat F
-# 0.40, AMLt 0), where its first member alone hears the dotted quarter; on the corpus's 24 compound-
-# meter development validation songs the three score beat F 0.96 against that member's 0.94
-JIG_MISS = pytest.mark.xfail(strict=True, raises=AssertionError, reason="the 6/8 song is heard every two eighths")
 
 
 def test_ground_truth_is_exact() -> None:
@@ -41,7 +37,7 @@ def test_scoring_is_perfect_on_the_truth_and_falls_off_the_beat() -> None:
     assert offbeat["beat_f"] == 0.0 and offbeat["cmlt"] < 0.5, "off the beat (AMLt accepts the off-beat by definition)"
 
 
-@pytest.mark.parametrize("name", [pytest.param(n, marks=JIG_MISS) if n == "jig_6_8" else n for n in sorted(FLOORS)])
+@pytest.mark.parametrize("name", sorted(FLOORS))
 def test_subset_does_not_get_worse(name: str, tmp_path: Path) -> None:
     spec = next(s for s in SONGS if s.name == name)
     midi, truth = build(spec)
