@@ -3,8 +3,9 @@ algorithm too, with the gap to the best bound.
 
 The budget counts work, not seconds (as CP-SAT's deterministic time and Gurobi's WorkLimit do):
 Lagrangian table entries at the root, search nodes weighted by their size, fitness entries of the
-genetic algorithm. So a song gives the same plan on any machine, in about 1.2 s on the reference
-machine for the largest problems; ``seconds`` is only a ceiling, for a machine many times slower.
+genetic algorithm. So a song's plan does not depend on the machine's speed or load; the largest problems of
+bench/bench_planner.py take up to 2.3 s here. ``seconds`` is only a ceiling, for a machine many
+times slower (past it the plan is the best found so far).
 """
 
 from __future__ import annotations
