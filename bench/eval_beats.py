@@ -24,6 +24,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
+import soundfile as sf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
@@ -104,8 +105,6 @@ def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path
 
 
 def _drifted(song: tuple[str, str, Path, Truth], drift: tuple[float, float], scratch: Path) -> tuple[str, str, Path, Truth]:
-    import soundfile as sf
-
     name, source, path, truth = song
     phase = 2.0 * np.pi * (zlib.crc32(name.encode()) % 1000) / 1000.0
     audio, drifted = TempoDrift(*drift, phase=phase).apply(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, truth)

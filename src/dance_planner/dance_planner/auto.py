@@ -20,10 +20,12 @@ from dance_planner.solvers import genetic
 
 DUAL_WORK = 2.4e8  # table entries, (segments + pairs) x K x K an iteration: about 0.6 s here
 MIN_ITERATIONS = 4  # a few steps make the bound useful even where one costs much of the budget
+MIN_NODES = 256  # the search's deadline is looked at every 256 nodes
 SEARCH_WORK = 3e7  # node units, NODE_UNITS + K x (1 + pairs a segment) a node: about 0.5 s
 NODE_UNITS = 500  # a node's fixed cost (Python), in the units of one candidate
 GENETIC_WORK = 3e7  # population x segments x (K + 60) a generation: about 0.4 s
 POPULATION = 32
+GENERATIONS = (10, 300)  # the genetic algorithm's fewest and most (its own default)
 CEILING_SECONDS = 30.0
 
 
@@ -37,11 +39,13 @@ class Budget:
 def budget(objective: Objective) -> Budget:
     """The work ``auto`` may spend on ``objective``: a function of its size alone."""
     n, k = objective.n, objective.k
-    pairs = len(objective.pairs.reshape(-1, 2))
+    pairs = len(objective.pairs)
     iterations = int(DUAL_WORK // ((n + pairs) * k * k))
     nodes = int(SEARCH_WORK // (NODE_UNITS + k * (1 + 2 * pairs / n)))
     generations = int(GENETIC_WORK // (POPULATION * n * (k + 60)))
-    return Budget(max(MIN_ITERATIONS, min(ROOT_ITERATIONS, iterations)), max(256, nodes), max(10, min(300, generations)))
+    fewest, most = GENERATIONS
+    return Budget(max(MIN_ITERATIONS, min(ROOT_ITERATIONS, iterations)), max(MIN_NODES, nodes),
+                  max(fewest, min(most, generations)))
 
 
 def auto(objective: Objective, seconds: float = CEILING_SECONDS) -> SolverResult:
