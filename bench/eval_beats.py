@@ -8,6 +8,10 @@ overall; prints a Markdown table and one JSON line.
     .venv/bin/python bench/eval_beats.py --part own
     .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --tempo-drift 0.03,30
 
+A second table sorts our songs by what went wrong first (``corpus.score.error_kind``: the beat level,
+the beats' phase, the meter, the bar lines' phase) with the beat F and the segment starts each kind
+loses.
+
 ``--tempo-drift A,P`` lays a slow tempo drift over each song and its truth (corpus.drift: the
 tempo wanders by up to A of it, over P s), the phase of the drift chosen by the song's name.
 """
@@ -35,7 +39,7 @@ from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
 from music_analyzer.corpus.drift import TempoDrift  # noqa: E402
-from music_analyzer.corpus.score import score  # noqa: E402
+from music_analyzer.corpus.score import ERROR_KINDS, error_kind, score  # noqa: E402
 from music_analyzer.corpus.split import is_validation, training_fold  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.errors import AnalysisError  # noqa: E402
@@ -64,7 +68,24 @@ def ours(path: Path, truth: Truth) -> dict:
     result = score(truth, np.array(a.beats), np.array(a.downbeats), [(s.start, s.end, s.label) for s in a.segments],
                    a.beats_per_bar)
     result.update({"tempo_bpm": round(a.tempo_bpm, 1), "beats_per_bar": a.beats_per_bar})
+    if truth.beats.size >= 2:
+        result["error_kind"] = error_kind(truth, np.array(a.beats), np.array(a.downbeats), a.beats_per_bar)
     return result
+
+
+def error_kinds(rows: list[dict]) -> dict[str, dict[str, float]]:
+    """Our songs with a beat by ``score.error_kind``: how many, and the beat F and the segment starts
+    on bar lines each kind loses of the mean over all of them (the losses add up to 1 - the mean)."""
+    scored = [r["ours"] for r in rows if "error_kind" in r["ours"] or "error" in r["ours"]]
+    out = {}
+    for kind in (*ERROR_KINDS, "refused"):
+        of_kind = [o for o in scored if o.get("error_kind", "refused") == kind]
+        if of_kind:
+            out[kind] = {"songs": len(of_kind)}
+            for m in ("beat_f", "starts_on_bars"):
+                counted = sum(1 for o in scored if m in o)
+                out[kind][f"{m}_lost"] = round(sum(1.0 - o[m] for o in of_kind if m in o) / max(counted, 1), 3)
+    return out
 
 
 TRACKERS = {  # each peer's beats, bar lines and meter of the song at a path
@@ -177,6 +198,10 @@ def main() -> None:
             means = result["mean"][who] if s == "all" else result["by_source"][s][who]
             count = len(rows) if s == "all" else sum(1 for r in rows if r["source"] == s)
             lines.append(f"| {who} ({s}) | {count} | " + " | ".join(f"{means[m]:.2f}" if m in means else "–" for m in METRICS) + " |")
+    result["error_kinds"] = error_kinds(rows)
+    if result["error_kinds"]:
+        lines += ["", "| ours: what went wrong | songs | beat F lost | segment starts lost |", "|---|---|---|---|"]
+        lines += [f"| {kind} | {k['songs']} | {k['beat_f_lost']:.3f} | {k['starts_on_bars_lost']:.3f} |" for kind, k in result["error_kinds"].items()]
     emit(lines, result, args.json)
 
 

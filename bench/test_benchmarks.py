@@ -122,6 +122,26 @@ def test_the_paired_interval_holds_the_mean_difference_and_is_zero_wide_for_a_co
     assert lo[0] < difference.mean() < hi[0] and 0.03 < hi[0] - lo[0] < 0.08
 
 
+def test_what_each_kind_of_error_loses_adds_up_to_what_the_mean_lacks() -> None:
+    sys.path.insert(0, str(BENCH))
+    import numpy as np
+    from eval_beats import error_kinds
+
+    ours = [{"beat_f": 1.0, "starts_on_bars": 1.0, "error_kind": "right"},
+            {"beat_f": 0.98, "starts_on_bars": 0.0, "error_kind": "bar phase flipped"},
+            {"beat_f": 0.02, "starts_on_bars": 0.1, "error_kind": "off-beat"},
+            {"beat_f": 0.03, "starts_on_bars": 0.4, "error_kind": "off-beat"},
+            {"beat_f": 0.9, "error_kind": "meter"},  # too short for a segment
+            {"error": "no steady beat", "beat_f": 0.0, "starts_on_bars": 0.0},
+            {"no_beat": 1.0}]  # a sound without a beat is not a song to score
+    kinds = error_kinds([{"ours": o} for o in ours])
+    assert list(kinds) == ["right", "off-beat", "meter", "bar phase flipped", "refused"]
+    assert kinds["off-beat"]["songs"] == 2 and kinds["off-beat"]["beat_f_lost"] == pytest.approx(1.95 / 6, abs=1e-3)
+    for metric in ("beat_f", "starts_on_bars"):
+        values = [o[metric] for o in ours if metric in o]
+        assert sum(k[f"{metric}_lost"] for k in kinds.values()) == pytest.approx(1.0 - np.mean(values), abs=3e-3)
+
+
 def test_a_fold_is_the_training_songs_of_that_fold_and_never_a_validation_song(tmp_path: Path) -> None:
     import argparse
     from dataclasses import asdict
