@@ -7,6 +7,14 @@ import numpy as np
 
 from music_analyzer.corpus.truth import Truth
 
+TOLERANCE = 0.07  # s: a beat or bar line this close to the truth's is on it, as mir_eval's F-measure counts
+
+
+def _share_near(times: np.ndarray, targets: np.ndarray) -> float:
+    if times.size == 0 or targets.size == 0:
+        return 0.0
+    return float(np.mean(np.min(np.abs(times[:, None] - targets[None, :]), axis=1) <= TOLERANCE))
+
 
 def score(truth: Truth, beats: np.ndarray, downbeats: np.ndarray | None = None,
           segments: list[tuple[float, float, str]] | None = None, beats_per_bar: int | None = None) -> dict[str, float]:
@@ -22,7 +30,7 @@ def score(truth: Truth, beats: np.ndarray, downbeats: np.ndarray | None = None,
         out["meter"] = float(beats_per_bar == truth.beats_per_bar)
     if segments and truth.downbeats.size:
         starts = np.array([s[0] for s in segments])
-        out["starts_on_bars"] = float(np.mean(np.min(np.abs(starts[:, None] - truth.downbeats[None, :]), axis=1) <= 0.07))
+        out["starts_on_bars"] = _share_near(starts, truth.downbeats)
     if segments and len(truth.sections) > 1:
         lo, hi = max(truth.sections[0][0], segments[0][0]), min(truth.sections[-1][1], segments[-1][1])
         ref_i = np.array([[max(a, lo), min(b, hi)] for a, b, _ in truth.sections if b > lo and a < hi])
@@ -36,15 +44,8 @@ def score(truth: Truth, beats: np.ndarray, downbeats: np.ndarray | None = None,
     return out
 
 
-TOLERANCE = 0.07  # s: a beat or bar line this close to the truth's is on it, as mir_eval's F-measure counts
 ERROR_KINDS = ("right", "double tempo", "half tempo", "other tempo", "off-beat", "beats astray", "meter",
                "bar phase flipped", "bar phase partly")
-
-
-def _share_near(times: np.ndarray, targets: np.ndarray) -> float:
-    if times.size == 0 or targets.size == 0:
-        return 0.0
-    return float(np.mean(np.min(np.abs(times[:, None] - targets[None, :]), axis=1) <= TOLERANCE))
 
 
 def error_kind(truth: Truth, beats: np.ndarray, downbeats: np.ndarray, beats_per_bar: int) -> str:
