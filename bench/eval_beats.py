@@ -65,11 +65,11 @@ def ours(path: Path, truth: Truth) -> dict:
         return {"error": str(error), **{m: 0.0 for m in METRICS if m != "no_beat"}}
     if truth.beats.size == 0:
         return {"no_beat": 0.0, "tempo_bpm": round(a.tempo_bpm, 1)}
-    result = score(truth, np.array(a.beats), np.array(a.downbeats), [(s.start, s.end, s.label) for s in a.segments],
-                   a.beats_per_bar)
+    beats, downbeats = np.array(a.beats), np.array(a.downbeats)
+    result = score(truth, beats, downbeats, [(s.start, s.end, s.label) for s in a.segments], a.beats_per_bar)
     result.update({"tempo_bpm": round(a.tempo_bpm, 1), "beats_per_bar": a.beats_per_bar})
     if truth.beats.size >= 2:
-        result["error_kind"] = error_kind(truth, np.array(a.beats), np.array(a.downbeats), a.beats_per_bar)
+        result["error_kind"] = error_kind(truth, beats, downbeats, a.beats_per_bar)
     return result
 
 
@@ -77,14 +77,14 @@ def error_kinds(rows: list[dict]) -> dict[str, dict[str, float]]:
     """Our songs with a beat by ``score.error_kind``: how many, and the beat F and the segment starts
     on bar lines each kind loses of the mean over all of them (the losses add up to 1 - the mean)."""
     scored = [r["ours"] for r in rows if "error_kind" in r["ours"] or "error" in r["ours"]]
+    metrics = ("beat_f", "starts_on_bars")
+    counted = {m: max(sum(1 for o in scored if m in o), 1) for m in metrics}
     out = {}
     for kind in (*ERROR_KINDS, "refused"):
         of_kind = [o for o in scored if o.get("error_kind", "refused") == kind]
         if of_kind:
-            out[kind] = {"songs": len(of_kind)}
-            for m in ("beat_f", "starts_on_bars"):
-                counted = sum(1 for o in scored if m in o)
-                out[kind][f"{m}_lost"] = round(sum(1.0 - o[m] for o in of_kind if m in o) / max(counted, 1), 3)
+            out[kind] = {"songs": len(of_kind),
+                         **{f"{m}_lost": round(sum(1.0 - o[m] for o in of_kind if m in o) / counted[m], 3) for m in metrics}}
     return out
 
 
