@@ -138,6 +138,19 @@ def test_blupi_excerpt_starts_off_the_bar_line_with_its_truth() -> None:
     assert _onsets_near(truth.downbeats, starts, 0.03) > 0.8
 
 
+
+@pytest.mark.parametrize("song", [p.name for p in blupi.songs()])
+def test_blupi_truth_is_where_the_notes_are_played(song: str) -> None:
+    """Six of the files play every note about 20 ticks after their grid (45-60 ms): the truth is
+    the beat the music is heard on, so it follows the notes, not the grid."""
+    midi, truth = blupi.excerpt(blupi.FOLDER / song, random.Random(2), seconds=30.0)
+    starts = np.array(sorted(n.start for i in midi.instruments for n in i.notes))
+    nearest = np.abs(starts[:, None] - truth.beats[None, :]).min(axis=1)
+    on_beats = starts[nearest < 0.25 * float(np.median(np.diff(truth.beats)))]
+    offsets = on_beats - truth.beats[np.abs(on_beats[:, None] - truth.beats[None, :]).argmin(axis=1)]
+    assert abs(float(np.median(offsets))) < 0.01, f"{song}: notes a median {1000 * np.median(offsets):.0f} ms from the beats"
+
+
 @pytest.mark.parametrize("synth", render.FAST_SYNTHS)
 def test_every_synth_and_the_codec_keep_time(synth: str, tmp_path: Path) -> None:
     midi = pretty_midi.PrettyMIDI(initial_tempo=120)
