@@ -89,9 +89,9 @@ def _analysed(part: str, pick, tmp_path: Path, fast_only: bool = True) -> tuple[
 
 # development songs of the corpus (never the held-out part) of each meter and source, with
 # regression floors (beat F and AMLt, meter, segment starts on bar lines) a little under what the
-# tracker gets on each; the first blupi song is one of the hard ones (a validation song: beat F
-# 0.54, AMLt 0.55, half of it heard on the off-beat, and so no bar line right; the source's
-# validation mean beat F is 0.69)
+# tracker gets on each; the first blupi song is one of the hard ones (a validation song, music009,
+# whose notes sound on the beat and halfway between alike: beat F 0.64 and AMLt 0.65, a third of
+# its beats astray at every metrical level; the source's validation mean beat F is 0.77)
 CASES = [("mma", "3/4", 0.9, 1.0, 0.9), ("mma", "6/8", 0.9, 1.0, 0.9), ("mma", "4/4", 0.9, 1.0, 0.9),
          ("blupi", "4/4", 0.5, 0.0, 0.0)]
 
