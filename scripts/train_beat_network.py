@@ -15,7 +15,10 @@ from beat-synchronous features) on the development part of the evaluation corpus
 The bar network is trained on the beat network's outputs: train the beat network first (the
 shipped bar members read its first member's, ``--beat-model .../beat_tcn.npz``). The shipped
 beat_tcn.npz comes from the first line on an earlier, smaller build of the corpus (930 training
-songs); on this build that line gives beat_tcn.1.npz's weights. A
+songs). The shipped weights learnt the Blupi songs' truth on the files' own grid, a tenth of a
+beat before six files' notes (corpus.blupi.played_after_grid moves it onto them); on that truth
+this build's first line gives beat_tcn.1.npz's weights, and on the truth as it builds it gives
+other weights, no better on the validation songs (src/music_analyzer/README.md, "blupi"). A
 network's members (``<name>.npz`` and ``<name>.<n>.npz``, beat_network.model_paths) differ in
 --seed (initial weights, sampling, augmentation); the tracker averages them.
 
