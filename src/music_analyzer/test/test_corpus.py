@@ -138,10 +138,9 @@ def test_blupi_excerpt_starts_off_the_bar_line_with_its_truth() -> None:
     assert _onsets_near(truth.downbeats, starts, 0.03) > 0.8
 
 
-
 @pytest.mark.parametrize("song", [p.name for p in blupi.songs()])
 def test_blupi_truth_is_where_the_notes_are_played(song: str) -> None:
-    """Six of the files play every note about 20 ticks after their grid (45-60 ms): the truth is
+    """Six of the files play every note about 20 ticks after their grid (45-68 ms): the truth is
     the beat the music is heard on, so it follows the notes, not the grid."""
     midi, truth = blupi.excerpt(blupi.FOLDER / song, random.Random(2), seconds=30.0)
     starts = np.array(sorted(n.start for i in midi.instruments for n in i.notes))

@@ -3,7 +3,7 @@ Roux, EPSITEC SA and Denis Dumoulin, 1997): ten multi-instrument MIDI songs with
 140 BPM in 4/4, each several minutes long. An excerpt starts at a random point (not on a bar
 line) and runs ``seconds``; its truth is the MIDI file's own beats and bar lines, moved to where
 its notes are played: six of the ten files play every note about a tenth of a beat (some 20 of
-192 ticks, 45-60 ms) after the file's grid.
+192 ticks, 45-68 ms) after the file's grid.
 """
 
 from __future__ import annotations
