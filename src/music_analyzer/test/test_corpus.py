@@ -143,10 +143,10 @@ def test_blupi_truth_is_where_the_notes_are_played(song: str) -> None:
     """Six of the files play every note about 20 ticks after their grid (45-68 ms): the truth is
     the beat the music is heard on, so it follows the notes, not the grid."""
     midi, truth = blupi.excerpt(blupi.FOLDER / song, random.Random(2), seconds=30.0)
-    starts = np.array(sorted(n.start for i in midi.instruments for n in i.notes))
-    nearest = np.abs(starts[:, None] - truth.beats[None, :]).min(axis=1)
-    on_beats = starts[nearest < 0.25 * float(np.median(np.diff(truth.beats)))]
-    offsets = on_beats - truth.beats[np.abs(on_beats[:, None] - truth.beats[None, :]).argmin(axis=1)]
+    starts = np.array([n.start for i in midi.instruments for n in i.notes])
+    gaps = starts[:, None] - truth.beats[None, :]
+    offsets = gaps[np.arange(starts.size), np.abs(gaps).argmin(axis=1)]  # each note from its nearest beat
+    offsets = offsets[np.abs(offsets) < 0.25 * float(np.median(np.diff(truth.beats)))]  # the notes on beats
     assert abs(float(np.median(offsets))) < 0.01, f"{song}: notes a median {1000 * np.median(offsets):.0f} ms from the beats"
 
 
