@@ -37,13 +37,13 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from compare import paired_interval, parse_members  # noqa: E402
 from eval_beats import _segments_of, corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
-from music_analyzer.bar_features import reads_rhythm  # noqa: E402
 from music_analyzer.beat_features import FPS  # noqa: E402
-from music_analyzer.beat_network import BeatNetwork, Ensemble, load_network, model_paths  # noqa: E402
+from music_analyzer.beat_network import Ensemble, load_network, model_paths  # noqa: E402
 from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
 from music_analyzer.corpus.split import fold_error  # noqa: E402
@@ -53,43 +53,12 @@ from music_analyzer.dbn import BarDecoder  # noqa: E402
 METRICS = ("downbeat_f", "meter", "starts_on_bars")
 SHIPPED = "shipped"
 BASELINE = "baseline"
-DRAWS = 2000
 
 
 @dataclass(frozen=True)
 class Candidate:
     name: str
     network: Ensemble
-
-
-def parse_members(parser: argparse.ArgumentParser, option: str, files: str, outputs: int) -> Ensemble:
-    """Comma-separated ``.npz`` files as one network of ``outputs`` outputs, or a parser error
-    naming ``option`` and what is wrong."""
-    paths = [Path(f) for f in files.split(",")]
-    for path in paths:
-        if not path.is_file():
-            parser.error(f"{option}: {path}: no such file")
-    members = []
-    for path in paths:
-        try:
-            members.append(BeatNetwork.load(path))
-        except (OSError, KeyError, ValueError) as error:
-            parser.error(f"{option}: {path}: not a network written by scripts/train_beat_network.py ({error})")
-    rows = {int(m.mean.size) for m in members}
-    if len(rows) > 1:
-        parser.error(f"{option}: its members read different feature rows ({', '.join(map(str, sorted(rows)))}): "
-                     "members of one network are the same network trained from other seeds")
-    network = Ensemble(tuple(members))
-    found = network.members[0].head.weight.shape[0]
-    kind = "a bar network" if outputs == 1 else "a beat network"
-    if found != outputs:
-        parser.error(f"{option}: not {kind} (it has {found} outputs, not {outputs})")
-    if outputs == 1:
-        try:
-            reads_rhythm(int(network.mean.size))
-        except ValueError as error:
-            parser.error(f"{option}: not a bar network ({error})")
-    return network
 
 
 def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
@@ -135,15 +104,6 @@ def bar_scores(network: Ensemble, act: Activations, frames: np.ndarray, truth: T
     downbeats = times[bars.positions == 0]
     result = score(truth, times, downbeats, _segments_of(times, downbeats) or None, bars.beats_per_bar)
     return {m: result[m] for m in METRICS}
-
-
-def paired_interval(difference: np.ndarray, draws: int = DRAWS, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
-    """The 2.5 and 97.5 percentiles of the mean of ``difference`` ((songs, metrics)) over songs
-    resampled with replacement ``draws`` times."""
-    rng = np.random.default_rng(seed)
-    picks = rng.integers(0, difference.shape[0], size=(draws, difference.shape[0]))
-    means = difference[picks].mean(axis=1)
-    return np.percentile(means, 2.5, axis=0), np.percentile(means, 97.5, axis=0)
 
 
 def summarise(rows: list[dict], names: list[str], part: str, seconds: float) -> tuple[list[str], dict]:

@@ -12,6 +12,14 @@ A second table sorts our songs by what went wrong first (``corpus.score.error_ki
 the beats' phase, the meter, the bar lines' phase) with the beat F and the segment starts each kind
 loses.
 
+``--beat-model`` scores ours with other beat network members (the bar network stays the shipped
+one), and ``--baseline`` a result written before with ``--json`` beside this one: each metric's
+mean difference over the songs both scored, with a paired bootstrap 95 % interval (the songs
+resampled), so that a change the songs cannot tell apart is seen as one.
+
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --peers "" --json shipped.json
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --peers "" --beat-model a.npz,b.npz --baseline shipped.json
+
 ``--tempo-drift A,P`` lays a slow tempo drift over each song and its truth (corpus.drift: the
 tempo wanders by up to A of it, over P s), the phase of the drift chosen by the song's name.
 """
@@ -19,6 +27,7 @@ tempo wanders by up to A of it, over P s), the phase of the drift chosen by the 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import tempfile
 import time
@@ -32,11 +41,13 @@ import soundfile as sf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from compare import paired_interval, parse_members  # noqa: E402
 from peers import beatnet_track, chance, librosa_track, madmom_track, parse_peers  # noqa: E402
 from report import emit  # noqa: E402
 
 from music_analyzer.analysis import analyze  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
+from music_analyzer.beat_network import Ensemble  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
 from music_analyzer.corpus.drift import TempoDrift  # noqa: E402
 from music_analyzer.corpus.score import ERROR_KINDS, error_kind, score  # noqa: E402
@@ -56,9 +67,9 @@ def _segments_of(beats: np.ndarray, downbeats: np.ndarray) -> list[tuple[float, 
     return [(b.start, b.end, "") for b in cut_segments(np.asarray(beats), index, 16)]
 
 
-def ours(path: Path, truth: Truth) -> dict:
+def ours(path: Path, truth: Truth, beat_network: Ensemble | None = None) -> dict:
     try:
-        a = analyze(path)
+        a = analyze(path, beat_network=beat_network)
     except AnalysisError as error:
         if truth.beats.size == 0:
             return {"no_beat": float("no steady beat" in str(error))}
@@ -86,6 +97,39 @@ def error_kinds(rows: list[dict]) -> dict[str, dict[str, float]]:
             out[kind] = {"songs": len(of_kind),
                          **{f"{m}_lost": round(sum(1.0 - o[m] for o in of_kind if m in o) / counted[m], 3) for m in metrics}}
     return out
+
+
+def read_baseline(parser: argparse.ArgumentParser, path: Path) -> dict[str, dict]:
+    """Ours, song by song, in a result eval_beats.py wrote with --json, or a parser error naming
+    the file and what it lacks."""
+    try:
+        result = json.loads(path.read_text())
+        if result["benchmark"] != "beat_evaluation":
+            raise ValueError(f"its benchmark is {result['benchmark']!r}")
+        return {row["song"]: row["ours"] for row in result["rows"]}
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        parser.error(f"--baseline: {path}: not a result written by eval_beats.py --json ({error})")
+
+
+def compared(rows: list[dict], baseline: dict[str, dict], name: str) -> tuple[list[str], dict]:
+    """Ours against the baseline's ours on the songs both scored with a beat: each metric's mean
+    difference and its paired bootstrap 95 % interval, as a table and as a result."""
+    metrics = [m for m in METRICS if m != "no_beat"]
+    common = [r for r in rows if all(m in r["ours"] and m in baseline.get(r["song"], {}) for m in metrics)]
+    out: dict = {"baseline": name, "songs": len(common)}
+    if not common:
+        return [f"ours against {name}: no song with a beat scored in both"], out
+    difference = np.array([[r["ours"][m] - baseline[r["song"]][m] for m in metrics] for r in common])
+    lo, hi = paired_interval(difference)
+    worse = (difference < 0).sum(axis=0)
+    better = (difference > 0).sum(axis=0)
+    out["difference"] = {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)]
+                         for k, m in enumerate(metrics)}
+    out["songs_better"] = dict(zip(metrics, better.tolist()))
+    out["songs_worse"] = dict(zip(metrics, worse.tolist()))
+    cells = [f"{difference[:, k].mean():+.3f} [{lo[k]:+.3f}, {hi[k]:+.3f}] ({better[k]} up, {worse[k]} down)" for k in range(len(metrics))]
+    return [f"| ours against {name} | songs | " + " | ".join(metrics) + " |", "|---|---|" + "---|" * len(metrics),
+            f"| difference (95 % interval) | {len(common)} | " + " | ".join(cells) + " |"], out
 
 
 TRACKERS = {  # each peer's beats, bar lines and meter of the song at a path
@@ -169,15 +213,21 @@ def main() -> None:
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--tempo-drift", type=_drift_argument, metavar="A,P",
                         help="lay a tempo drift over each corpus song: up to A of the tempo, over P s")
+    parser.add_argument("--beat-model", metavar="FILES",
+                        help="ours with these beat network members, comma-separated (default: the shipped ones; the bar network stays the shipped one)")
+    parser.add_argument("--baseline", type=Path, metavar="JSON",
+                        help="a result written with --json: ours against its ours, song by song, with paired bootstrap 95 %% intervals")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
     peers = parse_peers(parser, args.peers, PEERS)
+    beat_network = parse_members(parser, "--beat-model", args.beat_model, outputs=2) if args.beat_model else None
+    baseline = read_baseline(parser, args.baseline) if args.baseline else None
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with corpus_songs(parser, args) as songs:
         for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
             started = time.perf_counter()
-            row["ours"] = ours(path, truth)
+            row["ours"] = ours(path, truth, beat_network)
             timing["ours"] += time.perf_counter() - started
             for p in peers:
                 started = time.perf_counter()
@@ -202,6 +252,9 @@ def main() -> None:
     if result["error_kinds"]:
         lines += ["", "| ours: what went wrong | songs | beat F lost | segment starts lost |", "|---|---|---|---|"]
         lines += [f"| {kind} | {k['songs']} | {k['beat_f_lost']:.3f} | {k['starts_on_bars_lost']:.3f} |" for kind, k in result["error_kinds"].items()]
+    if baseline is not None:
+        against, result["against_baseline"] = compared(rows, baseline, str(args.baseline))
+        lines += ["", *against]
     emit(lines, result, args.json)
 
 

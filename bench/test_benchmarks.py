@@ -110,10 +110,60 @@ def test_the_bar_comparison_scores_each_candidate_beside_the_shipped_network(tmp
     assert json.loads(again.stdout.strip().splitlines()[-1])["mean"] == data["mean"]
 
 
+def _eval_beats(*arguments: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(BENCH / "eval_beats.py"), "--peers", "", *arguments], capture_output=True, text=True,
+                          timeout=600)
+
+
+def test_the_beat_evaluation_scores_other_beat_members_against_a_baseline(tmp_path: Path) -> None:
+    """On a real song (an own song, rendered and decoded): the shipped members given as files differ
+    from the shipped tracker by exactly nothing; a member that never hears a beat loses the song,
+    and the interval of that loss is below zero."""
+    import numpy as np
+
+    from music_analyzer.beat_network import model_paths
+
+    members = model_paths("beat")
+    with np.load(members[0]) as z:
+        deaf = {k: z[k] for k in z.files}
+    deaf["head.bias"] = deaf["head.bias"] - 50.0
+    np.savez(tmp_path / "deaf.npz", **deaf)
+    base = tmp_path / "base.json"
+    shipped = _eval_beats("--part", "own", "--limit", "1", "--json", str(base))
+    assert shipped.returncode == 0, shipped.stderr
+    assert json.loads(base.read_text())["mean"]["ours"]["beat_f"] > 0.9
+    same = _eval_beats("--part", "own", "--limit", "1", "--beat-model", ",".join(map(str, members)), "--baseline", str(base))
+    assert same.returncode == 0, same.stderr
+    against = json.loads(same.stdout.strip().splitlines()[-1])["against_baseline"]
+    assert against["songs"] == 1 and all(d == [0.0, 0.0, 0.0] for d in against["difference"].values()), against
+    lost = _eval_beats("--part", "own", "--limit", "1", "--beat-model", str(tmp_path / "deaf.npz"), "--baseline", str(base))
+    assert lost.returncode == 0, lost.stderr
+    against = json.loads(lost.stdout.strip().splitlines()[-1])["against_baseline"]
+    assert against["difference"]["beat_f"][0] < -0.9 and against["difference"]["beat_f"][2] < 0.0, against
+    assert against["songs_worse"]["beat_f"] == 1 and "| difference (95 % interval) | 1 |" in lost.stdout
+
+
+def test_the_beat_evaluation_with_bad_members_or_a_bad_baseline_says_what_is_wrong(tmp_path: Path) -> None:
+    from music_analyzer.beat_network import model_path
+
+    missing = _eval_beats("--part", "own", "--beat-model", str(tmp_path / "gone.npz"))
+    assert missing.returncode == 2 and f"--beat-model: {tmp_path / 'gone.npz'}: no such file" in missing.stderr, missing.stderr
+    bar = _eval_beats("--part", "own", "--beat-model", str(model_path("bar")))
+    assert bar.returncode == 2 and "--beat-model: not a beat network (it has 1 outputs, not 2)" in bar.stderr, bar.stderr
+    (tmp_path / "bars.json").write_text(json.dumps({"benchmark": "bar_evaluation", "rows": []}))
+    other = _eval_beats("--part", "own", "--baseline", str(tmp_path / "bars.json"))
+    assert other.returncode == 2 and f"--baseline: {tmp_path / 'bars.json'}: not a result written by eval_beats.py --json" in other.stderr
+    assert "'bar_evaluation'" in other.stderr
+    text = _eval_beats("--part", "own", "--baseline", str(SCRIPT_README))
+    assert text.returncode == 2 and f"--baseline: {SCRIPT_README}: not a result written by eval_beats.py" in text.stderr
+    for result in (missing, bar, other, text):
+        assert "Traceback" not in result.stderr
+
+
 def test_the_paired_interval_holds_the_mean_difference_and_is_zero_wide_for_a_constant_one() -> None:
     sys.path.insert(0, str(BENCH))
     import numpy as np
-    from eval_bars import paired_interval
+    from compare import paired_interval
 
     lo, hi = paired_interval(np.full((30, 3), 0.1))
     assert np.allclose(lo, 0.1) and np.allclose(hi, 0.1)

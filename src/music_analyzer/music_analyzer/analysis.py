@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio
+from music_analyzer.beat_network import Ensemble
 from music_analyzer.beats import track_beats
 from music_analyzer.errors import AnalysisError
 from music_analyzer.features import FEATURE_NAMES, WINDOW, frame_features, segment_features, segment_intensity
@@ -99,6 +100,7 @@ def analyze(
     n_clusters: int = 0,
     beats_per_segment: int = 16,
     progress: Callable[[str], None] | None = None,
+    beat_network: Ensemble | None = None,
 ) -> MusicAnalysis:
     """Beats, segments, the 30 features, structure and intensity of the song at ``path``.
 
@@ -113,6 +115,8 @@ def analyze(
         Beats per segment (>= 4); segments start on bar lines where the bars allow.
     progress : callable, optional
         Called with the name of each stage as it starts.
+    beat_network : Ensemble, optional
+        Beat network members other than the shipped ones (an evaluation's candidates).
 
     Returns
     -------
@@ -136,7 +140,7 @@ def analyze(
     sr = ANALYSIS_SR
     step("tracking beats")
     try:
-        track = track_beats(y, sr)
+        track = track_beats(y, sr, network=beat_network)
     except AnalysisError as error:
         raise AnalysisError(f"{path}: no steady beat found ({error}); is it noise, silence or speech?") from None
     if track.steadiness < MIN_STEADINESS and track.beat_strength < MIN_BEAT_STRENGTH:

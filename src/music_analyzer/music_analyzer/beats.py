@@ -160,7 +160,7 @@ def steadiness(activation: np.ndarray, beats: np.ndarray, fps: float) -> float:
     return periodicity - 2.0 * jitter
 
 
-def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None) -> BeatTrack:
+def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None) -> BeatTrack:
     """Beats, bar lines, meter and tempo of mono audio ``y``.
 
     Parameters
@@ -171,6 +171,8 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None) ->
         Sample rate of ``y`` in Hz.
     features : BeatFeatures, optional
         Precomputed ``beat_features(y, sr)``.
+    network : Ensemble, optional
+        Other beat network members than the shipped ones (the bar network stays the shipped one).
 
     Returns
     -------
@@ -182,7 +184,7 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None) ->
     AnalysisError
         Fewer than two beats are found.
     """
-    return decode(activations(y, sr, features))
+    return decode(activations(y, sr, features, network))
 
 
 def track_beats_librosa(y: np.ndarray, sr: int, hop_length: int = 512) -> tuple[float, np.ndarray]:

@@ -1,0 +1,54 @@
+"""What the evaluations share to compare networks: members read from ``.npz`` files, and a paired
+bootstrap interval of a difference over songs (the songs resampled), so that a difference the
+songs cannot tell apart is seen as one."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from music_analyzer.bar_features import reads_rhythm
+from music_analyzer.beat_network import BeatNetwork, Ensemble
+
+DRAWS = 2000
+
+
+def parse_members(parser: argparse.ArgumentParser, option: str, files: str, outputs: int) -> Ensemble:
+    """Comma-separated ``.npz`` files as one network of ``outputs`` outputs, or a parser error
+    naming ``option`` and what is wrong."""
+    paths = [Path(f) for f in files.split(",")]
+    for path in paths:
+        if not path.is_file():
+            parser.error(f"{option}: {path}: no such file")
+    members = []
+    for path in paths:
+        try:
+            members.append(BeatNetwork.load(path))
+        except (OSError, KeyError, ValueError) as error:
+            parser.error(f"{option}: {path}: not a network written by scripts/train_beat_network.py ({error})")
+    rows = {int(m.mean.size) for m in members}
+    if len(rows) > 1:
+        parser.error(f"{option}: its members read different feature rows ({', '.join(map(str, sorted(rows)))}): "
+                     "members of one network are the same network trained from other seeds")
+    network = Ensemble(tuple(members))
+    found = network.members[0].head.weight.shape[0]
+    kind = "a bar network" if outputs == 1 else "a beat network"
+    if found != outputs:
+        parser.error(f"{option}: not {kind} (it has {found} outputs, not {outputs})")
+    if outputs == 1:
+        try:
+            reads_rhythm(int(network.mean.size))
+        except ValueError as error:
+            parser.error(f"{option}: not a bar network ({error})")
+    return network
+
+
+def paired_interval(difference: np.ndarray, draws: int = DRAWS, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """The 2.5 and 97.5 percentiles of the mean of ``difference`` ((songs, metrics)) over songs
+    resampled with replacement ``draws`` times."""
+    rng = np.random.default_rng(seed)
+    picks = rng.integers(0, difference.shape[0], size=(draws, difference.shape[0]))
+    means = difference[picks].mean(axis=1)
+    return np.percentile(means, 2.5, axis=0), np.percentile(means, 97.5, axis=0)
