@@ -224,6 +224,9 @@ def main() -> None:
     baseline = read_baseline(parser, args.baseline) if args.baseline else None
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with corpus_songs(parser, args) as songs:
+        if baseline is not None and not any(song[0] in baseline for song in songs):
+            parser.error(f"--baseline: {args.baseline}: none of its songs is among the {len(songs)} chosen here "
+                         "(a result of another --part, --corpus or --validation?)")
         for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
             started = time.perf_counter()

@@ -156,7 +156,10 @@ def test_the_beat_evaluation_with_bad_members_or_a_bad_baseline_says_what_is_wro
     assert "'bar_evaluation'" in other.stderr
     text = _eval_beats("--part", "own", "--baseline", str(SCRIPT_README))
     assert text.returncode == 2 and f"--baseline: {SCRIPT_README}: not a result written by eval_beats.py" in text.stderr
-    for result in (missing, bar, other, text):
+    (tmp_path / "elsewhere.json").write_text(json.dumps({"benchmark": "beat_evaluation", "rows": [{"song": "mma-x-0", "ours": {}}]}))
+    elsewhere = _eval_beats("--part", "own", "--limit", "1", "--baseline", str(tmp_path / "elsewhere.json"))
+    assert elsewhere.returncode == 2 and "none of its songs is among the 1 chosen here" in elsewhere.stderr, elsewhere.stderr
+    for result in (missing, bar, other, text, elsewhere):
         assert "Traceback" not in result.stderr
 
 
