@@ -52,3 +52,14 @@ def paired_interval(difference: np.ndarray, draws: int = DRAWS, seed: int = 0) -
     picks = rng.integers(0, difference.shape[0], size=(draws, difference.shape[0]))
     means = difference[picks].mean(axis=1)
     return np.percentile(means, 2.5, axis=0), np.percentile(means, 97.5, axis=0)
+
+
+def paired_differences(difference: np.ndarray, metrics: list[str] | tuple[str, ...]) -> dict[str, list[float]]:
+    """Each metric's mean of ``difference`` ((songs, metrics)) and its paired interval, as
+    ``{metric: [mean, low, high]}`` rounded to three places."""
+    lo, hi = paired_interval(difference)
+    return {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)] for k, m in enumerate(metrics)}
+
+
+def difference_text(mean: float, low: float, high: float) -> str:
+    return f"{mean:+.3f} [{low:+.3f}, {high:+.3f}]"

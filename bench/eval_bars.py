@@ -37,7 +37,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import paired_interval, parse_members  # noqa: E402
+from compare import difference_text, paired_differences, parse_members  # noqa: E402
 from eval_beats import _segments_of, corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
 
@@ -121,11 +121,8 @@ def summarise(rows: list[dict], names: list[str], part: str, seconds: float) -> 
     for n in names:
         cells = [f"{v:.3f}" for v in values[n].mean(axis=0)]
         if n != reference:
-            difference = values[n] - values[reference]
-            lo, hi = paired_interval(difference)
-            result["difference"][n] = {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)]
-                                       for k, m in enumerate(METRICS)}
-            cells = [f"{c} ({d:+.3f} [{a:+.3f}, {b:+.3f}])" for c, d, a, b in zip(cells, difference.mean(axis=0), lo, hi)]
+            result["difference"][n] = paired_differences(values[n] - values[reference], METRICS)
+            cells = [f"{c} ({difference_text(*result['difference'][n][m])})" for c, m in zip(cells, METRICS)]
         lines.append(f"| {n} | {len(rows)} | " + " | ".join(cells) + " |")
     return lines, result
 

@@ -41,7 +41,7 @@ import soundfile as sf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import paired_interval, parse_members  # noqa: E402
+from compare import difference_text, paired_differences, parse_members  # noqa: E402
 from peers import beatnet_track, chance, librosa_track, madmom_track, parse_peers  # noqa: E402
 from report import emit  # noqa: E402
 
@@ -120,14 +120,10 @@ def compared(rows: list[dict], baseline: dict[str, dict], name: str) -> tuple[li
     if not common:
         return [f"ours against {name}: no song with a beat scored in both"], out
     difference = np.array([[r["ours"][m] - baseline[r["song"]][m] for m in metrics] for r in common])
-    lo, hi = paired_interval(difference)
-    worse = (difference < 0).sum(axis=0)
-    better = (difference > 0).sum(axis=0)
-    out["difference"] = {m: [round(float(difference[:, k].mean()), 3), round(float(lo[k]), 3), round(float(hi[k]), 3)]
-                         for k, m in enumerate(metrics)}
-    out["songs_better"] = dict(zip(metrics, better.tolist()))
-    out["songs_worse"] = dict(zip(metrics, worse.tolist()))
-    cells = [f"{difference[:, k].mean():+.3f} [{lo[k]:+.3f}, {hi[k]:+.3f}] ({better[k]} up, {worse[k]} down)" for k in range(len(metrics))]
+    out["difference"] = paired_differences(difference, metrics)
+    out["songs_better"] = dict(zip(metrics, (difference > 0).sum(axis=0).tolist()))
+    out["songs_worse"] = dict(zip(metrics, (difference < 0).sum(axis=0).tolist()))
+    cells = [f"{difference_text(*out['difference'][m])} ({out['songs_better'][m]} up, {out['songs_worse'][m]} down)" for m in metrics]
     return [f"| ours against {name} | songs | " + " | ".join(metrics) + " |", "|---|---|" + "---|" * len(metrics),
             f"| difference (95 % interval) | {len(common)} | " + " | ".join(cells) + " |"], out
 

@@ -82,18 +82,24 @@ def test_the_bar_comparison_without_a_corpus_or_with_a_bad_candidate_says_what_i
         assert "Traceback" not in result.stderr
 
 
+def _deaf(member: Path, out: Path) -> None:
+    """``member`` with its outputs' bias lowered by 50: a network that never hears what it listens for."""
+    import numpy as np
+
+    with np.load(member) as z:
+        deaf = {k: z[k] for k in z.files}
+    deaf["head.bias"] = deaf["head.bias"] - 50.0
+    np.savez(out, **deaf)
+
+
 def test_the_bar_comparison_scores_each_candidate_beside_the_shipped_network(tmp_path: Path) -> None:
     """On a real song (an own song, rendered and decoded): the shipped members under another name
     differ by exactly nothing; a member that never hears a bar line finds none; the beat pass is cached."""
-    import numpy as np
 
     from music_analyzer.beat_network import model_paths
 
     members = model_paths("bar")
-    with np.load(members[0]) as z:
-        deaf = {k: z[k] for k in z.files}
-    deaf["head.bias"] = deaf["head.bias"] - 50.0
-    np.savez(tmp_path / "deaf.npz", **deaf)
+    _deaf(members[0], tmp_path / "deaf.npz")
     arguments = ("--part", "own", "--limit", "1", "--cache", str(tmp_path / "cache"),
                  "--candidate", "same=" + ",".join(str(p) for p in members), "--candidate", f"deaf={tmp_path / 'deaf.npz'}")
     result = _eval_bars(*arguments)
@@ -119,15 +125,11 @@ def test_the_beat_evaluation_scores_other_beat_members_against_a_baseline(tmp_pa
     """On a real song (an own song, rendered and decoded): the shipped members given as files differ
     from the shipped tracker by exactly nothing; a member that never hears a beat loses the song,
     and the interval of that loss is below zero."""
-    import numpy as np
 
     from music_analyzer.beat_network import model_paths
 
     members = model_paths("beat")
-    with np.load(members[0]) as z:
-        deaf = {k: z[k] for k in z.files}
-    deaf["head.bias"] = deaf["head.bias"] - 50.0
-    np.savez(tmp_path / "deaf.npz", **deaf)
+    _deaf(members[0], tmp_path / "deaf.npz")
     base = tmp_path / "base.json"
     shipped = _eval_beats("--part", "own", "--limit", "1", "--json", str(base))
     assert shipped.returncode == 0, shipped.stderr
