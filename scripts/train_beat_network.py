@@ -38,7 +38,10 @@ instead of the 210 validation songs.
 Features come from ``music_analyzer.beat_features`` (numpy, the same function the tracker
 runs), so the training venv needs the workspace on its path (this script adds it). Targets:
 1 on the frame of a beat (bar line), 0.5 on its two neighbours; positive frames weigh
-POS_WEIGHT, and the network's outputs are mapped back to probabilities at inference. Augmentation:
+POS_WEIGHT, and the network's outputs are mapped back to probabilities at inference. With
+--tempo-loss the beat network learns, besides, each chunk's tempo (tempo_target: a class a BPM) from
+the mean of its last layer over the chunk, a training aid only (export leaves the tempo head out).
+Augmentation:
 time stretch of the features by 0.75-1.33 (the targets stretched with them), band shifts, band masks;
 the bar network's chunks: a key change, and with --frame-network-noise, noise on the frame network's
 probabilities (on the songs it was trained on it is surer of its bar lines than on new ones).
@@ -75,6 +78,8 @@ CHUNK = 1500  # frames (30 s)
 POS_WEIGHT = (3.0, 8.0)  # beat, bar line: rare frames weigh more; the tracker undoes it (beat_network.py)
 EPOCHS = {"beat": 40, "bar": 150}
 BAR = {"kernel": 3, "blocks": 5, "chunk": 256, "pos_weight": (2.0,)}  # the bar network: a step is a beat
+TEMPO_CLASSES = 300  # --tempo-loss: one class a BPM, 0-299 (Boeck, Davies and Knees 2019)
+TEMPO_SMOOTHING = np.array([0.25, 0.5, 1.0, 0.5, 0.25]) / 2.5  # the neighbouring BPMs share the target
 
 
 def _write_whole(path: Path, write: Callable[[BinaryIO], None]) -> None:
@@ -119,8 +124,24 @@ def targets(frames: int, times: np.ndarray) -> np.ndarray:
     return target
 
 
+def tempo_target(beats: np.ndarray, start: int, frames: int) -> np.ndarray:
+    """The tempo classes' target for the chunk of ``frames`` frames from ``start``: the median
+    beat interval of its beats (frame times) as BPM, smoothed over the neighbouring classes; all
+    zeros (no tempo to learn) where the chunk holds fewer than three beats."""
+    target = np.zeros(TEMPO_CLASSES, dtype=np.float32)
+    inside = beats[(beats >= start) & (beats < start + frames)]
+    if inside.size < 3:
+        return target
+    bpm = int(round(60.0 * FPS / float(np.median(np.diff(inside)))))
+    half = TEMPO_SMOOTHING.size // 2
+    for offset, value in zip(range(-half, half + 1), TEMPO_SMOOTHING):
+        if 0 <= bpm + offset < TEMPO_CLASSES:
+            target[bpm + offset] = value
+    return target
+
+
 def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel: int = KERNEL, blocks: int = BLOCKS,  # noqa: ANN201 - torch is imported here only
-                seed: int = 0, dropout: float = 0.2):
+                seed: int = 0, dropout: float = 0.2, tempo_classes: int = 0):
     import torch
     from torch import nn
 
@@ -142,12 +163,23 @@ def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel
             self.mixes = nn.ModuleList([Conv(CHANNELS, CHANNELS, 1) for _ in range(blocks)])
             self.head = Conv(CHANNELS, outputs, 1)
             self.drop = nn.Dropout1d(dropout)
+            # a training aid only: export() leaves it out, and the tracker never runs it
+            self.tempo = nn.Linear(CHANNELS, tempo_classes) if tempo_classes else None
 
-        def forward(self, x):  # noqa: ANN001, ANN202
+        def trunk(self, x):  # noqa: ANN001, ANN202
             x = nn.functional.elu(self.front(x))
             for conv, mix in zip(self.convs, self.mixes):
                 x = x + mix(self.drop(nn.functional.elu(conv(x))))
-            return self.head(nn.functional.elu(x))
+            return nn.functional.elu(x)
+
+        def forward(self, x):  # noqa: ANN001, ANN202
+            return self.head(self.trunk(x))
+
+        def with_tempo(self, x, mask):  # noqa: ANN001, ANN202
+            """The frames' logits and the chunk's tempo logits, from the trunk's mean over the unmasked frames."""
+            trunk = self.trunk(x)
+            pooled = (trunk * mask).sum(dim=2) / mask.sum(dim=2).clamp(min=1.0)
+            return self.head(trunk), self.tempo(pooled)
 
     torch.manual_seed(seed)  # the members of an ensemble start apart
     return Network()
@@ -169,8 +201,8 @@ def export(model, mean: np.ndarray, std: np.ndarray, causal: bool, out: Path, in
     np.savez_compressed(out, **{k: (v.astype(np.float32) if v.dtype == np.float64 else v) for k, v in arrays.items()})
 
 
-def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A CHUNK-frame window of one song (features, targets, mask), augmented."""
+def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A CHUNK-frame window of one song (features, targets, mask, tempo target), augmented."""
     features, beats, downbeats = song["features"], song["beats"], song["downbeats"]
     if augment and rng.random() < 0.6:
         stretch = float(np.exp(rng.uniform(np.log(0.75), np.log(1.33))))
@@ -189,6 +221,7 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
     x[:, : piece.shape[1]] = piece
     mask[: piece.shape[1]] = 1.0
     y = np.stack([targets(CHUNK, beats - start), targets(CHUNK, downbeats - start)])
+    tempo = tempo_target(beats, start, piece.shape[1])
     if augment:
         mel, rise, harmony = slice(0, N_MELS), slice(N_MELS, 2 * N_MELS), slice(2 * N_MELS, N_FEATURES)
         shift = int(rng.integers(-3, 4))
@@ -202,7 +235,7 @@ def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndar
             width, at = int(rng.integers(2, 10)), int(rng.integers(0, N_MELS - 10))
             x[at: at + width] = 0.0
             x[N_MELS + at: N_MELS + at + width] = 0.0
-    return x, y, mask
+    return x, y, mask, tempo
 
 
 def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cache_dir: Path | None = None,
@@ -299,6 +332,10 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=2, help="torch's threads (one leaves a core for an evaluation)")
+    parser.add_argument("--tempo-loss", type=float, default=0.0, metavar="WEIGHT",
+                        help="the beat network also learns each chunk's tempo (a class a BPM, from the trunk's mean) with "
+                             "this weight on its cross-entropy: multi-task learning as Boeck, Davies and Knees 2019; the "
+                             "exported network has no tempo head (0: none, the shipped members)")
     parser.add_argument("--flush-denormal", action="store_true",
                         help="treat subnormal floats as zero: a trained network's ELUs make many, and the CPU is slow on "
                              "them (the shipped members were trained without it)")
@@ -317,6 +354,10 @@ def main() -> None:
             parser.error(f"--stack: no such file {', '.join(missing)}")
     if args.leave_out is not None and (error := fold_error("--leave-out", args.leave_out, args.folds)):
         parser.error(error)
+    if args.tempo_loss < 0:
+        parser.error(f"--tempo-loss: a weight of 0 or more, not {args.tempo_loss}")
+    if args.tempo_loss and args.network != "beat":
+        parser.error("--tempo-loss is for --network beat")
 
     import torch
 
@@ -354,10 +395,10 @@ def main() -> None:
         model = build_model(args.causal, inputs=data[0]["features"].shape[0], outputs=1, kernel=BAR["kernel"], blocks=BAR["blocks"],
                             seed=args.seed, dropout=args.dropout)
 
-        def draw(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-            return sample_bar(song, rng, augment, chunk, args.frame_network_noise)
+        def draw(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+            return (*sample_bar(song, rng, augment, chunk, args.frame_network_noise), np.zeros(0, np.float32))
     else:
-        model = build_model(args.causal, seed=args.seed, dropout=args.dropout)
+        model = build_model(args.causal, seed=args.seed, dropout=args.dropout, tempo_classes=TEMPO_CLASSES if args.tempo_loss else 0)
         draw = sample
     weight_tensor = torch.tensor([[w] for w in pos_weight])
     optimiser = torch.optim.AdamW(model.parameters(), lr=2e-3, weight_decay=args.weight_decay)
@@ -370,15 +411,24 @@ def main() -> None:
     best, best_state = math.inf, None
     for epoch in range(args.epochs):
         model.train()
-        started, total = time.time(), 0.0
+        started, total, tempo_total = time.time(), 0.0, 0.0
         for _ in range(steps_per_epoch):
             batch = [draw(train[int(rng.choice(len(train), p=weights))], rng, True) for _ in range(args.batch)]
             x = torch.from_numpy(np.stack([b[0] for b in batch]))
             y = torch.from_numpy(np.stack([b[1] for b in batch]))
             m = torch.from_numpy(np.stack([b[2] for b in batch]))[:, None, :]
-            logits = model(x)
+            if args.tempo_loss:
+                logits, tempo_logits = model.with_tempo(x, m)
+            else:
+                logits = model(x)
             loss = (torch.nn.functional.binary_cross_entropy_with_logits(logits, y, reduction="none",
                                                                           pos_weight=weight_tensor) * m).sum() / m.sum()
+            if args.tempo_loss:  # the chunks without a tempo (all-zero targets) add nothing
+                tempo = torch.from_numpy(np.stack([b[3] for b in batch]))
+                held = tempo.sum(dim=1)
+                tempo_loss = -(tempo * torch.log_softmax(tempo_logits, dim=1)).sum() / held.sum().clamp(min=1.0)
+                tempo_total += float(tempo_loss.detach())
+                loss = loss + args.tempo_loss * tempo_loss
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
@@ -387,13 +437,14 @@ def main() -> None:
         model.eval()
         with torch.no_grad():
             vloss = 0.0
-            for x, y, m in val_batches:
+            for x, y, m, _ in val_batches:
                 logits = model(torch.from_numpy(x[None]))
                 vloss += float((torch.nn.functional.binary_cross_entropy_with_logits(
                     logits, torch.from_numpy(y[None]), reduction="none", pos_weight=weight_tensor)
                     * torch.from_numpy(m)[None, None]).sum() / m.sum())
             vloss /= max(len(val_batches), 1)
-        print(f"epoch {epoch + 1}/{args.epochs}: train {total / steps_per_epoch:.4f} validation {vloss:.4f} "
+        tempo_text = f" (tempo {tempo_total / steps_per_epoch:.4f})" if args.tempo_loss else ""
+        print(f"epoch {epoch + 1}/{args.epochs}: train {total / steps_per_epoch:.4f}{tempo_text} validation {vloss:.4f} "
               f"({time.time() - started:.0f} s)", flush=True)
         if vloss < best:
             best = vloss
@@ -404,6 +455,7 @@ def main() -> None:
             "train_amount": f"{amount} {unit}", "folds": args.folds, "leave_out": args.leave_out, "causal": args.causal, "seed": args.seed,
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
+            **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
             **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise,
                 "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)

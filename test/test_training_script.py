@@ -136,3 +136,30 @@ def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: 
                           capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert done.returncode == 2, done.stderr
     assert message in done.stderr
+
+
+def test_tempo_target_is_the_chunk_s_bpm_spread_over_its_neighbours_and_empty_without_beats() -> None:
+    script = _script()
+    beats = np.arange(0.0, 3000.0, 25.0)  # 120 BPM at 50 frames a second
+    target = script.tempo_target(beats, 500, script.CHUNK)
+    assert int(np.argmax(target)) == 120
+    assert target.sum() == pytest.approx(1.0)
+    assert target[119] == target[121] == pytest.approx(target[120] / 2) and target[118] > 0 and target[117] == 0
+    assert not script.tempo_target(beats, 2980, script.CHUNK).any(), "one beat in the chunk: no tempo to learn"
+    assert not script.tempo_target(np.array([]), 0, script.CHUNK).any()
+
+
+def test_a_stretched_training_chunk_s_tempo_target_follows_its_beat_targets() -> None:
+    script = _script()
+    rng = np.random.default_rng(11)
+    song = _song("a", 45.0, rng)
+    held = script.sample(song, np.random.default_rng(0), False)
+    assert int(np.argmax(held[3])) == 120, "unstretched, the song's 120 BPM"
+    tempi = set()
+    for seed in range(12):
+        x, y, mask, tempo = script.sample(song, np.random.default_rng(seed), True)
+        beat_frames = np.flatnonzero(y[0] == 1.0)
+        heard = 60.0 * FPS / np.median(np.diff(beat_frames))
+        assert abs(int(np.argmax(tempo)) - heard) <= 3, f"seed {seed}: tempo class {np.argmax(tempo)} against beats at {heard:.1f} BPM"
+        tempi.add(int(np.argmax(tempo)))
+    assert len(tempi) > 3, "the stretch moves the tempo"
