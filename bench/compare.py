@@ -1,6 +1,7 @@
-"""What the evaluations share to compare networks: members read from ``.npz`` files, and a paired
+"""What the evaluations share to compare networks: members read from ``.npz`` files, a paired
 bootstrap interval of a difference over songs (the songs resampled), so that a difference the
-songs cannot tell apart is seen as one."""
+songs cannot tell apart is seen as one, and the options of a cross-validation over the training
+songs."""
 
 from __future__ import annotations
 
@@ -11,6 +12,7 @@ import numpy as np
 
 from music_analyzer.bar_features import reads_rhythm
 from music_analyzer.beat_network import BeatNetwork, Ensemble
+from music_analyzer.corpus.split import fold_error
 
 DRAWS = 2000
 
@@ -63,3 +65,20 @@ def paired_differences(difference: np.ndarray, metrics: list[str] | tuple[str, .
 
 def difference_text(mean: float, low: float, high: float) -> str:
     return f"{mean:+.3f} [{low:+.3f}, {high:+.3f}]"
+
+
+def add_fold_arguments(parser: argparse.ArgumentParser, scored_with: str) -> None:
+    """--folds and --fold: the training songs of one fold, ``scored_with`` networks that did not learn them."""
+    parser.add_argument("--folds", type=int, default=2, metavar="N", help="with --fold: how many folds the training songs are in")
+    parser.add_argument("--fold", type=int, metavar="K",
+                        help=f"the training songs of fold K of the development part (cross-validation), scored with {scored_with}")
+
+
+def check_fold(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """A parser error if ``args.fold`` does not name a fold of the development part's training songs."""
+    if args.fold is None:
+        return
+    if args.part != "dev" or args.validation:
+        parser.error("--fold scores training songs of the development part: --part dev, without --validation")
+    if error := fold_error("--fold", args.fold, args.folds):
+        parser.error(error)

@@ -10,6 +10,10 @@ bench/eval_beats.py scores it 0, so the two agree where no song is refused.
 
     .venv/bin/python bench/eval_bars.py --corpus corpus --part dev --validation --cache /tmp/bar-eval --candidate new=a.npz,b.npz [--candidate ...]
     .venv/bin/python bench/eval_bars.py --part own --candidate new=a.npz
+    .venv/bin/python bench/eval_bars.py --corpus corpus --part dev --validation --cache /tmp/bar-eval --bar-decoder weight=0.5,prior=0.35
+
+--bar-decoder decodes the candidates' bar lines with other settings of dbn.BarDecoder (without
+--candidate: the shipped bar network's, beside the shipped decoder).
 
 Cross-validation over the training songs (the shipped networks learnt them): with --folds N
 --fold K, the training songs of fold K are tracked with --beat-model (a beat network trained
@@ -30,14 +34,14 @@ import hashlib
 import json
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import difference_text, paired_differences, parse_members  # noqa: E402
+from compare import add_fold_arguments, check_fold, difference_text, paired_differences, parse_members  # noqa: E402
 from eval_beats import _segments_of, corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
 
@@ -46,7 +50,6 @@ from music_analyzer.beat_features import FPS  # noqa: E402
 from music_analyzer.beat_network import Ensemble, load_network, model_paths  # noqa: E402
 from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
-from music_analyzer.corpus.split import fold_error  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.dbn import BarDecoder  # noqa: E402
 
@@ -59,6 +62,26 @@ BASELINE = "baseline"
 class Candidate:
     name: str
     network: Ensemble
+    decoder: BarDecoder = field(default_factory=BarDecoder)
+
+
+def parse_bar_decoder(parser: argparse.ArgumentParser, text: str) -> BarDecoder:
+    """``NAME=VALUE[,NAME=VALUE...]`` as a bar decoder (its other fields the shipped ones), or a
+    parser error naming the setting that is wrong."""
+    settable = [f.name for f in fields(BarDecoder) if f.name != "meters"]
+    settings: dict[str, float] = {}
+    for item in text.split(","):
+        name, _, value = item.partition("=")
+        if name not in settable:
+            parser.error(f"--bar-decoder {item}: expected NAME=VALUE with a NAME of {', '.join(settable)}")
+        try:
+            settings[name] = float(value)
+        except ValueError:
+            parser.error(f"--bar-decoder {item}: {value!r} is not a number")
+    try:
+        return BarDecoder(**settings)
+    except ValueError as error:
+        parser.error(f"--bar-decoder: {error}")
 
 
 def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
@@ -98,8 +121,8 @@ def tracked(path: Path, cache: Path | None, tracker: Tracker) -> tuple[Activatio
     return act, frames
 
 
-def bar_scores(network: Ensemble, act: Activations, frames: np.ndarray, truth: Truth) -> dict[str, float]:
-    bars = BarDecoder().decode(bar_line_probabilities(act, frames, network))
+def bar_scores(candidate: Candidate, act: Activations, frames: np.ndarray, truth: Truth) -> dict[str, float]:
+    bars = candidate.decoder.decode(bar_line_probabilities(act, frames, candidate.network))
     times = frames / FPS
     downbeats = times[bars.positions == 0]
     result = score(truth, times, downbeats, _segments_of(times, downbeats) or None, bars.beats_per_bar)
@@ -154,10 +177,12 @@ def main() -> None:
     parser.add_argument("--limit", type=int)
     parser.add_argument("--candidate", action="append", default=[], metavar="NAME=FILES",
                         help="a bar network to compare with the shipped one: its members' .npz files, comma-separated")
-    parser.add_argument("--folds", type=int, default=2, metavar="N", help="with --fold: how many folds the training songs are in")
-    parser.add_argument("--fold", type=int, metavar="K", help="the training songs of fold K of the development part (cross-validation)")
+    add_fold_arguments(parser, "--beat-model and --baseline trained without them")
     parser.add_argument("--beat-model", metavar="FILES", help="the beat network's members, comma-separated (default: the shipped ones)")
     parser.add_argument("--baseline", metavar="FILES", help="the bar network the candidates are compared with (default: the shipped one)")
+    parser.add_argument("--bar-decoder", metavar="SETTINGS",
+                        help="the candidates' bar decoder, dbn.BarDecoder's NAME=VALUE,... (weight, prior, meter_change, restart; "
+                             "the rest as shipped); without --candidate, the reference's bar network decoded so is the candidate")
     parser.add_argument("--cache", type=Path, help="keep each song's beat network pass here")
     parser.add_argument("--json", type=Path, help="also write the result here")
     parser.add_argument("--pool", type=Path, nargs="+", metavar="JSON",
@@ -167,18 +192,17 @@ def main() -> None:
         lines, result = pooled(parser, args.pool)
         emit(lines, result, args.json)
         return
-    if args.fold is not None:
-        if args.part != "dev" or args.validation:
-            parser.error("--fold scores training songs of the development part: --part dev, without --validation")
-        if error := fold_error("--fold", args.fold, args.folds):
-            parser.error(error)
-        if args.beat_model is None or args.baseline is None:
-            parser.error("--fold needs --beat-model and --baseline trained without that fold: the shipped ones learnt its songs")
+    check_fold(parser, args)
+    if args.fold is not None and (args.beat_model is None or args.baseline is None):
+        parser.error("--fold needs --beat-model and --baseline trained without that fold: the shipped ones learnt its songs")
     tracker = (Tracker.of(parse_members(parser, "--beat-model", args.beat_model, outputs=2), [Path(f) for f in args.beat_model.split(",")])
                if args.beat_model else Tracker.of(None, model_paths("beat")))
     reference = (Candidate(BASELINE, parse_members(parser, "--baseline", args.baseline, outputs=1)) if args.baseline
                  else Candidate(SHIPPED, load_network("bar")))
     candidates = [reference, *(parse_candidate(parser, c) for c in args.candidate)]
+    if args.bar_decoder:
+        decoder = parse_bar_decoder(parser, args.bar_decoder)
+        candidates = [reference, *(replace(c, decoder=decoder) for c in candidates[1:] or [replace(reference, name=args.bar_decoder)])]
     names = [c.name for c in candidates]
     if len(set(names)) != len(names):
         parser.error(f"--candidate: each NAME once, got {', '.join(names[1:])}")
@@ -189,11 +213,12 @@ def main() -> None:
             act, frames = tracked(path, args.cache, tracker)
             if truth.beats.size < 2 or frames.size < 2:
                 continue
-            rows.append({"song": name, "source": source, **{c.name: bar_scores(c.network, act, frames, truth) for c in candidates}})
+            rows.append({"song": name, "source": source, **{c.name: bar_scores(c, act, frames, truth) for c in candidates}})
             print(f"{name}: " + " ".join(f"{c.name} {rows[-1][c.name]['downbeat_f']:.2f}" for c in candidates), file=sys.stderr, flush=True)
     if not rows:
         parser.error("no song with beats to score")
     lines, result = summarise(rows, names, args.part, time.perf_counter() - started)
+    result["bar_decoders"] = {c.name: {f.name: getattr(c.decoder, f.name) for f in fields(BarDecoder)} for c in candidates}
     emit(lines, result, args.json)
 
 

@@ -20,6 +20,13 @@ resampled), so that a change the songs cannot tell apart is seen as one.
     .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --peers "" --json shipped.json
     .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --peers "" --beat-model a.npz,b.npz --baseline shipped.json
 
+``--fold K`` scores the training songs of fold K (``corpus.split.training_fold``, by source unit)
+with ``--beat-model`` a beat network trained without them (``scripts/train_beat_network.py --folds 2
+--leave-out K``): several hundred songs it never heard, where the validation seventh has 210. The
+beats are scored as on new songs; the bar lines are not (the shipped bar network learnt them).
+
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --fold 0 --peers "" --beat-model beat_fold0.npz
+
 ``--tempo-drift A,P`` lays a slow tempo drift over each song and its truth (corpus.drift: the
 tempo wanders by up to A of it, over P s), the phase of the drift chosen by the song's name.
 """
@@ -41,7 +48,7 @@ import soundfile as sf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import difference_text, paired_differences, parse_members  # noqa: E402
+from compare import add_fold_arguments, check_fold, difference_text, paired_differences, parse_members  # noqa: E402
 from peers import beatnet_track, chance, librosa_track, madmom_track, parse_peers  # noqa: E402
 from report import emit  # noqa: E402
 
@@ -156,7 +163,7 @@ def _songs(args: argparse.Namespace, scratch: Path) -> list[tuple[str, str, Path
             midi, truth = build(spec)
             out.append((spec.name, "own", render(midi, scratch / f"{spec.name}.wav"), truth))
         return out
-    fold = getattr(args, "fold", None)  # eval_bars' cross-validation: the training songs of one fold
+    fold = getattr(args, "fold", None)  # cross-validation: the training songs of one fold
     items = [(item, truth) for item, truth in load(args.corpus, args.part)
              if (not args.validation or is_validation(item.origin))
              and (fold is None or (not is_validation(item.origin) and training_fold(item.origin, args.folds) == fold))][:: args.every][: args.limit]
@@ -213,8 +220,13 @@ def main() -> None:
                         help="ours with these beat network members, comma-separated (default: the shipped ones; the bar network stays the shipped one)")
     parser.add_argument("--baseline", type=Path, metavar="JSON",
                         help="a result written with --json: ours against its ours, song by song, with paired bootstrap 95 %% intervals")
+    add_fold_arguments(parser, "--beat-model trained without them (the bar network stays the shipped one, which learnt them)")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
+    check_fold(parser, args)
+    if args.fold is not None and args.beat_model is None:
+        parser.error("--fold needs --beat-model trained without that fold (scripts/train_beat_network.py --folds N --leave-out K): "
+                     "the shipped one learnt its songs")
     peers = parse_peers(parser, args.peers, PEERS)
     beat_network = parse_members(parser, "--beat-model", args.beat_model, outputs=2) if args.beat_model else None
     baseline = read_baseline(parser, args.baseline) if args.baseline else None

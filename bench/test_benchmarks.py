@@ -116,6 +116,26 @@ def test_the_bar_comparison_scores_each_candidate_beside_the_shipped_network(tmp
     assert json.loads(again.stdout.strip().splitlines()[-1])["mean"] == data["mean"]
 
 
+def test_the_bar_comparison_decodes_its_candidates_with_the_given_bar_decoder(tmp_path: Path) -> None:
+    """On two real songs (an own 4/4 song and the own waltz): the shipped settings given again differ
+    by nothing; a decoder that all but ignores the bar network falls back on its meter prior (four)
+    and loses the waltz's meter; a setting unknown, out of range or not a number is named."""
+    common = ("--part", "own", "--every", "4", "--limit", "2", "--cache", str(tmp_path / "cache"))
+    same, deaf = (_eval_bars(*common, "--bar-decoder", settings) for settings in ("weight=1,prior=0.3", "weight=1e-9"))
+    for result in (same, deaf):
+        assert result.returncode == 0, result.stderr
+    same_data, deaf_data = (json.loads(r.stdout.strip().splitlines()[-1]) for r in (same, deaf))
+    assert same_data["songs"] == 2 and same_data["mean"]["weight=1,prior=0.3"] == same_data["mean"]["shipped"]
+    assert deaf_data["mean"]["shipped"]["meter"] == 1.0
+    assert deaf_data["mean"]["weight=1e-9"]["meter"] == 0.5, "the waltz is decoded in four"
+    assert deaf_data["bar_decoders"]["weight=1e-9"]["weight"] == 1e-9 and deaf_data["bar_decoders"]["shipped"]["weight"] == 1.0
+    for settings, message in (("wait=1", "--bar-decoder wait=1: expected NAME=VALUE with a NAME of meter_change, restart, weight, prior"),
+                              ("prior=2", "--bar-decoder: BarDecoder prior: expected a number x with 0 < x < 1, got 2.0"),
+                              ("restart=often", "--bar-decoder restart=often: 'often' is not a number")):
+        wrong = _eval_bars("--part", "own", "--bar-decoder", settings)
+        assert wrong.returncode == 2 and message in wrong.stderr and "Traceback" not in wrong.stderr, wrong.stderr
+
+
 def _eval_beats(*arguments: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, str(BENCH / "eval_beats.py"), "--peers", "", *arguments], capture_output=True, text=True,
                           timeout=600)
@@ -161,7 +181,13 @@ def test_the_beat_evaluation_with_bad_members_or_a_bad_baseline_says_what_is_wro
     (tmp_path / "elsewhere.json").write_text(json.dumps({"benchmark": "beat_evaluation", "rows": [{"song": "mma-x-0", "ours": {}}]}))
     elsewhere = _eval_beats("--part", "own", "--limit", "1", "--baseline", str(tmp_path / "elsewhere.json"))
     assert elsewhere.returncode == 2 and "none of its songs is among the 1 chosen here" in elsewhere.stderr, elsewhere.stderr
-    for result in (missing, bar, other, text, elsewhere):
+    no_network = _eval_beats("--part", "dev", "--fold", "0")
+    assert no_network.returncode == 2 and "--fold needs --beat-model trained without that fold" in no_network.stderr
+    validation = _eval_beats("--part", "dev", "--validation", "--fold", "0", "--beat-model", str(model_path("beat")))
+    assert validation.returncode == 2 and "--part dev, without --validation" in validation.stderr
+    no_such_fold = _eval_beats("--part", "dev", "--fold", "2", "--beat-model", str(model_path("beat")))
+    assert no_such_fold.returncode == 2 and "--folds 2, --fold 2" in no_such_fold.stderr
+    for result in (missing, bar, other, text, elsewhere, no_network, validation, no_such_fold):
         assert "Traceback" not in result.stderr
 
 

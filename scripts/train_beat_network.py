@@ -425,15 +425,14 @@ def main() -> None:
                                                                           pos_weight=weight_tensor) * m).sum() / m.sum()
             if args.tempo_loss:  # the chunks without a tempo (all-zero targets) add nothing
                 tempo = torch.from_numpy(np.stack([b[3] for b in batch]))
-                held = tempo.sum(dim=1)
-                tempo_loss = -(tempo * torch.log_softmax(tempo_logits, dim=1)).sum() / held.sum().clamp(min=1.0)
+                tempo_loss = -(tempo * torch.log_softmax(tempo_logits, dim=1)).sum() / tempo.sum().clamp(min=1.0)
                 tempo_total += float(tempo_loss.detach())
                 loss = loss + args.tempo_loss * tempo_loss
             optimiser.zero_grad()
             loss.backward()
             optimiser.step()
             schedule.step()
-            total += float(loss)
+            total += float(loss.detach())
         model.eval()
         with torch.no_grad():
             vloss = 0.0

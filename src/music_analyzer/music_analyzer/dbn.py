@@ -18,6 +18,7 @@ the whole song.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -233,6 +234,18 @@ class BarDecoder:
     # probability is a posterior under that prior, and the model's own transitions bring the
     # prior of each meter, so the observation is the likelihood ratio d / prior
     prior: float = 0.3
+
+    def __post_init__(self) -> None:
+        # a transition's probability may be 0 (never); the prior is a share, the weight a scale
+        for name, inside, expected in (("meter_change", lambda x: 0 <= x < 1, "0 <= x < 1"),
+                                       ("restart", lambda x: 0 <= x < 1, "0 <= x < 1"),
+                                       ("prior", lambda x: 0 < x < 1, "0 < x < 1"),
+                                       ("weight", lambda x: 0 < x < math.inf, "x > 0")):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not inside(value):
+                raise ValueError(f"BarDecoder {name}: expected a number x with {expected}, got {value!r}")
+        if not self.meters or any(not isinstance(m, int) or m < 2 for m in self.meters):
+            raise ValueError(f"BarDecoder meters: expected beats a bar of 2 or more, got {self.meters!r}")
 
     def _states(self) -> tuple[np.ndarray, np.ndarray]:
         meter = np.concatenate([np.full(m, m) for m in self.meters])

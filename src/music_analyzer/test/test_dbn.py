@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -70,3 +72,21 @@ def test_bar_decoder_follows_a_meter_change() -> None:
     d[36::3] = 0.9  # then twelve of three
     path = BarDecoder().decode(d)
     assert set(path.meters[:32]) == {4} and set(path.meters[40:]) == {3}
+
+
+@pytest.mark.parametrize(("setting", "expected"), [({"weight": 0.0}, "weight: expected a number x with x > 0"),
+                                                   ({"prior": 1.0}, "prior: expected a number x with 0 < x < 1"),
+                                                   ({"restart": -1e-5}, "restart: expected a number x with 0 <= x < 1"),
+                                                   ({"meter_change": float("nan")}, "meter_change: expected a number x with 0 <= x < 1"),
+                                                   ({"meters": (1, 4)}, "meters: expected beats a bar of 2 or more")])
+def test_bar_decoder_names_a_setting_out_of_range(setting: dict, expected: str) -> None:
+    with pytest.raises(ValueError, match=re.escape(f"BarDecoder {expected}")):
+        BarDecoder(**setting)
+
+
+def test_bar_decoder_never_changing_meter_keeps_one() -> None:
+    d = np.full(72, 0.05)
+    d[0:36:4] = 0.9
+    d[36::3] = 0.9
+    path = BarDecoder(meter_change=0.0, restart=0.0).decode(d)
+    assert set(path.meters) == {path.beats_per_bar}
