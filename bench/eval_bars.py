@@ -129,23 +129,24 @@ def bar_scores(candidate: Candidate, act: Activations, frames: np.ndarray, truth
     return {m: result[m] for m in METRICS}
 
 
-def summarise(rows: list[dict], names: list[str], part: str, seconds: float) -> tuple[list[str], dict]:
-    """The table and the result of ``rows`` (one a song, each of ``names`` scored), the first name
-    the reference each other's difference is taken from."""
+def summarise(rows: list[dict], names: list[str], part: str, seconds: float, metrics: tuple[str, ...] = METRICS,
+              benchmark: str = "bar_evaluation", what: str = "bar network") -> tuple[list[str], dict]:
+    """The table and the result of ``rows`` (one a song, each of ``names`` scored on ``metrics``), the
+    first name the reference each other's difference is taken from."""
     reference = names[0]
-    values = {n: np.array([[r[n][m] for m in METRICS] for r in rows]) for n in names}
+    values = {n: np.array([[r[n][m] for m in metrics] for r in rows]) for n in names}
     sources = sorted({r["source"] for r in rows})
-    result: dict = {"benchmark": "bar_evaluation", "part": part, "songs": len(rows), "metrics": list(METRICS), "reference": reference,
-                    "mean": {n: dict(zip(METRICS, np.round(values[n].mean(axis=0), 3).tolist())) for n in names},
-                    "by_source": {s: {n: dict(zip(METRICS, np.round(values[n][[r["source"] == s for r in rows]].mean(axis=0), 3).tolist()))
+    result: dict = {"benchmark": benchmark, "part": part, "songs": len(rows), "metrics": list(metrics), "reference": reference,
+                    "mean": {n: dict(zip(metrics, np.round(values[n].mean(axis=0), 3).tolist())) for n in names},
+                    "by_source": {s: {n: dict(zip(metrics, np.round(values[n][[r["source"] == s for r in rows]].mean(axis=0), 3).tolist()))
                                       for n in names} for s in sources},
                     "difference": {}, "seconds": round(seconds, 1), "rows": rows}
-    lines = ["| bar network | songs | " + " | ".join(METRICS) + " |", "|---|---|" + "---|" * len(METRICS)]
+    lines = [f"| {what} | songs | " + " | ".join(metrics) + " |", "|---|---|" + "---|" * len(metrics)]
     for n in names:
         cells = [f"{v:.3f}" for v in values[n].mean(axis=0)]
         if n != reference:
-            result["difference"][n] = paired_differences(values[n] - values[reference], METRICS)
-            cells = [f"{c} ({difference_text(*result['difference'][n][m])})" for c, m in zip(cells, METRICS)]
+            result["difference"][n] = paired_differences(values[n] - values[reference], metrics)
+            cells = [f"{c} ({difference_text(*result['difference'][n][m])})" for c, m in zip(cells, metrics)]
         lines.append(f"| {n} | {len(rows)} | " + " | ".join(cells) + " |")
     return lines, result
 

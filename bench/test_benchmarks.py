@@ -136,6 +136,29 @@ def test_the_bar_comparison_decodes_its_candidates_with_the_given_bar_decoder(tm
         assert wrong.returncode == 2 and message in wrong.stderr and "Traceback" not in wrong.stderr, wrong.stderr
 
 
+def test_the_beat_decoder_comparison_decodes_the_same_activations_with_each_setting(tmp_path: Path) -> None:
+    """On a real song (the own 120 BPM song): the shipped settings given again differ by nothing; a
+    decoder that allows no tempo above 70 BPM hears it at half tempo (beat F about 2/3, AMLt kept);
+    the beat pass is cached once for every setting; a setting unknown or out of range is named."""
+    arguments = ("--part", "own", "--limit", "1", "--cache", str(tmp_path / "cache"),
+                 "--beat-decoder", "tempo_prior_weight=10,transition_lambda=200", "--beat-decoder", "max_bpm=70")
+    result = subprocess.run([sys.executable, str(BENCH / "eval_beat_decoder.py"), *arguments], capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout.strip().splitlines()[-1])
+    assert data["benchmark"] == "beat_decoder_evaluation" and data["songs"] == 1
+    shipped, same, slow = (data["mean"][n] for n in ("shipped", "tempo_prior_weight=10,transition_lambda=200", "max_bpm=70"))
+    assert same == shipped and shipped["beat_f"] > 0.9
+    assert slow["beat_f"] < 0.75 and slow["cmlt"] < 0.1 and slow["amlt"] > 0.8, slow
+    assert data["beat_decoders"]["max_bpm=70"]["max_bpm"] == 70.0 and data["beat_decoders"]["shipped"]["max_bpm"] == 230.0
+    assert len(list((tmp_path / "cache").glob("*.npz"))) == 1
+    for settings, message in (("fps=25", "--beat-decoder fps=25: expected NAME=VALUE with a NAME of min_bpm"),
+                              ("min_bpm=240", "--beat-decoder: BeatDecoder min_bpm: expected less than max_bpm 230.0, got 240.0"),
+                              ("prior_octaves=-1", "BeatDecoder prior_octaves: expected a number x with x > 0, got -1.0")):
+        wrong = subprocess.run([sys.executable, str(BENCH / "eval_beat_decoder.py"), "--part", "own", "--beat-decoder", settings],
+                               capture_output=True, text=True, timeout=600)
+        assert wrong.returncode == 2 and message in wrong.stderr and "Traceback" not in wrong.stderr, wrong.stderr
+
+
 def _eval_beats(*arguments: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, str(BENCH / "eval_beats.py"), "--peers", "", *arguments], capture_output=True, text=True,
                           timeout=600)

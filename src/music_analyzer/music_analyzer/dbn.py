@@ -30,9 +30,9 @@ PRIOR_BPM, PRIOR_OCTAVES = 120.0, 1.0  # a broad preference for moderate tempi (
 TEMPO_PRIOR_WEIGHT = 10.0  # each beat of tempo b weighs p(b)^TEMPO_PRIOR_WEIGHT, offline and live
 
 
-def tempo_log_prior(bpm: np.ndarray) -> np.ndarray:
-    """log p(tempo), up to a constant: log-normal around PRIOR_BPM, PRIOR_OCTAVES wide."""
-    return -0.5 * (np.log2(bpm / PRIOR_BPM) / PRIOR_OCTAVES) ** 2
+def tempo_log_prior(bpm: np.ndarray, centre: float = PRIOR_BPM, octaves: float = PRIOR_OCTAVES) -> np.ndarray:
+    """log p(tempo), up to a constant: log-normal around ``centre`` BPM, ``octaves`` wide."""
+    return -0.5 * (np.log2(bpm / centre) / octaves) ** 2
 
 
 @dataclass(frozen=True)
@@ -96,17 +96,29 @@ class BeatDecoder:
     transition_lambda: float = 200.0
     observation_lambda: float = 16.0
     threshold: float = 0.15
-    # each beat of tempo b adds w log p(b), p log-normal (PRIOR_BPM, PRIOR_OCTAVES): without it a path
+    # each beat of tempo b adds w log p(b), p log-normal (prior_bpm, prior_octaves): without it a path
     # at 1.5 or 2 times the tempo, collecting every weaker peak between the beats, wins on melodies
     tempo_prior_weight: float = TEMPO_PRIOR_WEIGHT
+    prior_bpm: float = PRIOR_BPM
+    prior_octaves: float = PRIOR_OCTAVES
     space: BeatStateSpace = field(init=False)
     log_transitions: np.ndarray = field(init=False)
     beat_prior: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
+        for name in ("fps", "min_bpm", "max_bpm", "transition_lambda", "observation_lambda", "prior_bpm", "prior_octaves"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
+                raise ValueError(f"BeatDecoder {name}: expected a number x with x > 0, got {value!r}")
+        for name in ("threshold", "tempo_prior_weight"):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < math.inf:
+                raise ValueError(f"BeatDecoder {name}: expected a number x with x >= 0, got {value!r}")
+        if self.min_bpm >= self.max_bpm:
+            raise ValueError(f"BeatDecoder min_bpm: expected less than max_bpm {self.max_bpm}, got {self.min_bpm}")
         self.space = beat_state_space(self.fps, self.min_bpm, self.max_bpm, self.observation_lambda)
         self.log_transitions = tempo_transitions(self.space.intervals, self.transition_lambda)
-        self.beat_prior = self.tempo_prior_weight * tempo_log_prior(60.0 * self.fps / self.space.intervals)
+        self.beat_prior = self.tempo_prior_weight * tempo_log_prior(60.0 * self.fps / self.space.intervals, self.prior_bpm, self.prior_octaves)
 
     def viterbi(self, activation: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
         """The most likely path, as (the frame each beat starts, its period index), and its log

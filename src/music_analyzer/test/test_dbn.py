@@ -90,3 +90,22 @@ def test_bar_decoder_never_changing_meter_keeps_one() -> None:
     d[36::3] = 0.9
     path = BarDecoder(meter_change=0.0, restart=0.0).decode(d)
     assert set(path.meters) == {path.beats_per_bar}
+
+
+@pytest.mark.parametrize(("setting", "expected"), [({"prior_octaves": 0.0}, "prior_octaves: expected a number x with x > 0"),
+                                                   ({"tempo_prior_weight": -1.0}, "tempo_prior_weight: expected a number x with x >= 0"),
+                                                   ({"min_bpm": 300.0}, "min_bpm: expected less than max_bpm 230.0")])
+def test_beat_decoder_names_a_setting_out_of_range(setting: dict, expected: str) -> None:
+    with pytest.raises(ValueError, match=re.escape(f"BeatDecoder {expected}")):
+        BeatDecoder(fps=FPS, **setting)
+
+
+def test_beat_decoder_tempo_prior_centre_moves_an_ambiguous_level() -> None:
+    """Peaks every 0.25 s, every other one as strong: 240 or 120 BPM; the prior's centre decides."""
+    frames = 1500
+    act = np.full(frames, 0.02)
+    act[::int(0.25 * FPS)] = 0.6
+    act[::int(0.5 * FPS)] = 0.9
+    slow = np.median(np.diff(BeatDecoder(fps=FPS, prior_bpm=100.0, max_bpm=260.0).decode(act))) / FPS
+    fast = np.median(np.diff(BeatDecoder(fps=FPS, prior_bpm=240.0, max_bpm=260.0).decode(act))) / FPS
+    assert abs(slow - 0.5) < 0.02 and abs(fast - 0.25) < 0.02, (slow, fast)

@@ -1,0 +1,109 @@
+"""Beat decoder settings compared with the beat network's pass held fixed. Each song's beat
+activations (kept with --cache, shared with bench/eval_bars.py) are decoded by the shipped
+dbn.BeatDecoder and by each --beat-decoder, and the beats are scored against the truth (beat F,
+CMLt, AMLt) with a paired bootstrap 95 % interval of each difference (the songs resampled 2000
+times): a setting whose interval holds 0 is not one the songs can tell apart. Decoding is fast,
+so a sweep of settings over the 210 development validation songs takes seconds once cached.
+
+    .venv/bin/python bench/eval_beat_decoder.py --corpus corpus --part dev --validation --cache /tmp/bar-eval --beat-decoder tempo_prior_weight=6 --beat-decoder prior_octaves=1.5
+
+With --fold K and --beat-model (a beat network trained without fold K, scripts/train_beat_network.py
+--folds 2 --leave-out K), the training songs of fold K are decoded from that network's activations:
+several hundred songs it never heard, where the validation seventh has 210.
+
+    .venv/bin/python bench/eval_beat_decoder.py --corpus corpus --part dev --fold 0 --beat-model beat_fold0.npz --cache /tmp/bar-eval --beat-decoder tempo_prior_weight=6
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from dataclasses import fields
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from compare import add_fold_arguments, check_fold, parse_members  # noqa: E402
+from eval_bars import Tracker, summarise, tracked  # noqa: E402
+from eval_beats import corpus_songs  # noqa: E402
+from report import emit  # noqa: E402
+
+from music_analyzer.beat_features import FPS  # noqa: E402
+from music_analyzer.beat_network import model_paths  # noqa: E402
+from music_analyzer.beats import beat_frames  # noqa: E402
+from music_analyzer.corpus.score import score  # noqa: E402
+from music_analyzer.dbn import BeatDecoder  # noqa: E402
+
+METRICS = ("beat_f", "cmlt", "amlt")
+SHIPPED = "shipped"
+
+
+def settable() -> list[str]:
+    """The BeatDecoder fields a setting may name (the frame rate is the features')."""
+    return [f.name for f in fields(BeatDecoder) if f.init and f.name != "fps"]
+
+
+def parse_beat_decoder(parser: argparse.ArgumentParser, text: str) -> BeatDecoder:
+    """``NAME=VALUE[,NAME=VALUE...]`` as a beat decoder (its other fields the shipped ones), or a
+    parser error naming the setting that is wrong."""
+    settings: dict[str, float] = {}
+    for item in text.split(","):
+        name, _, value = item.partition("=")
+        if name not in settable():
+            parser.error(f"--beat-decoder {item}: expected NAME=VALUE with a NAME of {', '.join(settable())}")
+        try:
+            settings[name] = float(value)
+        except ValueError:
+            parser.error(f"--beat-decoder {item}: {value!r} is not a number")
+    try:
+        return BeatDecoder(fps=FPS, **settings)
+    except ValueError as error:
+        parser.error(f"--beat-decoder: {error}")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
+    parser.add_argument("--part", choices=("dev", "heldout", "own"), default="dev")
+    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
+    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only")
+    parser.add_argument("--limit", type=int)
+    parser.add_argument("--beat-decoder", action="append", default=[], metavar="SETTINGS", required=True,
+                        help=f"dbn.BeatDecoder's NAME=VALUE,... ({', '.join(settable())}; the rest as shipped); "
+                             "one a setting compared, the setting's text its name")
+    add_fold_arguments(parser, "--beat-model trained without them")
+    parser.add_argument("--beat-model", metavar="FILES", help="the beat network's members, comma-separated (default: the shipped ones)")
+    parser.add_argument("--cache", type=Path, help="keep each song's beat network pass here")
+    parser.add_argument("--json", type=Path, help="also write the result here")
+    args = parser.parse_args()
+    check_fold(parser, args)
+    if args.fold is not None and args.beat_model is None:
+        parser.error("--fold needs --beat-model trained without that fold: the shipped one learnt its songs")
+    if len(set(args.beat_decoder)) != len(args.beat_decoder):
+        parser.error(f"--beat-decoder: each setting once, got {', '.join(args.beat_decoder)}")
+    decoders = {SHIPPED: BeatDecoder(fps=FPS), **{text: parse_beat_decoder(parser, text) for text in args.beat_decoder}}
+    tracker = (Tracker.of(parse_members(parser, "--beat-model", args.beat_model, outputs=2), [Path(f) for f in args.beat_model.split(",")])
+               if args.beat_model else Tracker.of(None, model_paths("beat")))
+    rows = []
+    started = time.perf_counter()
+    with corpus_songs(parser, args) as songs:
+        for name, source, path, truth in songs:
+            if truth.beats.size < 2:
+                continue
+            act, _ = tracked(path, args.cache, tracker)
+            row: dict = {"song": name, "source": source}
+            for label, decoder in decoders.items():
+                result = score(truth, beat_frames(act, decoder) / FPS)
+                row[label] = {m: result[m] for m in METRICS}
+            rows.append(row)
+            print(f"{name}: " + " ".join(f"{label} {row[label]['beat_f']:.2f}" for label in decoders), file=sys.stderr, flush=True)
+    if not rows:
+        parser.error("no song with beats to score")
+    lines, result = summarise(rows, list(decoders), args.part, time.perf_counter() - started, METRICS, "beat_decoder_evaluation", "beat decoder")
+    result["beat_decoders"] = {label: {name: getattr(d, name) for name in settable()} for label, d in decoders.items()}
+    emit(lines, result, args.json)
+
+
+if __name__ == "__main__":
+    main()
