@@ -6,7 +6,10 @@ songs."""
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
+from dataclasses import fields
 from pathlib import Path
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -15,6 +18,7 @@ from music_analyzer.beat_network import BeatNetwork, Ensemble
 from music_analyzer.corpus.split import fold_error
 
 DRAWS = 2000
+Decoder = TypeVar("Decoder")
 
 
 def parse_members(parser: argparse.ArgumentParser, option: str, files: str, outputs: int) -> Ensemble:
@@ -82,3 +86,37 @@ def check_fold(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Non
         parser.error("--fold scores training songs of the development part: --part dev, without --validation")
     if error := fold_error("--fold", args.fold, args.folds):
         parser.error(error)
+
+
+def settable(decoder: type, fixed: tuple[str, ...] = ()) -> list[str]:
+    """The fields of a decoder dataclass that a setting may name (``fixed`` left out)."""
+    return [f.name for f in fields(decoder) if f.init and f.name not in fixed]
+
+
+def parse_settings(parser: argparse.ArgumentParser, option: str, text: str, decoder: Callable[..., Decoder],
+                   names: list[str], **given: Any) -> Decoder:
+    """``NAME=VALUE[,NAME=VALUE...]`` (each NAME one of ``names``, each VALUE a number) as
+    ``decoder(**given, **settings)``, its other fields the shipped ones, or a parser error naming
+    ``option`` and the setting that is wrong."""
+    settings: dict[str, float] = {}
+    for item in text.split(","):
+        name, _, value = item.partition("=")
+        if name not in names:
+            parser.error(f"{option} {item}: expected NAME=VALUE with a NAME of {', '.join(names)}")
+        try:
+            settings[name] = float(value)
+        except ValueError:
+            parser.error(f"{option} {item}: {value!r} is not a number")
+    try:
+        return decoder(**given, **settings)
+    except ValueError as error:
+        parser.error(f"{option}: {error}")
+
+
+def add_song_arguments(parser: argparse.ArgumentParser, part: str = "dev") -> None:
+    """The options that choose the songs an evaluation reads (``eval_beats.corpus_songs`` reads them)."""
+    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
+    parser.add_argument("--part", choices=("dev", "heldout", "own"), default=part)
+    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
+    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
+    parser.add_argument("--limit", type=int)

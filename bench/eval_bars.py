@@ -41,7 +41,16 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import add_fold_arguments, check_fold, difference_text, paired_differences, parse_members  # noqa: E402
+from compare import (  # noqa: E402
+    add_fold_arguments,
+    add_song_arguments,
+    check_fold,
+    difference_text,
+    paired_differences,
+    parse_members,
+    parse_settings,
+    settable,
+)
 from eval_beats import _segments_of, corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
 
@@ -63,25 +72,6 @@ class Candidate:
     name: str
     network: Ensemble
     decoder: BarDecoder = field(default_factory=BarDecoder)
-
-
-def parse_bar_decoder(parser: argparse.ArgumentParser, text: str) -> BarDecoder:
-    """``NAME=VALUE[,NAME=VALUE...]`` as a bar decoder (its other fields the shipped ones), or a
-    parser error naming the setting that is wrong."""
-    settable = [f.name for f in fields(BarDecoder) if f.name != "meters"]
-    settings: dict[str, float] = {}
-    for item in text.split(","):
-        name, _, value = item.partition("=")
-        if name not in settable:
-            parser.error(f"--bar-decoder {item}: expected NAME=VALUE with a NAME of {', '.join(settable)}")
-        try:
-            settings[name] = float(value)
-        except ValueError:
-            parser.error(f"--bar-decoder {item}: {value!r} is not a number")
-    try:
-        return BarDecoder(**settings)
-    except ValueError as error:
-        parser.error(f"--bar-decoder: {error}")
 
 
 def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
@@ -171,11 +161,7 @@ def pooled(parser: argparse.ArgumentParser, paths: list[Path]) -> tuple[list[str
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
-    parser.add_argument("--part", choices=("dev", "heldout", "own"), default="dev")
-    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
-    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only")
-    parser.add_argument("--limit", type=int)
+    add_song_arguments(parser)
     parser.add_argument("--candidate", action="append", default=[], metavar="NAME=FILES",
                         help="a bar network to compare with the shipped one: its members' .npz files, comma-separated")
     add_fold_arguments(parser, "--beat-model and --baseline trained without them")
@@ -202,7 +188,7 @@ def main() -> None:
                  else Candidate(SHIPPED, load_network("bar")))
     candidates = [reference, *(parse_candidate(parser, c) for c in args.candidate)]
     if args.bar_decoder:
-        decoder = parse_bar_decoder(parser, args.bar_decoder)
+        decoder = parse_settings(parser, "--bar-decoder", args.bar_decoder, BarDecoder, settable(BarDecoder, ("meters",)))
         candidates = [reference, *(replace(c, decoder=decoder) for c in candidates[1:] or [replace(reference, name=args.bar_decoder)])]
     names = [c.name for c in candidates]
     if len(set(names)) != len(names):

@@ -19,12 +19,11 @@ from __future__ import annotations
 import argparse
 import sys
 import time
-from dataclasses import fields
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import add_fold_arguments, check_fold, parse_members  # noqa: E402
+from compare import add_fold_arguments, add_song_arguments, check_fold, parse_members, parse_settings, settable  # noqa: E402
 from eval_bars import Tracker, summarise, tracked  # noqa: E402
 from eval_beats import corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
@@ -39,38 +38,16 @@ METRICS = ("beat_f", "cmlt", "amlt")
 SHIPPED = "shipped"
 
 
-def settable() -> list[str]:
+def beat_settable() -> list[str]:
     """The BeatDecoder fields a setting may name (the frame rate is the features')."""
-    return [f.name for f in fields(BeatDecoder) if f.init and f.name != "fps"]
-
-
-def parse_beat_decoder(parser: argparse.ArgumentParser, text: str) -> BeatDecoder:
-    """``NAME=VALUE[,NAME=VALUE...]`` as a beat decoder (its other fields the shipped ones), or a
-    parser error naming the setting that is wrong."""
-    settings: dict[str, float] = {}
-    for item in text.split(","):
-        name, _, value = item.partition("=")
-        if name not in settable():
-            parser.error(f"--beat-decoder {item}: expected NAME=VALUE with a NAME of {', '.join(settable())}")
-        try:
-            settings[name] = float(value)
-        except ValueError:
-            parser.error(f"--beat-decoder {item}: {value!r} is not a number")
-    try:
-        return BeatDecoder(fps=FPS, **settings)
-    except ValueError as error:
-        parser.error(f"--beat-decoder: {error}")
+    return settable(BeatDecoder, ("fps",))
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
-    parser.add_argument("--part", choices=("dev", "heldout", "own"), default="dev")
-    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
-    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only")
-    parser.add_argument("--limit", type=int)
+    add_song_arguments(parser)
     parser.add_argument("--beat-decoder", action="append", default=[], metavar="SETTINGS", required=True,
-                        help=f"dbn.BeatDecoder's NAME=VALUE,... ({', '.join(settable())}; the rest as shipped); "
+                        help=f"dbn.BeatDecoder's NAME=VALUE,... ({', '.join(beat_settable())}; the rest as shipped); "
                              "one a setting compared, the setting's text its name")
     add_fold_arguments(parser, "--beat-model trained without them")
     parser.add_argument("--beat-model", metavar="FILES", help="the beat network's members, comma-separated (default: the shipped ones)")
@@ -82,7 +59,9 @@ def main() -> None:
         parser.error("--fold needs --beat-model trained without that fold: the shipped one learnt its songs")
     if len(set(args.beat_decoder)) != len(args.beat_decoder):
         parser.error(f"--beat-decoder: each setting once, got {', '.join(args.beat_decoder)}")
-    decoders = {SHIPPED: BeatDecoder(fps=FPS), **{text: parse_beat_decoder(parser, text) for text in args.beat_decoder}}
+    decoders = {SHIPPED: BeatDecoder(fps=FPS)}
+    for text in args.beat_decoder:
+        decoders[text] = parse_settings(parser, "--beat-decoder", text, BeatDecoder, beat_settable(), fps=FPS)
     tracker = (Tracker.of(parse_members(parser, "--beat-model", args.beat_model, outputs=2), [Path(f) for f in args.beat_model.split(",")])
                if args.beat_model else Tracker.of(None, model_paths("beat")))
     rows = []
@@ -101,7 +80,7 @@ def main() -> None:
     if not rows:
         parser.error("no song with beats to score")
     lines, result = summarise(rows, list(decoders), args.part, time.perf_counter() - started, METRICS, "beat_decoder_evaluation", "beat decoder")
-    result["beat_decoders"] = {label: {name: getattr(d, name) for name in settable()} for label, d in decoders.items()}
+    result["beat_decoders"] = {label: {name: getattr(d, name) for name in beat_settable()} for label, d in decoders.items()}
     emit(lines, result, args.json)
 
 

@@ -48,7 +48,7 @@ import soundfile as sf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import add_fold_arguments, check_fold, difference_text, paired_differences, parse_members  # noqa: E402
+from compare import add_fold_arguments, add_song_arguments, check_fold, difference_text, paired_differences, parse_members  # noqa: E402
 from peers import beatnet_track, chance, librosa_track, madmom_track, parse_peers  # noqa: E402
 from report import emit  # noqa: E402
 
@@ -208,12 +208,8 @@ def _means(rows: list[dict], who: str) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
-    parser.add_argument("--part", choices=("dev", "heldout", "own"), default="heldout")
+    add_song_arguments(parser, part="heldout")
     parser.add_argument("--peers", default="librosa", help="comma-separated: librosa, madmom, beatnet, chance (empty: none)")
-    parser.add_argument("--limit", type=int)
-    parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
-    parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--tempo-drift", type=_drift_argument, metavar="A,P",
                         help="lay a tempo drift over each corpus song: up to A of the tempo, over P s")
     parser.add_argument("--beat-model", metavar="FILES",
