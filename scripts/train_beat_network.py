@@ -42,7 +42,7 @@ POS_WEIGHT, and the network's outputs are mapped back to probabilities at infere
 --tempo-loss the beat network learns, besides, each chunk's tempo (tempo_target: a class a BPM) from
 the mean of its last layer over the chunk, a training aid only (export leaves the tempo head out).
 Augmentation:
-time stretch of the features by 0.75-1.33 (the targets stretched with them), band shifts, band masks;
+time stretch of the features by 0.75-1.33 (the targets stretched with them; --stretch LOW,HIGH), band shifts, band masks;
 the bar network's chunks: a key change, and with --frame-network-noise, noise on the frame network's
 probabilities (on the songs it was trained on it is surer of its bar lines than on new ones).
 Deterministic for a given seed and --threads on one machine (torch's CPU kernels).
@@ -51,6 +51,7 @@ Deterministic for a given seed and --threads on one machine (torch's CPU kernels
 from __future__ import annotations
 
 import argparse
+import functools
 import hashlib
 import json
 import math
@@ -78,6 +79,7 @@ CHUNK = 1500  # frames (30 s)
 POS_WEIGHT = (3.0, 8.0)  # beat, bar line: rare frames weigh more; the tracker undoes it (beat_network.py)
 EPOCHS = {"beat": 40, "bar": 150}
 BAR = {"kernel": 3, "blocks": 5, "chunk": 256, "pos_weight": (2.0,)}  # the bar network: a step is a beat
+STRETCH = (0.75, 1.33)  # the time stretch of a training chunk: its tempo from 0.75 to 1.33 times the song's
 TEMPO_CLASSES = 300  # --tempo-loss: one class a BPM, 0-299 (Boeck, Davies and Knees 2019)
 TEMPO_SMOOTHING = np.array([0.25, 0.5, 1.0, 0.5, 0.25]) / 2.5  # the neighbouring BPMs share the target
 
@@ -201,11 +203,13 @@ def export(model, mean: np.ndarray, std: np.ndarray, causal: bool, out: Path, in
     np.savez_compressed(out, **{k: (v.astype(np.float32) if v.dtype == np.float64 else v) for k, v in arrays.items()})
 
 
-def sample(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """A CHUNK-frame window of one song (features, targets, mask, tempo target), augmented."""
+def sample(song: dict, rng: np.random.Generator, augment: bool,
+           stretch_range: tuple[float, float] = STRETCH) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A CHUNK-frame window of one song (features, targets, mask, tempo target), augmented: 6 in 10
+    chunks stretched in time by a factor drawn log-uniformly from ``stretch_range``."""
     features, beats, downbeats = song["features"], song["beats"], song["downbeats"]
     if augment and rng.random() < 0.6:
-        stretch = float(np.exp(rng.uniform(np.log(0.75), np.log(1.33))))
+        stretch = float(np.exp(rng.uniform(np.log(stretch_range[0]), np.log(stretch_range[1]))))
         frames = int(features.shape[1] * stretch)
         source = np.arange(frames) / stretch
         lo = np.clip(np.floor(source).astype(int), 0, features.shape[1] - 1)
@@ -302,6 +306,16 @@ def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int,
     return x, y, mask
 
 
+def _stretch_range(text: str) -> tuple[float, float]:
+    try:
+        low, high = (float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected LOW,HIGH such as 0.75,1.33, got {text!r}") from None
+    if not 0.25 <= low <= 1.0 <= high <= 4.0:
+        raise argparse.ArgumentTypeError(f"expected 0.25 <= LOW <= 1 <= HIGH <= 4, got {text!r}")
+    return low, high
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--corpus", type=Path, required=True)
@@ -336,6 +350,9 @@ def main() -> None:
                         help="the beat network also learns each chunk's tempo (a class a BPM, from the trunk's mean) with "
                              "this weight on its cross-entropy: multi-task learning as Boeck, Davies and Knees 2019; the "
                              "exported network has no tempo head (0: none, the shipped members)")
+    parser.add_argument("--stretch", type=_stretch_range, default=STRETCH, metavar="LOW,HIGH",
+                        help="the beat network's time stretch of a training chunk, drawn log-uniformly between LOW and "
+                             "HIGH (frames a frame; the shipped members: 0.75,1.33)")
     parser.add_argument("--flush-denormal", action="store_true",
                         help="treat subnormal floats as zero: a trained network's ELUs make many, and the CPU is slow on "
                              "them (the shipped members were trained without it)")
@@ -399,7 +416,7 @@ def main() -> None:
             return (*sample_bar(song, rng, augment, chunk, args.frame_network_noise), np.zeros(0, np.float32))
     else:
         model = build_model(args.causal, seed=args.seed, dropout=args.dropout, tempo_classes=TEMPO_CLASSES if args.tempo_loss else 0)
-        draw = sample
+        draw = functools.partial(sample, stretch_range=args.stretch)
     weight_tensor = torch.tensor([[w] for w in pos_weight])
     optimiser = torch.optim.AdamW(model.parameters(), lr=2e-3, weight_decay=args.weight_decay)
     steps_per_epoch = max(1, math.ceil(frames / chunk / args.batch))
@@ -455,6 +472,7 @@ def main() -> None:
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
+            **({"stretch": list(args.stretch)} if args.stretch != STRETCH and not bar else {}),
             **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise,
                 "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)

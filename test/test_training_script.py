@@ -128,6 +128,8 @@ def test_training_folds_split_by_source_unit_independently_of_the_validation_set
     (["--network", "bar", "--stack", "missing0.npz", "missing1.npz"], "no such file missing0.npz, missing1.npz"),
     (["--network", "bar", "--folds", "2", "--leave-out", "2"], "--folds 2, --leave-out 2"),
     (["--network", "beat", "--leave-out", "0"], "--leave-out takes --folds 2 or more"),
+    (["--stretch", "1.2,1.5"], "argument --stretch: expected 0.25 <= LOW <= 1 <= HIGH <= 4, got '1.2,1.5'"),
+    (["--stretch", "0.8"], "argument --stretch: expected LOW,HIGH such as 0.75,1.33, got '0.8'"),
 ])
 def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
     import subprocess
@@ -163,3 +165,14 @@ def test_a_stretched_training_chunk_s_tempo_target_follows_its_beat_targets() ->
         assert abs(int(np.argmax(tempo)) - heard) <= 3, f"seed {seed}: tempo class {np.argmax(tempo)} against beats at {heard:.1f} BPM"
         tempi.add(int(np.argmax(tempo)))
     assert len(tempi) > 3, "the stretch moves the tempo"
+
+
+def test_the_stretch_range_bounds_the_tempo_of_a_stretched_chunk() -> None:
+    script = _script()
+    song = _song("a", 45.0, np.random.default_rng(3))  # 120 BPM: a beat every 25 frames
+    intervals = set()
+    for seed in range(30):
+        _, y, _, _ = script.sample(song, np.random.default_rng(seed), True, stretch_range=(1.5, 1.6))
+        intervals.add(round(float(np.median(np.diff(np.flatnonzero(y[0] == 1.0)))) / 25.0, 2))
+    assert all(r == 1.0 or 1.5 - 0.03 <= r <= 1.6 + 0.03 for r in intervals), intervals  # a beat target is a whole frame
+    assert 1.0 in intervals and len(intervals) > 1, "4 in 10 chunks unstretched, the rest between 1.5 and 1.6 times longer"
