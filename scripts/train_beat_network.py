@@ -79,7 +79,7 @@ CHUNK = 1500  # frames (30 s)
 POS_WEIGHT = (3.0, 8.0)  # beat, bar line: rare frames weigh more; the tracker undoes it (beat_network.py)
 EPOCHS = {"beat": 40, "bar": 150}
 BAR = {"kernel": 3, "blocks": 5, "chunk": 256, "pos_weight": (2.0,)}  # the bar network: a step is a beat
-STRETCH = (0.75, 1.33)  # the time stretch of a training chunk: its tempo from 0.75 to 1.33 times the song's
+STRETCH = (0.75, 1.33)  # a training chunk's time stretch: 0.75 to 1.33 times as long, its tempo as much faster or slower
 TEMPO_CLASSES = 300  # --tempo-loss: one class a BPM, 0-299 (Boeck, Davies and Knees 2019)
 TEMPO_SMOOTHING = np.array([0.25, 0.5, 1.0, 0.5, 0.25]) / 2.5  # the neighbouring BPMs share the target
 
@@ -352,7 +352,7 @@ def main() -> None:
                              "exported network has no tempo head (0: none, the shipped members)")
     parser.add_argument("--stretch", type=_stretch_range, default=STRETCH, metavar="LOW,HIGH",
                         help="the beat network's time stretch of a training chunk, drawn log-uniformly between LOW and "
-                             "HIGH (frames a frame; the shipped members: 0.75,1.33)")
+                             "HIGH (2: twice as long, half the tempo; the shipped members: 0.75,1.33)")
     parser.add_argument("--flush-denormal", action="store_true",
                         help="treat subnormal floats as zero: a trained network's ELUs make many, and the CPU is slow on "
                              "them (the shipped members were trained without it)")

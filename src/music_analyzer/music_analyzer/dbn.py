@@ -19,6 +19,7 @@ the whole song.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,6 +34,18 @@ TEMPO_PRIOR_WEIGHT = 10.0  # each beat of tempo b weighs p(b)^TEMPO_PRIOR_WEIGHT
 def tempo_log_prior(bpm: np.ndarray, centre: float = PRIOR_BPM, octaves: float = PRIOR_OCTAVES) -> np.ndarray:
     """log p(tempo), up to a constant: log-normal around ``centre`` BPM, ``octaves`` wide."""
     return -0.5 * (np.log2(bpm / centre) / octaves) ** 2
+
+
+NumberRule = tuple[tuple[str, ...], Callable[[float], bool], str]  # fields, the range they must be in, the range said
+
+
+def _check_numbers(owner: object, rules: tuple[NumberRule, ...]) -> None:
+    """A ValueError naming the first of ``owner``'s fields that is not a number in its rule's range."""
+    for names, inside, expected in rules:
+        for name in names:
+            value = getattr(owner, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not inside(value):
+                raise ValueError(f"{type(owner).__name__} {name}: expected a number x with {expected}, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -106,14 +119,9 @@ class BeatDecoder:
     beat_prior: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
-        for name in ("fps", "min_bpm", "max_bpm", "transition_lambda", "observation_lambda", "prior_bpm", "prior_octaves"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 < value < math.inf:
-                raise ValueError(f"BeatDecoder {name}: expected a number x with x > 0, got {value!r}")
-        for name in ("threshold", "tempo_prior_weight"):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0 <= value < math.inf:
-                raise ValueError(f"BeatDecoder {name}: expected a number x with x >= 0, got {value!r}")
+        _check_numbers(self, ((("fps", "min_bpm", "max_bpm", "transition_lambda", "observation_lambda", "prior_bpm", "prior_octaves"),
+                               lambda x: 0 < x < math.inf, "x > 0"),
+                              (("threshold", "tempo_prior_weight"), lambda x: 0 <= x < math.inf, "x >= 0")))
         if self.min_bpm >= self.max_bpm:
             raise ValueError(f"BeatDecoder min_bpm: expected less than max_bpm {self.max_bpm}, got {self.min_bpm}")
         self.space = beat_state_space(self.fps, self.min_bpm, self.max_bpm, self.observation_lambda)
@@ -249,13 +257,9 @@ class BarDecoder:
 
     def __post_init__(self) -> None:
         # a transition's probability may be 0 (never); the prior is a share, the weight a scale
-        for name, inside, expected in (("meter_change", lambda x: 0 <= x < 1, "0 <= x < 1"),
-                                       ("restart", lambda x: 0 <= x < 1, "0 <= x < 1"),
-                                       ("prior", lambda x: 0 < x < 1, "0 < x < 1"),
-                                       ("weight", lambda x: 0 < x < math.inf, "x > 0")):
-            value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not inside(value):
-                raise ValueError(f"BarDecoder {name}: expected a number x with {expected}, got {value!r}")
+        _check_numbers(self, ((("meter_change", "restart"), lambda x: 0 <= x < 1, "0 <= x < 1"),
+                              (("prior",), lambda x: 0 < x < 1, "0 < x < 1"),
+                              (("weight",), lambda x: 0 < x < math.inf, "x > 0")))
         if not self.meters or any(not isinstance(m, int) or m < 2 for m in self.meters):
             raise ValueError(f"BarDecoder meters: expected beats a bar of 2 or more, got {self.meters!r}")
 
