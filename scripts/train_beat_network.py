@@ -375,6 +375,8 @@ def main() -> None:
         parser.error(f"--tempo-loss: a weight of 0 or more, not {args.tempo_loss}")
     if args.tempo_loss and args.network != "beat":
         parser.error("--tempo-loss is for --network beat")
+    if args.stretch != STRETCH and args.network != "beat":
+        parser.error("--stretch is for --network beat (the bar network's steps are beats)")
 
     import torch
 
@@ -472,7 +474,7 @@ def main() -> None:
             "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
-            **({"stretch": list(args.stretch)} if args.stretch != STRETCH and not bar else {}),
+            **({"stretch": list(args.stretch)} if args.stretch != STRETCH else {}),
             **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise,
                 "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)

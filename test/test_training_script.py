@@ -130,6 +130,7 @@ def test_training_folds_split_by_source_unit_independently_of_the_validation_set
     (["--network", "beat", "--leave-out", "0"], "--leave-out takes --folds 2 or more"),
     (["--stretch", "1.2,1.5"], "argument --stretch: expected 0.25 <= LOW <= 1 <= HIGH <= 4, got '1.2,1.5'"),
     (["--stretch", "0.8"], "argument --stretch: expected LOW,HIGH such as 0.75,1.33, got '0.8'"),
+    (["--network", "bar", "--stretch", "0.6,1.67"], "--stretch is for --network beat"),
 ])
 def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
     import subprocess
