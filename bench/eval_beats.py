@@ -25,7 +25,11 @@ with ``--beat-model`` a beat network trained without them (``scripts/train_beat_
 --leave-out K``): several hundred songs it never heard, where the validation seventh has 210. The
 beats are scored as on new songs; the bar lines are not (the shipped bar network learnt them).
 
-    .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --fold 0 --peers "" --beat-model beat_fold0.npz
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --fold 0 --peers "" --beat-model beat_fold0.npz --json fold0.json
+    .venv/bin/python bench/eval_beats.py --pool fold0.json fold1.json [--baseline base0.json base1.json]
+
+``--pool`` scores the folds' results as one set of songs (each song once), and ``--baseline`` takes
+one result a fold as well.
 
 ``--tempo-drift A,P`` lays a slow tempo drift over each song and its truth (corpus.drift: the
 tempo wanders by up to A of it, over P s), the phase of the drift chosen by the song's name.
@@ -106,16 +110,44 @@ def error_kinds(rows: list[dict]) -> dict[str, dict[str, float]]:
     return out
 
 
-def read_baseline(parser: argparse.ArgumentParser, path: Path) -> dict[str, dict]:
-    """Ours, song by song, in a result eval_beats.py wrote with --json, or a parser error naming
-    the file and what it lacks."""
+def read_result(parser: argparse.ArgumentParser, option: str, path: Path) -> dict:
+    """A result eval_beats.py wrote with --json, or a parser error naming the option, the file and
+    what it lacks."""
     try:
         result = json.loads(path.read_text())
         if result["benchmark"] != "beat_evaluation":
             raise ValueError(f"its benchmark is {result['benchmark']!r}")
-        return {row["song"]: row["ours"] for row in result["rows"]}
+        if not all(isinstance(row["song"], str) and isinstance(row["ours"], dict) for row in result["rows"]):
+            raise ValueError("a row without a song and ours")
+        return result
     except (OSError, ValueError, KeyError, TypeError) as error:
-        parser.error(f"--baseline: {path}: not a result written by eval_beats.py --json ({error})")
+        parser.error(f"{option}: {path}: not a result written by eval_beats.py --json ({error})")
+
+
+def pooled_rows(parser: argparse.ArgumentParser, option: str, paths: list[Path]) -> tuple[list[dict], list[str]]:
+    """The rows of the results at ``paths`` (the folds of a cross-validation) as one list, and the
+    trackers they score; a parser error when a song is in two of them or they score other trackers."""
+    rows: list[dict] = []
+    trackers: list[str] | None = None
+    for path in paths:
+        result = read_result(parser, option, path)
+        found = list(result.get("mean", {"ours": {}}))
+        if trackers is not None and found != trackers:
+            parser.error(f"{option}: {path} scores {', '.join(found)}, the files before it {', '.join(trackers)}: pool the same trackers")
+        trackers = found
+        seen = {r["song"] for r in rows}
+        twice = sorted(seen & {r["song"] for r in result["rows"]})
+        if twice:
+            parser.error(f"{option}: {path} scores {twice[0]} (and {len(twice) - 1} more) again: pool results of disjoint songs, one a fold")
+        rows += result["rows"]
+    assert trackers is not None
+    return rows, trackers
+
+
+def read_baseline(parser: argparse.ArgumentParser, paths: list[Path]) -> dict[str, dict]:
+    """Ours, song by song, in results eval_beats.py wrote with --json (one, or one a fold)."""
+    rows, _ = pooled_rows(parser, "--baseline", paths)
+    return {row["song"]: row["ours"] for row in rows}
 
 
 def compared(rows: list[dict], baseline: dict[str, dict], name: str) -> tuple[list[str], dict]:
@@ -214,11 +246,22 @@ def main() -> None:
                         help="lay a tempo drift over each corpus song: up to A of the tempo, over P s")
     parser.add_argument("--beat-model", metavar="FILES",
                         help="ours with these beat network members, comma-separated (default: the shipped ones; the bar network stays the shipped one)")
-    parser.add_argument("--baseline", type=Path, metavar="JSON",
-                        help="a result written with --json: ours against its ours, song by song, with paired bootstrap 95 %% intervals")
+    parser.add_argument("--baseline", type=Path, nargs="+", metavar="JSON",
+                        help="a result written with --json (or one a fold): ours against its ours, song by song, with paired "
+                             "bootstrap 95 %% intervals")
+    parser.add_argument("--pool", type=Path, nargs="+", metavar="JSON",
+                        help="instead of scoring: the results of the folds (--json of each) as one, beside --baseline if given")
     add_fold_arguments(parser, "--beat-model trained without them (the bar network stays the shipped one, which learnt them)")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
+    if args.pool:
+        rows, trackers = pooled_rows(parser, "--pool", args.pool)
+        lines, result = summary(rows, trackers, "pooled", {})
+        if args.baseline:
+            against, result["against_baseline"] = compared(rows, read_baseline(parser, args.baseline), " ".join(map(str, args.baseline)))
+            lines += ["", *against]
+        emit(lines, result, args.json)
+        return
     check_fold(parser, args)
     if args.fold is not None and args.beat_model is None:
         parser.error("--fold needs --beat-model trained without that fold (scripts/train_beat_network.py --folds N --leave-out K): "
@@ -229,7 +272,7 @@ def main() -> None:
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with corpus_songs(parser, args) as songs:
         if baseline is not None and not any(song[0] in baseline for song in songs):
-            parser.error(f"--baseline: {args.baseline}: none of its songs is among the {len(songs)} chosen here "
+            parser.error(f"--baseline: {' '.join(map(str, args.baseline))}: none of its songs is among the {len(songs)} chosen here "
                          "(a result of another --part, --corpus or --validation?)")
         for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
@@ -243,9 +286,17 @@ def main() -> None:
             rows.append(row)
             print(f"{name}: " + " ".join(f"{who} " + (f"F {row[who]['beat_f']:.2f}" if "beat_f" in row[who] else f"no beat {row[who].get('no_beat')}")
                                            for who in ["ours", *peers]), file=sys.stderr, flush=True)
-    who_all = ["ours", *peers]
+    lines, result = summary(rows, ["ours", *peers], args.part, timing)
+    if baseline is not None:
+        against, result["against_baseline"] = compared(rows, baseline, " ".join(map(str, args.baseline)))
+        lines += ["", *against]
+    emit(lines, result, args.json)
+
+
+def summary(rows: list[dict], who_all: list[str], part: str, timing: dict[str, float]) -> tuple[list[str], dict]:
+    """The tables and the result of the scored ``rows`` (one a song) of the trackers ``who_all``."""
     sources = sorted({r["source"] for r in rows})
-    result = {"benchmark": "beat_evaluation", "part": args.part, "songs": len(rows), "targets": TARGETS,
+    result = {"benchmark": "beat_evaluation", "part": part, "songs": len(rows), "targets": TARGETS,
               "mean": {who: _means(rows, who) for who in who_all},
               "by_source": {s: {who: _means([r for r in rows if r["source"] == s], who) for who in who_all} for s in sources},
               "seconds": {k: round(v, 1) for k, v in timing.items()}, "rows": rows}
@@ -259,10 +310,7 @@ def main() -> None:
     if result["error_kinds"]:
         lines += ["", "| ours: what went wrong | songs | beat F lost | segment starts lost |", "|---|---|---|---|"]
         lines += [f"| {kind} | {k['songs']} | {k['beat_f_lost']:.3f} | {k['starts_on_bars_lost']:.3f} |" for kind, k in result["error_kinds"].items()]
-    if baseline is not None:
-        against, result["against_baseline"] = compared(rows, baseline, str(args.baseline))
-        lines += ["", *against]
-    emit(lines, result, args.json)
+    return lines, result
 
 
 if __name__ == "__main__":

@@ -324,3 +324,31 @@ def test_pooled_folds_are_scored_as_one_set_of_songs(tmp_path: Path) -> None:
     broken = _eval_bars("--pool", str(tmp_path / "broken.json"))
     assert broken.returncode == 2 and f"--pool: {tmp_path / 'broken.json'}: not a result written by eval_bars.py --json" in broken.stderr
     assert "Traceback" not in mismatched.stderr + broken.stderr
+
+
+def test_pooled_beat_folds_are_scored_as_one_set_of_songs_beside_a_baseline_of_one_file_a_fold(tmp_path: Path) -> None:
+    def fold(first: int, songs: int, beat_f: float) -> dict:
+        rows = [{"song": f"s{k}", "source": "mma", "meter_true": 4,
+                 "ours": {"beat_f": beat_f, "cmlt": beat_f, "amlt": 1.0, "downbeat_f": 0.5, "meter": 1.0, "starts_on_bars": 0.5,
+                          "error_kind": "right"}} for k in range(first, first + songs)]
+        return {"benchmark": "beat_evaluation", "mean": {"ours": {}}, "rows": rows}
+
+    def write(name: str, data: dict) -> str:
+        (tmp_path / name).write_text(json.dumps(data))
+        return str(tmp_path / name)
+
+    folds = [write("new0.json", fold(0, 10, 1.0)), write("new1.json", fold(10, 30, 0.6))]
+    bases = [write("base0.json", fold(0, 10, 0.8)), write("base1.json", fold(10, 30, 0.8))]
+    result = _eval_beats("--pool", *folds, "--baseline", *bases)
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout.strip().splitlines()[-1])
+    assert data["songs"] == 40 and data["mean"]["ours"]["beat_f"] == 0.7, "each song counts once, whichever fold it is in"
+    against = data["against_baseline"]
+    assert against["songs"] == 40 and against["difference"]["beat_f"][0] == -0.1
+    assert against["songs_better"]["beat_f"] == 10 and against["songs_worse"]["beat_f"] == 30
+    twice = _eval_beats("--pool", folds[0], folds[0])
+    assert twice.returncode == 2 and f"--pool: {folds[0]} scores s0 (and 9 more) again" in twice.stderr
+    bars = write("bars.json", {"benchmark": "bar_evaluation", "rows": []})
+    other = _eval_beats("--pool", folds[0], "--baseline", bars)
+    assert other.returncode == 2 and f"--baseline: {bars}: not a result written by eval_beats.py --json" in other.stderr
+    assert "Traceback" not in twice.stderr + other.stderr

@@ -41,6 +41,9 @@ runs), so the training venv needs the workspace on its path (this script adds it
 POS_WEIGHT, and the network's outputs are mapped back to probabilities at inference. With
 --tempo-loss the beat network learns, besides, each chunk's tempo (tempo_target: a class a BPM) from
 the mean of its last layer over the chunk, a training aid only (export leaves the tempo head out).
+Chunks are drawn from the training songs in proportion to their length; with --tempo-balance S
+a song's share is divided by the share of the training songs at its tempo to the power S
+(tempo_balanced), so that grooves drawn fast and slow ballads are heard more often.
 Augmentation:
 time stretch of the features by 0.75-1.33 (the targets stretched with them; --stretch LOW,HIGH), band shifts, band masks;
 the bar network's chunks: a key change, and with --frame-network-noise, noise on the frame network's
@@ -306,6 +309,24 @@ def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int,
     return x, y, mask
 
 
+def tempo_balanced(weights: np.ndarray, beats: list[np.ndarray], strength: float, bins_per_octave: int = 6) -> np.ndarray:
+    """The songs' sampling ``weights`` (their lengths) divided by the share of the training frames
+    at each song's tempo (median beat interval, in bins of a sixth of an octave) to the power
+    ``strength``: at 1 every tempo bin is drawn as often, at 0 the weights are unchanged; songs
+    without two beats keep their weight. Rare tempi (grooves drawn fast, slow ballads) are where the
+    beat network's tempo level goes wrong."""
+    bpm = np.array([60.0 * FPS / float(np.median(np.diff(b))) if b.size >= 2 else np.nan for b in beats])
+    known = np.isfinite(bpm)
+    if strength == 0 or not known.any():
+        return weights / weights.sum()
+    bins = np.floor(np.log2(bpm[known]) * bins_per_octave).astype(int)
+    share = {b: weights[known][bins == b].sum() / weights[known].sum() for b in np.unique(bins)}
+    out = weights.astype(float).copy()
+    out[known] = weights[known] / np.array([share[b] for b in bins]) ** strength
+    out[known] *= weights[known].sum() / out[known].sum()  # the songs without a tempo keep their share
+    return out / out.sum()
+
+
 def _stretch_range(text: str) -> tuple[float, float]:
     try:
         low, high = (float(v) for v in text.split(","))
@@ -353,6 +374,9 @@ def main() -> None:
     parser.add_argument("--stretch", type=_stretch_range, default=STRETCH, metavar="LOW,HIGH",
                         help="the beat network's time stretch of a training chunk, drawn log-uniformly between LOW and "
                              "HIGH (2: twice as long, half the tempo; the shipped members: 0.75,1.33)")
+    parser.add_argument("--tempo-balance", type=float, default=0.0, metavar="STRENGTH",
+                        help="draw training chunks from songs of rare tempi more often: a song's weight over the share of "
+                             "the training songs at its tempo to this power, 0..1 (default 0: by length alone, the shipped way)")
     parser.add_argument("--flush-denormal", action="store_true",
                         help="treat subnormal floats as zero: a trained network's ELUs make many, and the CPU is slow on "
                              "them (the shipped members were trained without it)")
@@ -375,6 +399,10 @@ def main() -> None:
         parser.error(f"--tempo-loss: a weight of 0 or more, not {args.tempo_loss}")
     if args.tempo_loss and args.network != "beat":
         parser.error("--tempo-loss is for --network beat")
+    if not 0.0 <= args.tempo_balance <= 1.0:
+        parser.error(f"--tempo-balance: a strength from 0 to 1, not {args.tempo_balance}")
+    if args.tempo_balance and args.network != "beat":
+        parser.error("--tempo-balance is for --network beat")
     if args.stretch != STRETCH and args.network != "beat":
         parser.error("--stretch is for --network beat (the bar network's steps are beats)")
 
@@ -424,8 +452,11 @@ def main() -> None:
     steps_per_epoch = max(1, math.ceil(frames / chunk / args.batch))
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, max_lr=2e-3, total_steps=args.epochs * steps_per_epoch, pct_start=0.1)
     rng = np.random.default_rng(args.seed)
-    weights = np.array([d["features"].shape[1] for d in train], dtype=float)
-    weights /= weights.sum()
+    weights = tempo_balanced(np.array([d["features"].shape[1] for d in train], dtype=float), [d["beats"] for d in train],
+                             args.tempo_balance)
+    if args.tempo_balance:
+        ratio = weights / (np.array([d["features"].shape[1] for d in train]) / frames)
+        print(f"tempo balance {args.tempo_balance}: a song drawn {ratio.min():.2f} to {ratio.max():.2f} times as often as by its length", flush=True)
     val_batches = [draw(d, np.random.default_rng(i), False) for i, d in enumerate(val) for _ in range(1 if bar else 2)]
     best, best_state = math.inf, None
     for epoch in range(args.epochs):
@@ -475,6 +506,7 @@ def main() -> None:
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
             **({"stretch": list(args.stretch)} if args.stretch != STRETCH else {}),
+            **({"tempo_balance": args.tempo_balance} if args.tempo_balance else {}),
             **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise,
                 "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)

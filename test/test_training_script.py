@@ -131,6 +131,8 @@ def test_training_folds_split_by_source_unit_independently_of_the_validation_set
     (["--stretch", "1.2,1.5"], "argument --stretch: expected 0.25 <= LOW <= 1 <= HIGH <= 4, got '1.2,1.5'"),
     (["--stretch", "0.8"], "argument --stretch: expected LOW,HIGH such as 0.75,1.33, got '0.8'"),
     (["--network", "bar", "--stretch", "0.6,1.67"], "--stretch is for --network beat"),
+    (["--tempo-balance", "1.5"], "--tempo-balance: a strength from 0 to 1, not 1.5"),
+    (["--network", "bar", "--tempo-balance", "0.5"], "--tempo-balance is for --network beat"),
 ])
 def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
     import subprocess
@@ -177,3 +179,18 @@ def test_the_stretch_range_bounds_the_tempo_of_a_stretched_chunk() -> None:
         intervals.add(round(float(np.median(np.diff(np.flatnonzero(y[0] == 1.0)))) / 25.0, 2))
     assert all(r == 1.0 or 1.5 - 0.03 <= r <= 1.6 + 0.03 for r in intervals), intervals  # a beat target is a whole frame
     assert 1.0 in intervals and len(intervals) > 1, "4 in 10 chunks unstretched, the rest between 1.5 and 1.6 times longer"
+
+
+def test_tempo_balance_draws_a_rare_tempo_more_often_and_leaves_songs_without_one_alone() -> None:
+    script = _script()
+    lengths = np.array([100.0, 100.0, 100.0, 100.0, 50.0])
+    common, rare = np.arange(0.0, 1000.0, 25.0), np.arange(0.0, 1000.0, 15.0)  # 120 and 200 BPM
+    beats = [common, common, common, rare, np.zeros(1)]
+    by_length = script.tempo_balanced(lengths, beats, 0.0)
+    assert by_length == pytest.approx(lengths / lengths.sum())
+    balanced = script.tempo_balanced(lengths, beats, 1.0)
+    assert balanced.sum() == pytest.approx(1.0)
+    assert balanced[3] == pytest.approx(balanced[:3].sum()), "at strength 1 each tempo is drawn as often"
+    assert balanced[4] == pytest.approx(by_length[4]), "a song without a tempo keeps its share"
+    half = script.tempo_balanced(lengths, beats, 0.5)
+    assert by_length[3] < half[3] < balanced[3]
