@@ -146,7 +146,7 @@ def tempo_target(beats: np.ndarray, start: int, frames: int) -> np.ndarray:
 
 
 def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel: int = KERNEL, blocks: int = BLOCKS,  # noqa: ANN201 - torch is imported here only
-                seed: int = 0, dropout: float = 0.2, tempo_classes: int = 0):
+                seed: int = 0, dropout: float = 0.2, tempo_classes: int = 0, channels: int = CHANNELS):
     import torch
     from torch import nn
 
@@ -163,13 +163,13 @@ def build_model(causal: bool, inputs: int = N_FEATURES, outputs: int = 2, kernel
     class Network(nn.Module):
         def __init__(self) -> None:
             super().__init__()
-            self.front = Conv(inputs, CHANNELS, 3)
-            self.convs = nn.ModuleList([Conv(CHANNELS, CHANNELS, kernel, 2**i) for i in range(blocks)])
-            self.mixes = nn.ModuleList([Conv(CHANNELS, CHANNELS, 1) for _ in range(blocks)])
-            self.head = Conv(CHANNELS, outputs, 1)
+            self.front = Conv(inputs, channels, 3)
+            self.convs = nn.ModuleList([Conv(channels, channels, kernel, 2**i) for i in range(blocks)])
+            self.mixes = nn.ModuleList([Conv(channels, channels, 1) for _ in range(blocks)])
+            self.head = Conv(channels, outputs, 1)
             self.drop = nn.Dropout1d(dropout)
             # a training aid only: export() leaves it out, and the tracker never runs it
-            self.tempo = nn.Linear(CHANNELS, tempo_classes) if tempo_classes else None
+            self.tempo = nn.Linear(channels, tempo_classes) if tempo_classes else None
 
         def trunk(self, x):  # noqa: ANN001, ANN202
             x = nn.functional.elu(self.front(x))
@@ -362,6 +362,7 @@ def main() -> None:
                              "training song reads the outputs of the one that did not learn it (the shipped members: none)")
     parser.add_argument("--epochs", type=int, help="default: 40 for the beat network, 150 for the bar network (the shipped ones)")
     parser.add_argument("--batch", type=int, default=8)
+    parser.add_argument("--channels", type=int, default=CHANNELS, help=f"of every layer (default {CHANNELS}, the shipped members')")
     parser.add_argument("--dropout", type=float, default=0.2, help="of each residual block's channels")
     parser.add_argument("--weight-decay", type=float, default=1e-3, help="AdamW's")
     parser.add_argument("--jobs", type=int, default=2)
@@ -399,6 +400,10 @@ def main() -> None:
         parser.error(f"--tempo-loss: a weight of 0 or more, not {args.tempo_loss}")
     if args.tempo_loss and args.network != "beat":
         parser.error("--tempo-loss is for --network beat")
+    if not 4 <= args.channels <= 256:
+        parser.error(f"--channels: 4 to 256, not {args.channels}")
+    if args.channels != CHANNELS and args.network != "beat":
+        parser.error("--channels is for --network beat")
     if not 0.0 <= args.tempo_balance <= 1.0:
         parser.error(f"--tempo-balance: a strength from 0 to 1, not {args.tempo_balance}")
     if args.tempo_balance and args.network != "beat":
@@ -445,7 +450,8 @@ def main() -> None:
         def draw(song: dict, rng: np.random.Generator, augment: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
             return (*sample_bar(song, rng, augment, chunk, args.frame_network_noise), np.zeros(0, np.float32))
     else:
-        model = build_model(args.causal, seed=args.seed, dropout=args.dropout, tempo_classes=TEMPO_CLASSES if args.tempo_loss else 0)
+        model = build_model(args.causal, seed=args.seed, dropout=args.dropout, tempo_classes=TEMPO_CLASSES if args.tempo_loss else 0,
+                            channels=args.channels)
         draw = functools.partial(sample, stretch_range=args.stretch)
     weight_tensor = torch.tensor([[w] for w in pos_weight])
     optimiser = torch.optim.AdamW(model.parameters(), lr=2e-3, weight_decay=args.weight_decay)
@@ -502,7 +508,7 @@ def main() -> None:
     model.load_state_dict(best_state)
     info = {"epochs": args.epochs, "best_validation_loss": round(best, 5), "train_songs": len(train), "validation_songs": len(val),
             "train_amount": f"{amount} {unit}", "folds": args.folds, "leave_out": args.leave_out, "causal": args.causal, "seed": args.seed,
-            "network": args.network, "channels": CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
+            "network": args.network, "channels": args.channels if not bar else CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
             **({"stretch": list(args.stretch)} if args.stretch != STRETCH else {}),

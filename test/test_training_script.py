@@ -133,6 +133,8 @@ def test_training_folds_split_by_source_unit_independently_of_the_validation_set
     (["--network", "bar", "--stretch", "0.6,1.67"], "--stretch is for --network beat"),
     (["--tempo-balance", "1.5"], "--tempo-balance: a strength from 0 to 1, not 1.5"),
     (["--network", "bar", "--tempo-balance", "0.5"], "--tempo-balance is for --network beat"),
+    (["--channels", "2"], "--channels: 4 to 256, not 2"),
+    (["--network", "bar", "--channels", "48"], "--channels is for --network beat"),
 ])
 def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
     import subprocess
