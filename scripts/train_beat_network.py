@@ -458,10 +458,10 @@ def main() -> None:
     steps_per_epoch = max(1, math.ceil(frames / chunk / args.batch))
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, max_lr=2e-3, total_steps=args.epochs * steps_per_epoch, pct_start=0.1)
     rng = np.random.default_rng(args.seed)
-    weights = tempo_balanced(np.array([d["features"].shape[1] for d in train], dtype=float), [d["beats"] for d in train],
-                             args.tempo_balance)
+    lengths = np.array([d["features"].shape[1] for d in train], dtype=float)
+    weights = tempo_balanced(lengths, [d["beats"] for d in train], args.tempo_balance)
     if args.tempo_balance:
-        ratio = weights / (np.array([d["features"].shape[1] for d in train]) / frames)
+        ratio = weights / (lengths / frames)
         print(f"tempo balance {args.tempo_balance}: a song drawn {ratio.min():.2f} to {ratio.max():.2f} times as often as by its length", flush=True)
     val_batches = [draw(d, np.random.default_rng(i), False) for i, d in enumerate(val) for _ in range(1 if bar else 2)]
     best, best_state = math.inf, None
@@ -508,7 +508,7 @@ def main() -> None:
     model.load_state_dict(best_state)
     info = {"epochs": args.epochs, "best_validation_loss": round(best, 5), "train_songs": len(train), "validation_songs": len(val),
             "train_amount": f"{amount} {unit}", "folds": args.folds, "leave_out": args.leave_out, "causal": args.causal, "seed": args.seed,
-            "network": args.network, "channels": args.channels if not bar else CHANNELS, "kernel": BAR["kernel"] if bar else KERNEL,
+            "network": args.network, "channels": args.channels, "kernel": BAR["kernel"] if bar else KERNEL,
             "blocks": BAR["blocks"] if bar else BLOCKS, "pos_weight": list(pos_weight), "dropout": args.dropout, "weight_decay": args.weight_decay,
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
             **({"stretch": list(args.stretch)} if args.stretch != STRETCH else {}),
