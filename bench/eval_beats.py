@@ -12,13 +12,15 @@ A second table sorts our songs by what went wrong first (``corpus.score.error_ki
 the beats' phase, the meter, the bar lines' phase) with the beat F and the segment starts each kind
 loses.
 
-``--beat-model`` scores ours with other beat network members (the bar network stays the shipped
-one), and ``--baseline`` a result written before with ``--json`` beside this one: each metric's
-mean difference over the songs both scored, with a paired bootstrap 95 % interval (the songs
-resampled), so that a change the songs cannot tell apart is seen as one.
+``--beat-model`` and ``--bar-model`` score ours with other beat or bar network members (the
+whole tracker, where bench/eval_bars.py holds the shipped beats fixed), and ``--baseline`` a
+result written before with ``--json`` beside this one: each metric's mean difference over the
+songs both scored, with a paired bootstrap 95 % interval (the songs resampled), so that a change
+the songs cannot tell apart is seen as one.
 
     .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --peers "" --json shipped.json
     .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --peers "" --beat-model a.npz,b.npz --baseline shipped.json
+    .venv/bin/python bench/eval_beats.py --corpus corpus --part dev --validation --peers "" --beat-model a.npz,b.npz --bar-model c.npz,d.npz --baseline shipped.json
 
 ``--fold K`` scores the training songs of fold K (``corpus.split.training_fold``, by source unit)
 with ``--beat-model`` a beat network trained without them (``scripts/train_beat_network.py --folds 2
@@ -78,9 +80,9 @@ def _segments_of(beats: np.ndarray, downbeats: np.ndarray) -> list[tuple[float, 
     return [(b.start, b.end, "") for b in cut_segments(np.asarray(beats), index, 16)]
 
 
-def ours(path: Path, truth: Truth, beat_network: Ensemble | None = None) -> dict:
+def ours(path: Path, truth: Truth, beat_network: Ensemble | None = None, bar_network: Ensemble | None = None) -> dict:
     try:
-        a = analyze(path, beat_network=beat_network)
+        a = analyze(path, beat_network=beat_network, bar_network=bar_network)
     except AnalysisError as error:
         if truth.beats.size == 0:
             return {"no_beat": float("no steady beat" in str(error))}
@@ -245,7 +247,9 @@ def main() -> None:
     parser.add_argument("--tempo-drift", type=_drift_argument, metavar="A,P",
                         help="lay a tempo drift over each corpus song: up to A of the tempo, over P s")
     parser.add_argument("--beat-model", metavar="FILES",
-                        help="ours with these beat network members, comma-separated (default: the shipped ones; the bar network stays the shipped one)")
+                        help="ours with these beat network members, comma-separated (default: the shipped ones)")
+    parser.add_argument("--bar-model", metavar="FILES",
+                        help="ours with these bar network members, comma-separated (default: the shipped ones)")
     parser.add_argument("--baseline", type=Path, nargs="+", metavar="JSON",
                         help="a result written with --json (or one a fold): ours against its ours, song by song, with paired "
                              "bootstrap 95 %% intervals")
@@ -268,6 +272,7 @@ def main() -> None:
                      "the shipped one learnt its songs")
     peers = parse_peers(parser, args.peers, PEERS)
     beat_network = parse_members(parser, "--beat-model", args.beat_model, outputs=2) if args.beat_model else None
+    bar_network = parse_members(parser, "--bar-model", args.bar_model, outputs=1) if args.bar_model else None
     baseline = read_baseline(parser, args.baseline) if args.baseline else None
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with corpus_songs(parser, args) as songs:
@@ -277,7 +282,7 @@ def main() -> None:
         for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
             started = time.perf_counter()
-            row["ours"] = ours(path, truth, beat_network)
+            row["ours"] = ours(path, truth, beat_network, bar_network)
             timing["ours"] += time.perf_counter() - started
             for p in peers:
                 started = time.perf_counter()

@@ -188,6 +188,30 @@ def test_the_beat_evaluation_scores_other_beat_members_against_a_baseline(tmp_pa
     assert against["songs_worse"]["beat_f"] == 1 and "| difference (95 % interval) | 1 |" in lost.stdout
 
 
+def test_the_beat_evaluation_scores_other_bar_members_with_the_beats_they_do_not_change(tmp_path: Path) -> None:
+    """On a real song: the shipped bar members given as files differ from the shipped tracker by
+    exactly nothing; a bar member that never hears a bar line loses the bar lines and leaves the
+    beats as they were."""
+
+    from music_analyzer.beat_network import model_paths
+
+    members = model_paths("bar")
+    _deaf(members[0], tmp_path / "deaf.npz")
+    base = tmp_path / "base.json"
+    assert _eval_beats("--part", "own", "--limit", "1", "--json", str(base)).returncode == 0
+    same = _eval_beats("--part", "own", "--limit", "1", "--bar-model", ",".join(map(str, members)), "--baseline", str(base))
+    assert same.returncode == 0, same.stderr
+    against = json.loads(same.stdout.strip().splitlines()[-1])["against_baseline"]
+    assert all(d == [0.0, 0.0, 0.0] for d in against["difference"].values()), against
+    lost = _eval_beats("--part", "own", "--limit", "1", "--bar-model", str(tmp_path / "deaf.npz"), "--baseline", str(base))
+    assert lost.returncode == 0, lost.stderr
+    against = json.loads(lost.stdout.strip().splitlines()[-1])["against_baseline"]
+    assert against["difference"]["downbeat_f"][0] < -0.5, against
+    assert against["difference"]["beat_f"] == [0.0, 0.0, 0.0] and against["difference"]["amlt"] == [0.0, 0.0, 0.0], against
+    beat = _eval_beats("--part", "own", "--bar-model", str(model_paths("beat")[0]))
+    assert beat.returncode == 2 and "--bar-model: not a bar network (it has 2 outputs, not 1)" in beat.stderr, beat.stderr
+
+
 def test_the_beat_evaluation_with_bad_members_or_a_bad_baseline_says_what_is_wrong(tmp_path: Path) -> None:
     from music_analyzer.beat_network import model_path
 

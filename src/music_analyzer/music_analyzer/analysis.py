@@ -101,6 +101,7 @@ def analyze(
     beats_per_segment: int = 16,
     progress: Callable[[str], None] | None = None,
     beat_network: Ensemble | None = None,
+    bar_network: Ensemble | None = None,
 ) -> MusicAnalysis:
     """Beats, segments, the 30 features, structure and intensity of the song at ``path``.
 
@@ -115,8 +116,8 @@ def analyze(
         Beats per segment (>= 4); segments start on bar lines where the bars allow.
     progress : callable, optional
         Called with the name of each stage as it starts.
-    beat_network : Ensemble, optional
-        Beat network members other than the shipped ones (an evaluation's candidates).
+    beat_network, bar_network : Ensemble, optional
+        Beat or bar network members other than the shipped ones (an evaluation's candidates).
 
     Returns
     -------
@@ -140,7 +141,7 @@ def analyze(
     sr = ANALYSIS_SR
     step("tracking beats")
     try:
-        track = track_beats(y, sr, network=beat_network)
+        track = track_beats(y, sr, network=beat_network, bar_network=bar_network)
     except AnalysisError as error:
         raise AnalysisError(f"{path}: no steady beat found ({error}); is it noise, silence or speech?") from None
     if track.steadiness < MIN_STEADINESS and track.beat_strength < MIN_BEAT_STRENGTH:

@@ -101,7 +101,8 @@ def beat_frames(act: Activations, beat_decoder: BeatDecoder | None = None) -> np
     return frames[(frames >= first - 0.5) & (frames <= last + 0.5)]
 
 
-def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decoder: BarDecoder | None = None) -> BeatTrack:
+def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decoder: BarDecoder | None = None,
+           bar_network: Ensemble | None = None) -> BeatTrack:
     """Beats and bars from the activations (``track_beats`` without the network).
 
     Parameters
@@ -110,6 +111,8 @@ def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decode
         The output of ``activations``.
     beat_decoder, bar_decoder : optional
         Decoders with settings other than the defaults.
+    bar_network : Ensemble, optional
+        Other bar network members than the shipped ones.
 
     Returns
     -------
@@ -129,7 +132,7 @@ def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decode
         raise AnalysisError("fewer than two beats found")
     evidence = np.maximum(act.beat, act.downbeat)
     index = np.round(frames).astype(int)
-    bars = bar_decoder.decode(bar_line_probabilities(act, frames))
+    bars = bar_decoder.decode(bar_line_probabilities(act, frames, bar_network))
     times = frames / FPS
     strength = float(np.median(evidence[np.clip(index, 0, evidence.size - 1)]))
     return BeatTrack(tempo_bpm=float(60.0 / np.median(np.diff(times))), beats=times, downbeats=times[bars.positions == 0],
@@ -160,7 +163,8 @@ def steadiness(activation: np.ndarray, beats: np.ndarray, fps: float) -> float:
     return periodicity - 2.0 * jitter
 
 
-def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None) -> BeatTrack:
+def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None,
+                bar_network: Ensemble | None = None) -> BeatTrack:
     """Beats, bar lines, meter and tempo of mono audio ``y``.
 
     Parameters
@@ -172,7 +176,9 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     features : BeatFeatures, optional
         Precomputed ``beat_features(y, sr)``.
     network : Ensemble, optional
-        Other beat network members than the shipped ones (the bar network stays the shipped one).
+        Other beat network members than the shipped ones.
+    bar_network : Ensemble, optional
+        Other bar network members than the shipped ones.
 
     Returns
     -------
@@ -184,7 +190,7 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     AnalysisError
         Fewer than two beats are found.
     """
-    return decode(activations(y, sr, features, network))
+    return decode(activations(y, sr, features, network), bar_network=bar_network)
 
 
 def track_beats_librosa(y: np.ndarray, sr: int, hop_length: int = 512) -> tuple[float, np.ndarray]:
