@@ -327,11 +327,10 @@ def tempo_balanced(weights: np.ndarray, beats: list[np.ndarray], strength: float
     return out / out.sum()
 
 
-def sampling_weights(train: list[dict], tempo_balance: float = 0.0) -> np.ndarray:
-    """Each training song's chance to give a chunk: its share of the training steps (frames, or
-    beats for the bar network, whose songs carry no frame beats), with ``tempo_balance``
-    (the beat network's --tempo-balance) drawn by tempo_balanced."""
-    lengths = np.array([d["features"].shape[1] for d in train], dtype=float)
+def sampling_weights(train: list[dict], lengths: np.ndarray, tempo_balance: float = 0.0) -> np.ndarray:
+    """Each training song's chance to give a chunk: its share of the training steps (``lengths``:
+    frames, or beats for the bar network, whose songs carry no frame beats), with
+    ``tempo_balance`` (the beat network's --tempo-balance) drawn by tempo_balanced."""
     if not tempo_balance:
         return lengths / lengths.sum()
     return tempo_balanced(lengths, [d["beats"] for d in train], tempo_balance)
@@ -468,9 +467,9 @@ def main() -> None:
     steps_per_epoch = max(1, math.ceil(frames / chunk / args.batch))
     schedule = torch.optim.lr_scheduler.OneCycleLR(optimiser, max_lr=2e-3, total_steps=args.epochs * steps_per_epoch, pct_start=0.1)
     rng = np.random.default_rng(args.seed)
-    weights = sampling_weights(train, args.tempo_balance)
+    lengths = np.array([d["features"].shape[1] for d in train], dtype=float)
+    weights = sampling_weights(train, lengths, args.tempo_balance)
     if args.tempo_balance:
-        lengths = np.array([d["features"].shape[1] for d in train], dtype=float)
         ratio = weights / (lengths / frames)
         print(f"tempo balance {args.tempo_balance}: a song drawn {ratio.min():.2f} to {ratio.max():.2f} times as often as by its length", flush=True)
     val_batches = [draw(d, np.random.default_rng(i), False) for i, d in enumerate(val) for _ in range(1 if bar else 2)]

@@ -77,10 +77,11 @@ def test_the_bar_network_s_songs_are_drawn_by_their_beats(tmp_path: Path) -> Non
     bar_songs = script.bar_data(songs, model_paths("beat")[:1], rhythm=True, cache_dir=tmp_path)
     assert "beats" not in bar_songs[0], "a bar network's song is its beats, with no frame beats of its own"
     counts = np.array([s["beats"].size for s in songs], dtype=float)
-    assert script.sampling_weights(bar_songs) == pytest.approx(counts / counts.sum())
+    beat_steps = np.array([s["features"].shape[1] for s in bar_songs], dtype=float)
+    assert script.sampling_weights(bar_songs, beat_steps) == pytest.approx(counts / counts.sum())
     frames = np.array([s["features"].shape[1] for s in songs], dtype=float)
-    assert script.sampling_weights(songs) == pytest.approx(frames / frames.sum())
-    assert script.sampling_weights(songs, 1.0) == pytest.approx(script.tempo_balanced(frames, [s["beats"] for s in songs], 1.0))
+    assert script.sampling_weights(songs, frames) == pytest.approx(frames / frames.sum())
+    assert script.sampling_weights(songs, frames, 1.0) == pytest.approx(script.tempo_balanced(frames, [s["beats"] for s in songs], 1.0))
 
 
 def test_frame_network_noise_blurs_the_frame_network_s_probabilities_and_nothing_else() -> None:
