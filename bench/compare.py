@@ -13,7 +13,7 @@ from typing import Any, TypeVar
 
 import numpy as np
 
-from music_analyzer.bar_features import reads_rhythm
+from music_analyzer.bar_features import bar_layout
 from music_analyzer.beat_network import BeatNetwork, Ensemble
 from music_analyzer.corpus.split import fold_error
 
@@ -45,7 +45,7 @@ def parse_members(parser: argparse.ArgumentParser, option: str, files: str, outp
         parser.error(f"{option}: not {kind} (it has {found} outputs, not {outputs})")
     if outputs == 1:
         try:
-            reads_rhythm(int(network.mean.size))
+            bar_layout(int(network.mean.size))
         except ValueError as error:
             parser.error(f"{option}: not a bar network ({error})")
     return network

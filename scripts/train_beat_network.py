@@ -72,7 +72,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "src" / "music_analyzer")]
 
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
-from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS  # noqa: E402
+from music_analyzer.bar_features import PROBABILITY_ROWS, SHIPPED, BarLayout  # noqa: E402
 from music_analyzer.beat_features import FPS, N_FEATURES, N_MELS, beat_features  # noqa: E402
 from music_analyzer.beat_network import model_paths  # noqa: E402
 from music_analyzer.corpus.split import fold_error, is_validation, training_fold  # noqa: E402
@@ -245,10 +245,10 @@ def sample(song: dict, rng: np.random.Generator, augment: bool,
     return x, y, mask, tempo
 
 
-def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cache_dir: Path | None = None,
+def bar_data(data: list[dict], beat_models: list[Path], layout: BarLayout = SHIPPED, cache_dir: Path | None = None,
              fold_models: list[Path] | None = None) -> list[dict]:
-    """Each song as beat-synchronous features of its true beats (``rhythm``: with each beat's
-    rhythm pattern) and the bar-line flag of each beat. With ``fold_models``, a training song of
+    """Each song as beat-synchronous features of its true beats (the rows of ``layout``) and the
+    bar-line flag of each beat. With ``fold_models``, a training song of
     fold k reads the k-th beat network's outputs (one trained without fold k), and the validation
     songs ``beat_models``'. With ``cache_dir``, each song's bar features are kept there, named by
     the beat networks, the feature code, the rows and the beats they come from (the beat network's
@@ -263,7 +263,7 @@ def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cac
     def network_of(d: dict) -> tuple[Ensemble, str]:
         models = tuple(beat_models) if fold_models is None or d["val"] else (fold_models[d["fold"]],)
         if models not in networks:
-            made_by = hashlib.sha1(b"".join(p.read_bytes() for p in models) + bytes([rhythm]) + code).hexdigest()[:12]
+            made_by = hashlib.sha1(b"".join(p.read_bytes() for p in models) + bytes([layout.rhythm, layout.tonal]) + code).hexdigest()[:12]
             networks[models] = (Ensemble.load(list(models)), made_by)
         return networks[models]
 
@@ -279,7 +279,7 @@ def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cac
             features = np.load(cached)
         else:
             beat, downbeat = network.activations(d["features"])
-            features = feature_code.bar_features(d["features"], beat, downbeat, beats, rhythm=rhythm)
+            features = feature_code.bar_features(d["features"], beat, downbeat, beats, layout)
             if cached is not None:
                 _write_whole(cached, lambda f, x=features: np.save(f, x))
         flags = np.min(np.abs(beats[:, None] - d["downbeats"][None, :]), axis=1) < 0.5 if d["downbeats"].size else np.zeros(beats.size, bool)
@@ -287,7 +287,7 @@ def bar_data(data: list[dict], beat_models: list[Path], rhythm: bool = True, cac
     return out
 
 
-FRAME_NETWORK_ROWS = slice(N_BAR_FEATURES - SUBDIVISIONS - 2, N_BAR_FEATURES - SUBDIVISIONS)  # its beat and bar-line probabilities
+FRAME_NETWORK_ROWS = PROBABILITY_ROWS  # its beat and bar-line probabilities
 
 
 def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int,
@@ -358,6 +358,9 @@ def main() -> None:
     parser.add_argument("--causal", action="store_true")
     parser.add_argument("--no-rhythm", dest="rhythm", action="store_false",
                         help="with --network bar: the bar features without each beat's rhythm pattern (what the shipped causal one reads)")
+    parser.add_argument("--tonal", action="store_true",
+                        help="with --network bar: the bar features with each beat's tonal context besides (bar_features."
+                             "tonal_context; not with --causal or --no-rhythm: it reads the whole song; the shipped members: without)")
     parser.add_argument("--frame-network-noise", type=float, default=0.0, metavar="SIGMA",
                         help="with --network bar: Gaussian noise of SIGMA standard deviations on the frame network's "
                              "probabilities in each training chunk (the shipped members: none)")
@@ -419,6 +422,9 @@ def main() -> None:
         parser.error("--tempo-balance is for --network beat")
     if args.stretch != STRETCH and args.network != "beat":
         parser.error("--stretch is for --network beat (the bar network's steps are beats)")
+    layout = BarLayout(args.rhythm, args.tonal)
+    if args.tonal and (args.network != "bar" or args.causal or not args.rhythm):
+        parser.error("--tonal is for --network bar, offline, with the rhythm pattern (not with --causal or --no-rhythm)")
 
     import torch
 
@@ -437,7 +443,7 @@ def main() -> None:
     bar = args.network == "bar"
     beat_models = args.beat_model or model_paths("beat", args.causal)
     if bar:
-        data = bar_data(data, beat_models, rhythm=args.rhythm, cache_dir=args.cache, fold_models=args.stack)
+        data = bar_data(data, beat_models, layout, cache_dir=args.cache, fold_models=args.stack)
     train = [d for d in data if not d["val"]]
     val = [d for d in data if d["val"]]
     stacked = np.concatenate([d["features"] for d in train], axis=1)
@@ -522,7 +528,7 @@ def main() -> None:
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
             **({"stretch": list(args.stretch)} if args.stretch != STRETCH else {}),
             **({"tempo_balance": args.tempo_balance} if args.tempo_balance else {}),
-            **({"beat_model": [p.name for p in beat_models], "rhythm": args.rhythm, "frame_network_noise": args.frame_network_noise,
+            **({"beat_model": [p.name for p in beat_models], "rhythm": layout.rhythm, "tonal": layout.tonal, "frame_network_noise": args.frame_network_noise,
                 "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import music_analyzer.bar_features as bar_features_module
-from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS
+from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS, TONAL_ROWS, BarLayout
 from music_analyzer.beat_features import FPS, N_FEATURES
 from music_analyzer.beat_network import model_paths
 
@@ -38,7 +38,7 @@ def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp
     rng = np.random.default_rng(0)
     songs = [_song("a", 12.0, rng), _song("b", 9.0, rng)]
     beat_models = model_paths("beat")
-    first = script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
+    first = script.bar_data(songs, beat_models, cache_dir=tmp_path)
     cached = sorted(tmp_path.glob("*.bar-*.npy"))
     assert [p.name.split(".")[0] for p in cached] == ["a", "b"], "one file a song"
     assert not list(tmp_path.glob("*.part")), "no partial file is left"
@@ -47,7 +47,7 @@ def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp
     marked = np.load(cached[0])
     marked[0, 0] = 123.0
     np.save(cached[0], marked)
-    second = script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
+    second = script.bar_data(songs, beat_models, cache_dir=tmp_path)
     assert second[0]["features"][0, 0] == 123.0
     np.testing.assert_array_equal(second[1]["features"], first[1]["features"])
     np.testing.assert_array_equal(second[0]["targets"], first[0]["targets"])
@@ -55,26 +55,29 @@ def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp
     assert first[0]["targets"][0, ::4].all() and not first[0]["targets"][0, 1::4].any(), "bar lines every fourth beat"
 
     # other rows or other beats are another entry, never the cached one
-    no_rhythm = script.bar_data(songs, beat_models, rhythm=False, cache_dir=tmp_path)
-    assert no_rhythm[0]["features"].shape[0] == N_BAR_FEATURES - SUBDIVISIONS
+    tonal = script.bar_data(songs, beat_models, BarLayout(rhythm=True, tonal=True), cache_dir=tmp_path)
+    assert tonal[0]["features"].shape[0] == N_BAR_FEATURES + TONAL_ROWS
+    np.testing.assert_array_equal(tonal[1]["features"][:-TONAL_ROWS], first[1]["features"])
+    neither = script.bar_data(songs, beat_models, BarLayout(rhythm=False, tonal=False), cache_dir=tmp_path)
+    assert neither[0]["features"].shape[0] == N_BAR_FEATURES - SUBDIVISIONS
     songs[1]["beats"] = songs[1]["beats"][1:]
-    script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
-    assert len(list(tmp_path.glob("*.bar-*.npy"))) == 5
+    script.bar_data(songs, beat_models, cache_dir=tmp_path)
+    assert len(list(tmp_path.glob("*.bar-*.npy"))) == 7
 
     # so is an edit of the code that computes the features
     edited = tmp_path / "edited" / "bar_features.py"
     edited.parent.mkdir()
     edited.write_text(Path(bar_features_module.__file__).read_text() + "\n# edited\n")
     monkeypatch.setattr(bar_features_module, "__file__", str(edited))
-    script.bar_data(songs, beat_models, rhythm=True, cache_dir=tmp_path)
-    assert len(list(tmp_path.glob("*.bar-*.npy"))) == 7
+    script.bar_data(songs, beat_models, cache_dir=tmp_path)
+    assert len(list(tmp_path.glob("*.bar-*.npy"))) == 9
 
 
 def test_the_bar_network_s_songs_are_drawn_by_their_beats(tmp_path: Path) -> None:
     script = _script()
     rng = np.random.default_rng(1)
     songs = [_song("a", 12.0, rng), _song("b", 6.0, rng)]
-    bar_songs = script.bar_data(songs, model_paths("beat")[:1], rhythm=True, cache_dir=tmp_path)
+    bar_songs = script.bar_data(songs, model_paths("beat")[:1], cache_dir=tmp_path)
     assert "beats" not in bar_songs[0], "a bar network's song is its beats, with no frame beats of its own"
     counts = np.array([s["beats"].size for s in songs], dtype=float)
     beat_steps = np.array([s["features"].shape[1] for s in bar_songs], dtype=float)
@@ -149,6 +152,9 @@ def test_training_folds_split_by_source_unit_independently_of_the_validation_set
     (["--network", "bar", "--tempo-balance", "0.5"], "--tempo-balance is for --network beat"),
     (["--channels", "2"], "--channels: 4 to 256, not 2"),
     (["--network", "bar", "--channels", "48"], "--channels is for --network beat"),
+    (["--network", "beat", "--tonal"], "--tonal is for --network bar, offline, with the rhythm pattern"),
+    (["--network", "bar", "--causal", "--tonal"], "--tonal is for --network bar, offline, with the rhythm pattern"),
+    (["--network", "bar", "--no-rhythm", "--tonal"], "--tonal is for --network bar, offline, with the rhythm pattern"),
 ])
 def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
     import subprocess

@@ -6,26 +6,76 @@ beat_features: the chroma and the bass chroma (the lowest two octaves) of the se
 each relative to its mean, and how much each changed from the beat before (chords and bass
 notes change on bar lines); the loudness of 16 mel band groups (the beat's sound); the rise
 of 8 mel band groups in the beat's first quarter (its accent); the frame network's beat and
-bar-line probabilities at the beat; and the beat's rhythm pattern, where in it notes start.
+bar-line probabilities at the beat; the beat's rhythm pattern, where in it notes start; and
+its tonal context: how alike its pitch classes (and its bass's) are to the whole song's, and how
+few pitch classes the two and the four beats from it hold (a window that starts on a chord
+change holds one chord, one that straddles it two). The shipped offline bar network reads every
+row but the tonal context, the shipped causal one neither it nor the rhythm pattern; the tonal
+rows read the whole song, so a causal network never reads them.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from music_analyzer.beat_features import N_MELS, SEMITONE_LOW, SEMITONES
 
 SUBDIVISIONS = 12  # twelfths of a beat: its halves, thirds, quarters and sixths
-N_BAR_FEATURES = 12 + 12 + 2 + 16 + 8 + 2 + SUBDIVISIONS
+TONAL_ROWS = 6
+PROBABILITY_ROWS = slice(50, 52)  # the frame network's beat and bar-line probabilities at the beat
+N_BAR_FEATURES = 12 + 12 + 2 + 16 + 8 + 2 + SUBDIVISIONS  # the shipped offline bar network's rows
 BASS_SEMITONES = 24
 
 
-def _fold(bands: np.ndarray) -> np.ndarray:
-    """(SEMITONES or fewer, n) semitone bands to (12, n) pitch classes (C first)."""
+@dataclass(frozen=True)
+class BarLayout:
+    """Which of the optional rows a bar network reads: the rhythm pattern, then the tonal context."""
+
+    rhythm: bool = True
+    tonal: bool = False
+
+    @property
+    def rows(self) -> int:
+        return N_BAR_FEATURES - SUBDIVISIONS * (not self.rhythm) + TONAL_ROWS * self.tonal
+
+
+SHIPPED = BarLayout(rhythm=True, tonal=False)  # what the shipped offline bar network reads
+LAYOUTS = (SHIPPED, BarLayout(rhythm=False, tonal=False), BarLayout(rhythm=True, tonal=True))
+
+
+def _pitch_classes(bands: np.ndarray) -> np.ndarray:
+    """(SEMITONES or fewer, n) semitone bands (log magnitudes, >= 0) summed into (12, n) pitch classes (C first)."""
     classes = np.zeros((12, bands.shape[1]))
     for k in range(bands.shape[0]):
         classes[(SEMITONE_LOW + k) % 12] += bands[k]
+    return classes
+
+
+def _fold(bands: np.ndarray) -> np.ndarray:
+    """The pitch classes of ``bands``, each column relative to its mean."""
+    classes = _pitch_classes(bands)
     return classes - classes.mean(axis=0, keepdims=True)
+
+
+def key_agreement(chroma: np.ndarray) -> np.ndarray:
+    """(beats,) the cosine of each column of ``chroma`` ((12, beats), each relative to its mean)
+    with their mean: how alike each beat's pitch classes are to the song's, whatever its key."""
+    profile = chroma.mean(axis=1)
+    norms = np.linalg.norm(chroma, axis=0) * np.linalg.norm(profile) + 1e-9
+    return (profile @ chroma) / norms
+
+
+def window_concentration(classes: np.ndarray, length: int) -> np.ndarray:
+    """(beats,) how few pitch classes the ``length`` beats from each beat on hold: 12 times the sum
+    of the squared shares of ``classes`` ((12, beats), >= 0) summed over the window, less 1 (0 for
+    all twelve alike, 11 for one alone); the windows at the song's end are shorter."""
+    n = classes.shape[1]
+    cumulative = np.concatenate([np.zeros((12, 1)), np.cumsum(classes, axis=1)], axis=1)
+    window = cumulative[:, np.minimum(np.arange(n) + length, n)] - cumulative[:, :n]
+    share = window / (window.sum(axis=0, keepdims=True) + 1e-9)
+    return 12.0 * (share ** 2).sum(axis=0) - 1.0
 
 
 def rhythm_pattern(rise: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np.ndarray:
@@ -43,19 +93,20 @@ def rhythm_pattern(rise: np.ndarray, starts: np.ndarray, ends: np.ndarray) -> np
     return values / (rise.mean() + 1e-6)
 
 
-def reads_rhythm(inputs: int) -> bool:
-    """Whether a bar network reading ``inputs`` rows reads the rhythm pattern (the shipped causal
-    one does not); ValueError for a row count no bar network reads."""
-    if inputs not in (N_BAR_FEATURES, N_BAR_FEATURES - SUBDIVISIONS):
-        raise ValueError(f"a bar network reads {N_BAR_FEATURES} or {N_BAR_FEATURES - SUBDIVISIONS} rows, not {inputs}")
-    return inputs == N_BAR_FEATURES
+def bar_layout(inputs: int) -> BarLayout:
+    """The layout of a bar network reading ``inputs`` rows; ValueError for a row count no bar
+    network reads."""
+    for layout in LAYOUTS:
+        if layout.rows == inputs:
+            return layout
+    raise ValueError(f"a bar network reads {', '.join(str(layout.rows) for layout in LAYOUTS)} rows, not {inputs}")
 
 
 def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, beat_frames: np.ndarray,
-                 rhythm: bool = True) -> np.ndarray:
-    """(N_BAR_FEATURES, beats) from the beat features ``values`` ((N_FEATURES, frames)), the frame
-    network's ``beat`` and ``downbeat`` probabilities and the beats' (fractional) frames; without
-    ``rhythm``, the rows before the rhythm pattern only (what a network trained without it reads)."""
+                 layout: BarLayout = SHIPPED) -> np.ndarray:
+    """(layout.rows, beats) from the beat features ``values`` ((N_FEATURES, frames)), the frame
+    network's ``beat`` and ``downbeat`` probabilities and the beats' (fractional) frames: the rows
+    every bar network reads, then the rhythm pattern and the tonal context as ``layout`` asks."""
     frames = values.shape[1]
     starts = np.clip(np.round(beat_frames).astype(int), 0, max(frames - 1, 0))
     period = int(np.median(np.diff(starts))) if starts.size > 1 else 25
@@ -67,8 +118,8 @@ def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, bea
         return (cumulative[rows, b] - cumulative[rows, a]) / np.maximum(b - a, 1)
 
     spans = mean_over(slice(0, values.shape[0]), starts, ends)
-    chroma = _fold(spans[2 * N_MELS: 2 * N_MELS + SEMITONES])
-    bass = _fold(spans[2 * N_MELS: 2 * N_MELS + BASS_SEMITONES])
+    semitones = spans[2 * N_MELS: 2 * N_MELS + SEMITONES]
+    chroma, bass = _fold(semitones), _fold(semitones[:BASS_SEMITONES])
 
     def change(x: np.ndarray) -> np.ndarray:
         return np.r_[0.0, np.abs(np.diff(x, axis=1)).sum(axis=0)]
@@ -80,6 +131,20 @@ def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, bea
     near = np.clip(starts[:, None] + np.arange(-1, 2)[None, :], 0, max(frames - 1, 0))
     probabilities = np.vstack([beat[near].max(axis=1), downbeat[near].max(axis=1)])
     rows = [chroma, bass, change(chroma), change(bass), loudness, accent, probabilities]
-    if rhythm:
+    if layout.rhythm:
         rows.append(rhythm_pattern(values[N_MELS: 2 * N_MELS].sum(axis=0), starts, ends))
+    if layout.tonal:
+        rows.append(tonal_context(semitones, chroma, bass))
     return np.vstack(rows).astype(np.float32)
+
+
+def tonal_context(semitones: np.ndarray, chroma: np.ndarray, bass: np.ndarray) -> np.ndarray:
+    """(TONAL_ROWS, beats): the key agreement of the chroma and of the bass chroma, then the
+    concentration of the pitch classes over two and four beats, of all the bands and of the bass."""
+    def positive(classes: np.ndarray) -> np.ndarray:  # each beat's quietest pitch class at 0
+        return classes - classes.min(axis=0, keepdims=True)
+
+    every, low = positive(_pitch_classes(semitones)), positive(_pitch_classes(semitones[:BASS_SEMITONES]))
+    return np.vstack([key_agreement(chroma), key_agreement(bass),
+                      window_concentration(every, 2), window_concentration(every, 4),
+                      window_concentration(low, 2), window_concentration(low, 4)])

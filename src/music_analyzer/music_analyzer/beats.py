@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from music_analyzer.bar_features import bar_features, reads_rhythm
+from music_analyzer.bar_features import bar_features, bar_layout
 from music_analyzer.beat_features import FPS, BeatFeatures, beat_features
 from music_analyzer.beat_network import Ensemble, load_network
 from music_analyzer.dbn import BarDecoder, BeatDecoder
@@ -82,10 +82,10 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
 
 def bar_line_probabilities(act: Activations, frames: np.ndarray, network: Ensemble | None = None) -> np.ndarray:
     """The bar network's probability that each beat (at ``frames``) is a bar line; ``network``:
-    other members than the shipped ones (with or without the rhythm pattern rows)."""
+    other members than the shipped ones (reading the rows their layout has, bar_features.bar_layout)."""
     network = network or load_network("bar")
-    rhythm = reads_rhythm(int(network.mean.size))
-    return network.activations(bar_features(act.features, act.beat, act.downbeat, frames, rhythm=rhythm))[0]
+    layout = bar_layout(int(network.mean.size))
+    return network.activations(bar_features(act.features, act.beat, act.downbeat, frames, layout))[0]
 
 
 def _audible(level_db: np.ndarray) -> tuple[int, int]:

@@ -4,8 +4,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS, bar_features, rhythm_pattern
-from music_analyzer.beat_features import N_FEATURES, N_MELS
+from music_analyzer.bar_features import (
+    N_BAR_FEATURES,
+    SUBDIVISIONS,
+    TONAL_ROWS,
+    BarLayout,
+    bar_features,
+    bar_layout,
+    rhythm_pattern,
+)
+from music_analyzer.beat_features import N_FEATURES, N_MELS, SEMITONE_LOW
 
 
 def test_the_rhythm_pattern_shows_where_in_each_beat_notes_start() -> None:
@@ -33,16 +41,49 @@ def test_bar_features_hold_a_column_a_beat_for_beats_of_any_length() -> None:
     pattern = features[-SUBDIVISIONS:]
     assert np.flatnonzero(pattern.max(axis=0)).tolist() == [4]
     assert int(np.argmax(pattern[:, 4])) == 4  # frame 300 is 10/30 of the beat: its fifth twelfth
-    without = bar_features(values, rng.random(400), rng.random(400), beat_frames, rhythm=False)
+    without = bar_features(values, rng.random(400), rng.random(400), beat_frames, BarLayout(rhythm=False, tonal=False))
     assert without.shape == (N_BAR_FEATURES - SUBDIVISIONS, beat_frames.size)
     assert np.array_equal(without[:24], features[:24]), "chroma rows do not depend on the pattern"
+    tonal = bar_features(values, rng.random(400), rng.random(400), beat_frames, BarLayout(rhythm=True, tonal=True))
+    assert tonal.shape == (N_BAR_FEATURES + TONAL_ROWS, beat_frames.size)
+    assert np.array_equal(tonal[:24], features[:24]) and np.array_equal(tonal[-TONAL_ROWS - SUBDIVISIONS:-TONAL_ROWS], pattern)
 
 
-def test_a_bar_network_s_row_count_tells_whether_it_reads_the_rhythm_pattern() -> None:
+def test_a_bar_network_s_row_count_tells_which_rows_it_reads() -> None:
     import pytest
 
-    from music_analyzer.bar_features import reads_rhythm
+    assert bar_layout(N_BAR_FEATURES) == BarLayout(rhythm=True, tonal=False)
+    assert bar_layout(N_BAR_FEATURES - SUBDIVISIONS) == BarLayout(rhythm=False, tonal=False)
+    assert bar_layout(N_BAR_FEATURES + TONAL_ROWS) == BarLayout(rhythm=True, tonal=True)
+    with pytest.raises(ValueError, match=f"reads {N_BAR_FEATURES}, {N_BAR_FEATURES - SUBDIVISIONS}, "
+                                         f"{N_BAR_FEATURES + TONAL_ROWS} rows, not 71"):
+        bar_layout(71)
 
-    assert reads_rhythm(N_BAR_FEATURES) and not reads_rhythm(N_BAR_FEATURES - SUBDIVISIONS)
-    with pytest.raises(ValueError, match=f"reads {N_BAR_FEATURES} or {N_BAR_FEATURES - SUBDIVISIONS} rows, not 70"):
-        reads_rhythm(70)
+
+def _chords(roots: list[int], shift: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Features of one major triad a beat (24 frames each) on the given roots (MIDI notes), moved
+    by ``shift`` semitones, and the beats' frames."""
+    values = np.zeros((N_FEATURES, 24 * len(roots)), dtype=np.float32)
+    for k, root in enumerate(roots):
+        for note in (root, root + 4, root + 7, root - 12):
+            values[2 * N_MELS + note + shift - SEMITONE_LOW, 24 * k: 24 * (k + 1)] = 1.0
+    return values, 24.0 * np.arange(len(roots))
+
+
+def test_the_tonal_rows_mark_where_a_chord_starts_in_any_key() -> None:
+    """Two beats of C, two of G, two of C, two of F, and so on: the window of two beats from a
+    chord's first beat holds one chord, the one from its second beat two, so its concentration is
+    higher on every second beat; the tonic chord agrees with the song most. A key change (the bar
+    network's training moves every pitch class alike) leaves the rows as they were."""
+    roots = [60, 60, 67, 67, 60, 60, 65, 65] * 4
+    values, frames = _chords(roots)
+    probabilities = np.full(values.shape[1], 0.5)
+    every = BarLayout(rhythm=True, tonal=True)
+    tonal = bar_features(values, probabilities, probabilities, frames, every)[-TONAL_ROWS:]
+    assert np.isfinite(tonal).all()
+    two = tonal[2]
+    assert (two[0:-2:2] > two[1:-2:2] + 1.0).all(), "the window from a chord's first beat holds one chord"
+    key = tonal[0]
+    assert key[np.array(roots) == 60].min() > key[np.array(roots) != 60].max(), "the tonic agrees with the song most"
+    moved, _ = _chords(roots, shift=3)
+    np.testing.assert_allclose(bar_features(moved, probabilities, probabilities, frames, every)[-TONAL_ROWS:], tonal, atol=1e-5)

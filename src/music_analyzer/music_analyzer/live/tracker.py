@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from music_analyzer.bar_features import bar_features, reads_rhythm
+from music_analyzer.bar_features import bar_features, bar_layout
 from music_analyzer.beat_features import FPS, N_FEATURES, SR
 from music_analyzer.beat_network import StreamingNetwork, load_network
 from music_analyzer.beats import regularity
@@ -119,7 +119,7 @@ class OnlineBeatTracker:
         self.features = StreamingBeatFeatures(sr)
         self.beat_network = StreamingNetwork(load_network("beat", causal=True))
         self.bar_network = StreamingNetwork(load_network("bar", causal=True))
-        self._bar_rhythm = reads_rhythm(self.bar_network.inputs)
+        self._bar_layout = bar_layout(self.bar_network.inputs)
         self.beat_filter = BeatFilter(fps=FPS)
         self.bar_filter = BarFilter()
         self.lookback_network = load_network("beat") if look_back else None
@@ -314,7 +314,7 @@ class OnlineBeatTracker:
             frames = frames[1:]
         column = frames.size - 2  # the beat whose span ends at the last beat found
         features = bar_features(self._values, self._evidence[0], self._evidence[1], frames,
-                                rhythm=self._bar_rhythm)[:, column: column + 1]
+                                self._bar_layout)[:, column: column + 1]
         downbeat = float(self.bar_network.push(features)[0, 0])
         self.bar_filter.step(downbeat)
         self._stepped = self.beat_count - 2  # the number of the beat it read, beats[-2] (the last found is beat_count - 1)
