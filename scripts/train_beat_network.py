@@ -263,7 +263,7 @@ def bar_data(data: list[dict], beat_models: list[Path], layout: BarLayout = SHIP
     def network_of(d: dict) -> tuple[Ensemble, str]:
         models = tuple(beat_models) if fold_models is None or d["val"] else (fold_models[d["fold"]],)
         if models not in networks:
-            made_by = hashlib.sha1(b"".join(p.read_bytes() for p in models) + bytes([layout.rhythm, layout.tonal]) + code).hexdigest()[:12]
+            made_by = hashlib.sha1(b"".join(p.read_bytes() for p in models) + bytes([layout.rhythm, layout.key, layout.chords]) + code).hexdigest()[:12]
             networks[models] = (Ensemble.load(list(models)), made_by)
         return networks[models]
 
@@ -358,9 +358,11 @@ def main() -> None:
     parser.add_argument("--causal", action="store_true")
     parser.add_argument("--no-rhythm", dest="rhythm", action="store_false",
                         help="with --network bar: the bar features without each beat's rhythm pattern (what the shipped causal one reads)")
-    parser.add_argument("--tonal", action="store_true",
-                        help="with --network bar: the bar features with each beat's tonal context besides (bar_features."
-                             "tonal_context; not with --causal or --no-rhythm: it reads the whole song; the shipped members: without)")
+    tonal = parser.add_mutually_exclusive_group()
+    tonal.add_argument("--tonal", action="store_true",
+                       help="with --network bar: the bar features with each beat's key agreement and chord rows besides "
+                            "(bar_features; not with --causal or --no-rhythm: they read the whole song; the shipped members: without)")
+    tonal.add_argument("--chords", action="store_true", help="with --network bar: as --tonal, with the chord rows alone")
     parser.add_argument("--frame-network-noise", type=float, default=0.0, metavar="SIGMA",
                         help="with --network bar: Gaussian noise of SIGMA standard deviations on the frame network's "
                              "probabilities in each training chunk (the shipped members: none)")
@@ -422,9 +424,10 @@ def main() -> None:
         parser.error("--tempo-balance is for --network beat")
     if args.stretch != STRETCH and args.network != "beat":
         parser.error("--stretch is for --network beat (the bar network's steps are beats)")
-    layout = BarLayout(args.rhythm, args.tonal)
-    if args.tonal and (args.network != "bar" or args.causal or not args.rhythm):
-        parser.error("--tonal is for --network bar, offline, with the rhythm pattern (not with --causal or --no-rhythm)")
+    layout = BarLayout(args.rhythm, key=args.tonal, chords=args.tonal or args.chords)
+    if layout.chords and (args.network != "bar" or args.causal or not args.rhythm):
+        parser.error(f"{'--tonal' if args.tonal else '--chords'} is for --network bar, offline, with the rhythm pattern "
+                     "(not with --causal or --no-rhythm)")
 
     import torch
 
@@ -528,7 +531,7 @@ def main() -> None:
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
             **({"stretch": list(args.stretch)} if args.stretch != STRETCH else {}),
             **({"tempo_balance": args.tempo_balance} if args.tempo_balance else {}),
-            **({"beat_model": [p.name for p in beat_models], "rhythm": layout.rhythm, "tonal": layout.tonal, "frame_network_noise": args.frame_network_noise,
+            **({"beat_model": [p.name for p in beat_models], "rhythm": layout.rhythm, "key": layout.key, "chords": layout.chords, "frame_network_noise": args.frame_network_noise,
                 "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import music_analyzer.bar_features as bar_features_module
-from music_analyzer.bar_features import N_BAR_FEATURES, SUBDIVISIONS, TONAL_ROWS, BarLayout
+from music_analyzer.bar_features import CHORD_ROWS, KEY_ROWS, N_BAR_FEATURES, SUBDIVISIONS, TONAL, BarLayout
 from music_analyzer.beat_features import FPS, N_FEATURES
 from music_analyzer.beat_network import model_paths
 
@@ -55,10 +55,10 @@ def test_bar_data_is_the_same_from_the_cache_and_named_by_what_it_comes_from(tmp
     assert first[0]["targets"][0, ::4].all() and not first[0]["targets"][0, 1::4].any(), "bar lines every fourth beat"
 
     # other rows or other beats are another entry, never the cached one
-    tonal = script.bar_data(songs, beat_models, BarLayout(rhythm=True, tonal=True), cache_dir=tmp_path)
-    assert tonal[0]["features"].shape[0] == N_BAR_FEATURES + TONAL_ROWS
-    np.testing.assert_array_equal(tonal[1]["features"][:-TONAL_ROWS], first[1]["features"])
-    neither = script.bar_data(songs, beat_models, BarLayout(rhythm=False, tonal=False), cache_dir=tmp_path)
+    tonal = script.bar_data(songs, beat_models, TONAL, cache_dir=tmp_path)
+    assert tonal[0]["features"].shape[0] == N_BAR_FEATURES + KEY_ROWS + CHORD_ROWS
+    np.testing.assert_array_equal(tonal[1]["features"][:-KEY_ROWS - CHORD_ROWS], first[1]["features"])
+    neither = script.bar_data(songs, beat_models, BarLayout(rhythm=False), cache_dir=tmp_path)
     assert neither[0]["features"].shape[0] == N_BAR_FEATURES - SUBDIVISIONS
     songs[1]["beats"] = songs[1]["beats"][1:]
     script.bar_data(songs, beat_models, cache_dir=tmp_path)
@@ -155,6 +155,8 @@ def test_training_folds_split_by_source_unit_independently_of_the_validation_set
     (["--network", "beat", "--tonal"], "--tonal is for --network bar, offline, with the rhythm pattern"),
     (["--network", "bar", "--causal", "--tonal"], "--tonal is for --network bar, offline, with the rhythm pattern"),
     (["--network", "bar", "--no-rhythm", "--tonal"], "--tonal is for --network bar, offline, with the rhythm pattern"),
+    (["--network", "bar", "--causal", "--chords"], "--chords is for --network bar, offline, with the rhythm pattern"),
+    (["--network", "bar", "--tonal", "--chords"], "argument --chords: not allowed with argument --tonal"),
 ])
 def test_fold_options_refuse_what_they_cannot_do(arguments: list[str], message: str, tmp_path: Path) -> None:
     import subprocess

@@ -6,12 +6,13 @@ beat_features: the chroma and the bass chroma (the lowest two octaves) of the se
 each relative to its mean, and how much each changed from the beat before (chords and bass
 notes change on bar lines); the loudness of 16 mel band groups (the beat's sound); the rise
 of 8 mel band groups in the beat's first quarter (its accent); the frame network's beat and
-bar-line probabilities at the beat; the beat's rhythm pattern, where in it notes start; and
-its tonal context: how alike its pitch classes (and its bass's) are to the whole song's, and how
-few pitch classes the two and the four beats from it hold (a window that starts on a chord
-change holds one chord, one that straddles it two). The shipped offline bar network reads every
-row but the tonal context, the shipped causal one neither it nor the rhythm pattern; the tonal
-rows read the whole song, so a causal network never reads them.
+bar-line probabilities at the beat; the beat's rhythm pattern, where in it notes start; its key
+agreement, how alike its pitch classes (and its bass's) are to the whole song's; and its chord
+rows, how few pitch classes the two and the four beats from it hold (a window that starts on a
+chord change holds one chord, one that straddles it two). The shipped offline bar network reads
+every row but the key agreement and the chord rows, the shipped causal one neither these nor
+the rhythm pattern; the key agreement and the chord rows read the whole song or the beats after
+the one they describe, so a causal network never reads them.
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ import numpy as np
 from music_analyzer.beat_features import N_MELS, SEMITONE_LOW, SEMITONES
 
 SUBDIVISIONS = 12  # twelfths of a beat: its halves, thirds, quarters and sixths
-TONAL_ROWS = 6
+KEY_ROWS, CHORD_ROWS = 2, 4
 PROBABILITY_ROWS = slice(50, 52)  # the frame network's beat and bar-line probabilities at the beat
 N_BAR_FEATURES = 12 + 12 + 2 + 16 + 8 + 2 + SUBDIVISIONS  # the shipped offline bar network's rows
 BASS_SEMITONES = 24
@@ -31,18 +32,21 @@ BASS_SEMITONES = 24
 
 @dataclass(frozen=True)
 class BarLayout:
-    """Which of the optional rows a bar network reads: the rhythm pattern, then the tonal context."""
+    """Which of the optional rows a bar network reads, in this order: the rhythm pattern, the key
+    agreement, the chord rows."""
 
     rhythm: bool = True
-    tonal: bool = False
+    key: bool = False
+    chords: bool = False
 
     @property
     def rows(self) -> int:
-        return N_BAR_FEATURES - SUBDIVISIONS * (not self.rhythm) + TONAL_ROWS * self.tonal
+        return N_BAR_FEATURES - SUBDIVISIONS * (not self.rhythm) + KEY_ROWS * self.key + CHORD_ROWS * self.chords
 
 
-SHIPPED = BarLayout(rhythm=True, tonal=False)  # what the shipped offline bar network reads
-LAYOUTS = (SHIPPED, BarLayout(rhythm=False, tonal=False), BarLayout(rhythm=True, tonal=True))
+SHIPPED = BarLayout()  # what the shipped offline bar network reads
+TONAL = BarLayout(key=True, chords=True)  # scripts/train_beat_network.py --tonal
+LAYOUTS = (SHIPPED, BarLayout(rhythm=False), TONAL, BarLayout(chords=True))
 
 
 def _pitch_classes(bands: np.ndarray) -> np.ndarray:
@@ -106,7 +110,8 @@ def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, bea
                  layout: BarLayout = SHIPPED) -> np.ndarray:
     """(layout.rows, beats) from the beat features ``values`` ((N_FEATURES, frames)), the frame
     network's ``beat`` and ``downbeat`` probabilities and the beats' (fractional) frames: the rows
-    every bar network reads, then the rhythm pattern and the tonal context as ``layout`` asks."""
+    every bar network reads, then the rhythm pattern, the key agreement and the chord rows as
+    ``layout`` asks."""
     frames = values.shape[1]
     starts = np.clip(np.round(beat_frames).astype(int), 0, max(frames - 1, 0))
     period = int(np.median(np.diff(starts))) if starts.size > 1 else 25
@@ -133,18 +138,19 @@ def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, bea
     rows = [chroma, bass, change(chroma), change(bass), loudness, accent, probabilities]
     if layout.rhythm:
         rows.append(rhythm_pattern(values[N_MELS: 2 * N_MELS].sum(axis=0), starts, ends))
-    if layout.tonal:
-        rows.append(tonal_context(semitones, chroma, bass))
+    if layout.key:
+        rows.append(np.vstack([key_agreement(chroma), key_agreement(bass)]))
+    if layout.chords:
+        rows.append(chord_rows(semitones))
     return np.vstack(rows).astype(np.float32)
 
 
-def tonal_context(semitones: np.ndarray, chroma: np.ndarray, bass: np.ndarray) -> np.ndarray:
-    """(TONAL_ROWS, beats): the key agreement of the chroma and of the bass chroma, then the
-    concentration of the pitch classes over two and four beats, of all the bands and of the bass."""
+def chord_rows(semitones: np.ndarray) -> np.ndarray:
+    """(CHORD_ROWS, beats) from each beat's semitone bands ((SEMITONES, beats)): the concentration
+    of the pitch classes over the two and the four beats from it, of all the bands, then of the bass."""
     def positive(classes: np.ndarray) -> np.ndarray:  # each beat's quietest pitch class at 0
         return classes - classes.min(axis=0, keepdims=True)
 
     every, low = positive(_pitch_classes(semitones)), positive(_pitch_classes(semitones[:BASS_SEMITONES]))
-    return np.vstack([key_agreement(chroma), key_agreement(bass),
-                      window_concentration(every, 2), window_concentration(every, 4),
+    return np.vstack([window_concentration(every, 2), window_concentration(every, 4),
                       window_concentration(low, 2), window_concentration(low, 4)])

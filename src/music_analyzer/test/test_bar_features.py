@@ -5,9 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from music_analyzer.bar_features import (
+    CHORD_ROWS,
+    KEY_ROWS,
     N_BAR_FEATURES,
     SUBDIVISIONS,
-    TONAL_ROWS,
+    TONAL,
     BarLayout,
     bar_features,
     bar_layout,
@@ -41,22 +43,26 @@ def test_bar_features_hold_a_column_a_beat_for_beats_of_any_length() -> None:
     pattern = features[-SUBDIVISIONS:]
     assert np.flatnonzero(pattern.max(axis=0)).tolist() == [4]
     assert int(np.argmax(pattern[:, 4])) == 4  # frame 300 is 10/30 of the beat: its fifth twelfth
-    without = bar_features(values, rng.random(400), rng.random(400), beat_frames, BarLayout(rhythm=False, tonal=False))
+    without = bar_features(values, rng.random(400), rng.random(400), beat_frames, BarLayout(rhythm=False))
     assert without.shape == (N_BAR_FEATURES - SUBDIVISIONS, beat_frames.size)
     assert np.array_equal(without[:24], features[:24]), "chroma rows do not depend on the pattern"
-    tonal = bar_features(values, rng.random(400), rng.random(400), beat_frames, BarLayout(rhythm=True, tonal=True))
-    assert tonal.shape == (N_BAR_FEATURES + TONAL_ROWS, beat_frames.size)
-    assert np.array_equal(tonal[:24], features[:24]) and np.array_equal(tonal[-TONAL_ROWS - SUBDIVISIONS:-TONAL_ROWS], pattern)
+    tonal = bar_features(values, rng.random(400), rng.random(400), beat_frames, TONAL)
+    extra = KEY_ROWS + CHORD_ROWS
+    assert tonal.shape == (N_BAR_FEATURES + extra, beat_frames.size)
+    assert np.array_equal(tonal[:24], features[:24]) and np.array_equal(tonal[-extra - SUBDIVISIONS:-extra], pattern)
+    chords = bar_features(values, rng.random(400), rng.random(400), beat_frames, BarLayout(chords=True))
+    np.testing.assert_array_equal(chords[-CHORD_ROWS:], tonal[-CHORD_ROWS:])
 
 
 def test_a_bar_network_s_row_count_tells_which_rows_it_reads() -> None:
     import pytest
 
-    assert bar_layout(N_BAR_FEATURES) == BarLayout(rhythm=True, tonal=False)
-    assert bar_layout(N_BAR_FEATURES - SUBDIVISIONS) == BarLayout(rhythm=False, tonal=False)
-    assert bar_layout(N_BAR_FEATURES + TONAL_ROWS) == BarLayout(rhythm=True, tonal=True)
+    assert bar_layout(N_BAR_FEATURES) == BarLayout(rhythm=True)
+    assert bar_layout(N_BAR_FEATURES - SUBDIVISIONS) == BarLayout(rhythm=False)
+    assert bar_layout(N_BAR_FEATURES + KEY_ROWS + CHORD_ROWS) == TONAL == BarLayout(key=True, chords=True)
+    assert bar_layout(N_BAR_FEATURES + CHORD_ROWS) == BarLayout(chords=True)
     with pytest.raises(ValueError, match=f"reads {N_BAR_FEATURES}, {N_BAR_FEATURES - SUBDIVISIONS}, "
-                                         f"{N_BAR_FEATURES + TONAL_ROWS} rows, not 71"):
+                                         f"{N_BAR_FEATURES + KEY_ROWS + CHORD_ROWS}, {N_BAR_FEATURES + CHORD_ROWS} rows, not 71"):
         bar_layout(71)
 
 
@@ -70,7 +76,7 @@ def _chords(roots: list[int], shift: int = 0) -> tuple[np.ndarray, np.ndarray]:
     return values, 24.0 * np.arange(len(roots))
 
 
-def test_the_tonal_rows_mark_where_a_chord_starts_in_any_key() -> None:
+def test_the_key_and_chord_rows_mark_where_a_chord_starts_in_any_key() -> None:
     """Two beats of C, two of G, two of C, two of F, and so on: the window of two beats from a
     chord's first beat holds one chord, the one from its second beat two, so its concentration is
     higher on every second beat; the tonic chord agrees with the song most. A key change (the bar
@@ -78,12 +84,11 @@ def test_the_tonal_rows_mark_where_a_chord_starts_in_any_key() -> None:
     roots = [60, 60, 67, 67, 60, 60, 65, 65] * 4
     values, frames = _chords(roots)
     probabilities = np.full(values.shape[1], 0.5)
-    every = BarLayout(rhythm=True, tonal=True)
-    tonal = bar_features(values, probabilities, probabilities, frames, every)[-TONAL_ROWS:]
+    tonal = bar_features(values, probabilities, probabilities, frames, TONAL)[-KEY_ROWS - CHORD_ROWS:]
     assert np.isfinite(tonal).all()
     two = tonal[2]
     assert (two[0:-2:2] > two[1:-2:2] + 1.0).all(), "the window from a chord's first beat holds one chord"
     key = tonal[0]
     assert key[np.array(roots) == 60].min() > key[np.array(roots) != 60].max(), "the tonic agrees with the song most"
     moved, _ = _chords(roots, shift=3)
-    np.testing.assert_allclose(bar_features(moved, probabilities, probabilities, frames, every)[-TONAL_ROWS:], tonal, atol=1e-5)
+    np.testing.assert_allclose(bar_features(moved, probabilities, probabilities, frames, TONAL)[-KEY_ROWS - CHORD_ROWS:], tonal, atol=1e-5)
