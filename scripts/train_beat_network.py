@@ -287,9 +287,6 @@ def bar_data(data: list[dict], beat_models: list[Path], layout: BarLayout = SHIP
     return out
 
 
-FRAME_NETWORK_ROWS = PROBABILITY_ROWS  # its beat and bar-line probabilities
-
-
 def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int,
                frame_network_noise: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     features, targets = song["features"], song["targets"]
@@ -305,7 +302,7 @@ def sample_bar(song: dict, rng: np.random.Generator, augment: bool, chunk: int,
         k = int(rng.integers(0, 12))
         x[0:12], x[12:24] = np.roll(x[0:12], k, axis=0), np.roll(x[12:24], k, axis=0)
         if frame_network_noise:  # the frame network is surer on the songs it was trained on than on new ones
-            x[FRAME_NETWORK_ROWS] += rng.normal(0.0, frame_network_noise, size=x[FRAME_NETWORK_ROWS].shape).astype(np.float32)
+            x[PROBABILITY_ROWS] += rng.normal(0.0, frame_network_noise, size=x[PROBABILITY_ROWS].shape).astype(np.float32)
     return x, y, mask
 
 

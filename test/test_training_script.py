@@ -95,7 +95,7 @@ def test_frame_network_noise_blurs_the_frame_network_s_probabilities_and_nothing
     plain = script.sample_bar(song, np.random.default_rng(7), True, 256)
     noisy = script.sample_bar(song, np.random.default_rng(7), True, 256, frame_network_noise=1.0)
     rows = np.zeros(N_BAR_FEATURES, bool)
-    rows[script.FRAME_NETWORK_ROWS] = True
+    rows[bar_features_module.PROBABILITY_ROWS] = True
     frames = 400
     computed = bar_features_module.bar_features(rng.random((N_FEATURES, frames)).astype(np.float32), np.full(frames, 0.3),
                                                 np.full(frames, 0.7), np.arange(10.0, 390.0, 25.0))
@@ -117,7 +117,7 @@ def test_stacked_bar_data_reads_each_training_song_s_frame_rows_from_the_network
     songs[0]["fold"], songs[1]["fold"], songs[2]["fold"] = 0, 1, 1
     songs[2]["val"] = True
     stacked = script.bar_data(songs, shipped[:1], fold_models=[shipped[1], shipped[2]])
-    rows = script.FRAME_NETWORK_ROWS
+    rows = bar_features_module.PROBABILITY_ROWS
     for song, result, models in zip(songs, stacked, ([shipped[1]], [shipped[2]], shipped[:1])):
         alone = script.bar_data([song], models)[0]
         np.testing.assert_array_equal(result["features"], alone["features"])

@@ -25,8 +25,9 @@ from music_analyzer.beat_features import N_MELS, SEMITONE_LOW, SEMITONES
 
 SUBDIVISIONS = 12  # twelfths of a beat: its halves, thirds, quarters and sixths
 KEY_ROWS, CHORD_ROWS = 2, 4
-PROBABILITY_ROWS = slice(50, 52)  # the frame network's beat and bar-line probabilities at the beat
-N_BAR_FEATURES = 12 + 12 + 2 + 16 + 8 + 2 + SUBDIVISIONS  # the shipped offline bar network's rows
+_SOUND_ROWS = 12 + 12 + 2 + 16 + 8  # chroma, bass chroma, their changes, loudness, accent
+PROBABILITY_ROWS = slice(_SOUND_ROWS, _SOUND_ROWS + 2)  # the frame network's beat and bar-line probabilities at the beat
+N_BAR_FEATURES = _SOUND_ROWS + 2 + SUBDIVISIONS  # the shipped offline bar network's rows
 BASS_SEMITONES = 24
 
 
@@ -49,17 +50,11 @@ TONAL = BarLayout(key=True, chords=True)  # scripts/train_beat_network.py --tona
 LAYOUTS = (SHIPPED, BarLayout(rhythm=False), TONAL, BarLayout(chords=True))
 
 
-def _pitch_classes(bands: np.ndarray) -> np.ndarray:
-    """(SEMITONES or fewer, n) semitone bands (log magnitudes, >= 0) summed into (12, n) pitch classes (C first)."""
+def _fold(bands: np.ndarray) -> np.ndarray:
+    """(SEMITONES or fewer, n) semitone bands to (12, n) pitch classes (C first), each column relative to its mean."""
     classes = np.zeros((12, bands.shape[1]))
     for k in range(bands.shape[0]):
         classes[(SEMITONE_LOW + k) % 12] += bands[k]
-    return classes
-
-
-def _fold(bands: np.ndarray) -> np.ndarray:
-    """The pitch classes of ``bands``, each column relative to its mean."""
-    classes = _pitch_classes(bands)
     return classes - classes.mean(axis=0, keepdims=True)
 
 
@@ -141,16 +136,13 @@ def bar_features(values: np.ndarray, beat: np.ndarray, downbeat: np.ndarray, bea
     if layout.key:
         rows.append(np.vstack([key_agreement(chroma), key_agreement(bass)]))
     if layout.chords:
-        rows.append(chord_rows(semitones))
+        rows.append(chord_rows(chroma, bass))
     return np.vstack(rows).astype(np.float32)
 
 
-def chord_rows(semitones: np.ndarray) -> np.ndarray:
-    """(CHORD_ROWS, beats) from each beat's semitone bands ((SEMITONES, beats)): the concentration
-    of the pitch classes over the two and the four beats from it, of all the bands, then of the bass."""
-    def positive(classes: np.ndarray) -> np.ndarray:  # each beat's quietest pitch class at 0
-        return classes - classes.min(axis=0, keepdims=True)
-
-    every, low = positive(_pitch_classes(semitones)), positive(_pitch_classes(semitones[:BASS_SEMITONES]))
+def chord_rows(chroma: np.ndarray, bass: np.ndarray) -> np.ndarray:
+    """(CHORD_ROWS, beats) from the chroma and the bass chroma ((12, beats) each): the concentration
+    of the pitch classes over the two and the four beats from each beat, of the chroma, then of the bass."""
+    every, low = (x - x.min(axis=0, keepdims=True) for x in (chroma, bass))  # each beat's quietest pitch class at 0
     return np.vstack([window_concentration(every, 2), window_concentration(every, 4),
                       window_concentration(low, 2), window_concentration(low, 4)])

@@ -77,11 +77,11 @@ def _chords(roots: list[int], shift: int = 0) -> tuple[np.ndarray, np.ndarray]:
 
 
 def test_the_key_and_chord_rows_mark_where_a_chord_starts_in_any_key() -> None:
-    """Two beats of C, two of G, two of C, two of F, and so on: the window of two beats from a
+    """Two beats of G, two of C, two of F, two of C, and so on: the window of two beats from a
     chord's first beat holds one chord, the one from its second beat two, so its concentration is
     higher on every second beat; the tonic chord agrees with the song most. A key change (the bar
     network's training moves every pitch class alike) leaves the rows as they were."""
-    roots = [60, 60, 67, 67, 60, 60, 65, 65] * 4
+    roots = [67, 67, 60, 60, 65, 65, 60, 60] * 4  # the song starts off its tonic
     values, frames = _chords(roots)
     probabilities = np.full(values.shape[1], 0.5)
     tonal = bar_features(values, probabilities, probabilities, frames, TONAL)[-KEY_ROWS - CHORD_ROWS:]
