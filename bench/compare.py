@@ -15,7 +15,7 @@ import numpy as np
 
 from music_analyzer.bar_features import bar_layout
 from music_analyzer.beat_network import BeatNetwork, Ensemble
-from music_analyzer.corpus.split import fold_error
+from music_analyzer.corpus.split import PARTS, fold_error
 
 DRAWS = 2000
 Decoder = TypeVar("Decoder")
@@ -116,7 +116,7 @@ def parse_settings(parser: argparse.ArgumentParser, option: str, text: str, deco
 def add_song_arguments(parser: argparse.ArgumentParser, part: str = "dev") -> None:
     """The options that choose the songs an evaluation reads (``eval_beats.corpus_songs`` reads them)."""
     parser.add_argument("--corpus", type=Path, default=Path("corpus"))
-    parser.add_argument("--part", choices=("dev", "heldout", "own"), default=part)
+    parser.add_argument("--part", choices=(*PARTS, "own"), default=part)
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--limit", type=int)

@@ -32,7 +32,7 @@ from report import emit  # noqa: E402
 from music_analyzer.audio import load_audio  # noqa: E402
 from music_analyzer.beat_features import SR  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
-from music_analyzer.corpus.split import is_validation  # noqa: E402
+from music_analyzer.corpus.split import PARTS, is_validation  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.live.audio_input import BLOCK  # noqa: E402
 from music_analyzer.live.tracker import BeatPrediction, OnlineBeatTracker, final_predictions  # noqa: E402
@@ -124,7 +124,7 @@ ONLINE_PEERS = {"madmom": madmom_online, "beatnet": beatnet_online_bars}
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--corpus", type=Path, default=Path("corpus"))
-    parser.add_argument("--part", choices=("dev", "heldout"), default="heldout")
+    parser.add_argument("--part", choices=PARTS, default="heldout")
     parser.add_argument("--validation", action="store_true", help="with --part dev: only its validation seventh")
     parser.add_argument("--peers", default="", help="comma-separated: madmom, beatnet (empty: none)")
     parser.add_argument("--limit", type=int)

@@ -39,11 +39,25 @@ def test_split_is_fixed_disjoint_and_holds_out_about_a_third() -> None:
     moved = [Path("/elsewhere") / p.parent.name / p.name for p in folk.tune_paths()]
     assert [i.id for i in plan("heldout", folk_paths=moved) if i.source == "folk"] == \
         [i.id for i in held if i.source == "folk"], "where music21 is installed does not move a tune across the split"
-    assert set(PARTS) == {"dev", "heldout"}
+    assert set(PARTS) == {"dev", "heldout", "heldout2"}
     folk_at = [k for k, i in enumerate(dev) if i.source == "folk"]
     last_other = max(k for k, i in enumerate(dev) if i.source != "folk")
-    assert len(folk_at) > FOLK_TUNES["dev"] and all(k > last_other for k in folk_at[FOLK_TUNES["dev"]:]), \
+    sample = len(FOLK_TUNES["dev"])
+    assert len(folk_at) > sample and all(k > last_other for k in folk_at[sample:]), \
         "the dev side's other tune files come after the sample, so that a prefix of the plan is the sample"
+
+
+def test_second_held_out_sample_is_new_songs_of_the_held_out_side() -> None:
+    dev, held, again = plan("dev"), plan("heldout"), plan("heldout2")
+    assert {i.source for i in again} == {"mma", "folk", "blupi", "nobeat"}
+    assert all(i.part == "heldout2" for i in again)
+    assert not {i.id for i in again} & {i.id for i in held + dev}, "every song is its own"
+    assert not {i.seed for i in again} & {i.seed for i in held + dev}, "every song is rendered afresh"
+    assert not {i.origin for i in again} & {i.origin for i in dev}, "nothing of the development side"
+    for source in ("mma", "blupi"):
+        assert {i.origin for i in again if i.source == source} == {i.origin for i in held if i.source == source}
+    tunes = {i.origin for i in again if i.source == "folk"}
+    assert len(tunes) == len(FOLK_TUNES["heldout2"]) and not tunes & {i.origin for i in held}, "other tunes"
 
 
 def _onsets_near(truth_times: np.ndarray, notes: list[float], tolerance: float) -> float:

@@ -1,4 +1,4 @@
-"""``python -m music_analyzer.corpus build --out DIR [--part dev|heldout] [--limit N] [--jobs J] [--fast]``"""
+"""``python -m music_analyzer.corpus build --out DIR [--part dev|heldout|heldout2] [--limit N] [--jobs J] [--fast]``"""
 
 from __future__ import annotations
 
@@ -14,7 +14,7 @@ def main(argv: list[str] | None = None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     make = sub.add_parser("build", help="render the corpus (songs already built are kept)")
     make.add_argument("--out", type=Path, required=True)
-    make.add_argument("--part", choices=PARTS, action="append", help="default: both")
+    make.add_argument("--part", choices=PARTS, action="append", help="default: all three")
     make.add_argument("--limit", type=int, help="the first N songs of each part")
     make.add_argument("--jobs", type=int, default=2)
     make.add_argument("--fast", action="store_true", help="only the synthesisers that load in under a second")

@@ -2,12 +2,13 @@
 
 Three sources (``mma.py``, ``folk.py``, ``blupi.py``), rendered with four synthesisers and six
 degradations (``render.py``). Every source unit (an MMA groove file, a music21 corpus file, a
-Planet Blupi song) belongs to the development part or the held-out part, fixed by a hash of its
-name, stratified by meter: songs of one groove file or one tune book are never on both sides,
-and no tuning ever reads the held-out part. ``plan`` lists what a part holds (deterministic);
-``build`` renders it into a folder with one ``manifest.json``.
+Planet Blupi song) belongs to the development side or the held-out side, fixed by a hash of its
+name, stratified by meter: songs of one groove file or one tune file are never on both sides,
+and no tuning ever reads the held-out side. The held-out side is sampled twice, as the parts
+``heldout`` and ``heldout2``. ``plan`` lists what a part holds (deterministic); ``build`` renders
+it into a folder with one ``manifest.json``.
 
-    .venv/bin/python -m music_analyzer.corpus build --out corpus [--part dev|heldout] [--limit N]
+    .venv/bin/python -m music_analyzer.corpus build --out corpus [--part dev|heldout|heldout2] [--limit N]
 """
 
 from __future__ import annotations
@@ -22,17 +23,16 @@ from pathlib import Path
 import numpy as np
 
 from music_analyzer.corpus import blupi, folk, mma, nobeat, render
-from music_analyzer.corpus.split import digest, split
+from music_analyzer.corpus.split import PARTS, SIDE, digest, split
 from music_analyzer.corpus.truth import Truth
 
-PARTS = ("dev", "heldout")
-MMA_SONGS = {"dev": 3, "heldout": 1}  # songs per groove file
-FOLK_TUNES = {"dev": 500, "heldout": 60}
+MMA_SONGS = {"dev": range(3), "heldout": range(1), "heldout2": range(1, 2)}  # song numbers per groove file
+FOLK_TUNES = {"dev": range(500), "heldout": range(60), "heldout2": range(60, 120)}  # places in the side's tune order
 # every other tune file of the dev side (292), listed after the sample above so that a prefix of
 # the plan stays the sample it is: more melodies to learn bar lines from
-MORE_FOLK_TUNES = {"dev": 300, "heldout": 0}
-BLUPI_EXCERPTS = {"dev": 10, "heldout": 4}  # per song
-NO_BEAT = {"dev": 80, "heldout": 20}  # speech, applause, noise: sound with no beat
+MORE_FOLK_TUNES = {"dev": range(500, 800), "heldout": range(0), "heldout2": range(0)}
+BLUPI_EXCERPTS = {"dev": range(10), "heldout": range(4), "heldout2": range(4, 8)}  # excerpt numbers per song
+NO_BEAT = {"dev": 80, "heldout": 20, "heldout2": 20}  # speech, applause, noise: sound with no beat
 LICENCES = {"mma": "GPL-2+ (MMA groove library, Bob van der Poel and contributors)",
             "folk": "public domain tunes (music21 corpus, BSD-3)",
             "blupi": "GPL-3+ (Planet Blupi music, Daniel Roux, EPSITEC SA, Denis Dumoulin)",
@@ -71,11 +71,12 @@ def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = Non
         raise ValueError(f"part must be one of {PARTS}, got {part!r}")
     items: list[Item] = []
     grooves = mma.catalog()
+    side = SIDE[part]
     groove_parts = split([g.name for g in grooves], {g.name: g.meter for g in grooves})
     for g in grooves:
-        if groove_parts[g.name] != part:
+        if groove_parts[g.name] != side:
             continue
-        for k in range(MMA_SONGS[part]):
+        for k in MMA_SONGS[part]:
             seed = digest(f"mma:{g.name}:{k}")
             synth, effect = _rendering(seed, fast_only)
             items.append(Item(id=f"mma-{g.name.replace('/', '-')}-{k}", source="mma", origin=g.name, part=part, seed=seed,
@@ -83,7 +84,7 @@ def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = Non
     paths = folk_paths if folk_paths is not None else folk.tune_paths()
     units = {p: f"{p.parent.name}/{p.name}" for p in paths}  # not the path: where music21 is installed must not matter
     folk_parts = split(list(units.values()), {unit: p.parent.name for p, unit in units.items()})
-    chosen = [p for p in paths if folk_parts[units[p]] == part]
+    chosen = [p for p in paths if folk_parts[units[p]] == side]
     chosen.sort(key=lambda p: digest(p.name))
 
     def folk_item(p: Path) -> Item:
@@ -92,13 +93,13 @@ def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = Non
         return Item(id=f"folk-{p.parent.name}-{p.stem}", source="folk", origin=f"{p.parent.name}/{p.name}", part=part,
                     seed=seed, synth=synth, effect=effect)
 
-    items += [folk_item(p) for p in chosen[: FOLK_TUNES[part]]]
+    items += [folk_item(chosen[k]) for k in FOLK_TUNES[part] if k < len(chosen)]
     songs = blupi.songs()
     blupi_parts = split([p.name for p in songs])
     for p in songs:
-        if blupi_parts[p.name] != part:
+        if blupi_parts[p.name] != side:
             continue
-        for k in range(BLUPI_EXCERPTS[part]):
+        for k in BLUPI_EXCERPTS[part]:
             seed = digest(f"blupi:{p.name}:{k}")
             synth, effect = _rendering(seed, fast_only)
             items.append(Item(id=f"blupi-{p.stem}-{k}", source="blupi", origin=p.name, part=part, seed=seed, synth=synth,
@@ -111,8 +112,7 @@ def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = Non
                           synth="none", effect=effect, meter="none", beats_per_bar=0))
     rng = random.Random(part)
     rng.shuffle(items)  # sources interleaved: a prefix samples all of them
-    more = FOLK_TUNES[part] + MORE_FOLK_TUNES[part]
-    return items + [folk_item(p) for p in chosen[FOLK_TUNES[part]: more]]
+    return items + [folk_item(chosen[k]) for k in MORE_FOLK_TUNES[part] if k < len(chosen)]
 
 
 def _crop(audio: np.ndarray, truth: Truth, rng: random.Random, sr: int) -> tuple[np.ndarray, Truth]:

@@ -6,6 +6,12 @@ import hashlib
 from collections.abc import Iterable
 
 HELDOUT_SHARE = 0.3
+PARTS = ("dev", "heldout", "heldout2")
+# heldout2 is a second sample of the held-out side's source units: other renderings of the same
+# groove files and Blupi songs (another tempo, key, chart, synthesiser and excerpt), other tunes of
+# the same tune books, other no-beat sounds: a measure of the shipped models that none of the
+# choices behind them was scored on (several were scored on heldout).
+SIDE = {"dev": "dev", "heldout": "heldout", "heldout2": "heldout"}
 
 
 def digest(text: str) -> int:
