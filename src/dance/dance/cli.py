@@ -14,6 +14,7 @@ from typing import Any
 from dance import DEFAULT_SONG
 from dance.errors import CliError
 from dance_nodes.parameters import DANCE_PLANNER, DYNAMIXEL_DRIVER, MUSIC_ANALYZER, ROBOT
+from music_analyzer.corpus.split import HELD_OUT_PARTS
 
 EXIT_OK, EXIT_ERROR, EXIT_USAGE = 0, 1, 2
 
@@ -410,7 +411,7 @@ def cmd_experiment(args: argparse.Namespace) -> int:
     songs = [Path(s) for s in args.songs] if args.songs else [DEFAULT_SONG, *evaluation_songs(out / "songs")]
     if args.corpus:
         try:
-            songs += corpus_songs(Path(args.corpus), args.corpus_songs)
+            songs += corpus_songs(Path(args.corpus), args.corpus_songs, args.corpus_part)
         except FileNotFoundError as error:
             raise CliError(str(error)) from None
     for song in songs:
@@ -559,6 +560,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--corpus", metavar="DIR", help="also dance held-out songs of the evaluation corpus built here")
     p.add_argument("--corpus-songs", type=int, default=12, metavar="N",
                    help="how many of them, its sources in turn: MMA, folk, Blupi (default 12)")
+    p.add_argument("--corpus-part", choices=HELD_OUT_PARTS, default="heldout",
+                   help="which held-out sample of the corpus (default heldout)")
     p.add_argument("--latency-offset", type=float, metavar="S", help="default: music_player.yaml's, written by dance calibrate")
     p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
     p.add_argument("--clips", action="append", metavar="DIR")

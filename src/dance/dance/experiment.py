@@ -124,14 +124,14 @@ def evaluation_songs(folder: Path) -> list[Path]:
 CORPUS_SOURCES = ("mma", "folk", "blupi")  # the order a corpus song is taken in
 
 
-def corpus_songs(folder: Path, count: int) -> list[Path]:
-    """``count`` songs of the evaluation corpus's held-out part (their truth is beside them): its
+def corpus_songs(folder: Path, count: int, part: str = "heldout") -> list[Path]:
+    """``count`` songs of the evaluation corpus's ``part`` (their truth is beside them): its
     sources in turn (MMA grooves, folk tunes, Blupi songs), each source's songs in the corpus's
     order; no-beat sound is not danced."""
     from music_analyzer.corpus.build import load
 
     by_source: dict[str, list[Path]] = {}
-    for item, truth in load(folder, "heldout"):
+    for item, truth in load(folder, part):
         if truth.beats.size:
             by_source.setdefault(item.source, []).append(folder / item.audio)
     order = [s for s in CORPUS_SOURCES if s in by_source] + sorted(set(by_source) - set(CORPUS_SOURCES))

@@ -43,7 +43,7 @@ def test_repeated_motion_counts_same_label_pairs_with_the_same_clip() -> None:
     assert repeated_motion(plan(("A", "x"), ("B", "y"))) == 1.0  # type: ignore[arg-type]
 
 
-def test_the_corpus_songs_danced_take_each_source_in_turn_and_no_sound_without_a_beat(tmp_path: Path) -> None:
+def test_the_corpus_songs_danced_take_each_source_in_turn_of_one_sample_and_no_sound_without_a_beat(tmp_path: Path) -> None:
     (tmp_path / "heldout").mkdir()
     entries = []
     for source, n in (("blupi", 3), ("folk", 1), ("mma", 3), ("nobeat", 2)):
@@ -54,7 +54,13 @@ def test_the_corpus_songs_danced_take_each_source_in_turn_and_no_sound_without_a
             (tmp_path / "heldout" / f"{name}.json").write_text(json.dumps(truth.to_dict()))
             entries.append(asdict(Item(id=name, source=source, origin=name, part="heldout", seed=k, synth="fluidr3",
                                        effect="clean", audio=f"heldout/{name}.wav", truth=f"heldout/{name}.json")))
+    (tmp_path / "heldout2").mkdir()
+    beats = np.arange(0.0, 10.0, 0.5)
+    (tmp_path / "heldout2" / "mma-9.json").write_text(json.dumps(Truth(beats=beats, downbeats=beats[::4], beats_per_bar=4).to_dict()))
+    entries.append(asdict(Item(id="mma-9", source="mma", origin="mma-9", part="heldout2", seed=9, synth="fluidr3",
+                               effect="clean", audio="heldout2/mma-9.wav", truth="heldout2/mma-9.json")))
     (tmp_path / "manifest.json").write_text(json.dumps(entries))
     chosen = [p.stem for p in corpus_songs(tmp_path, 6)]
     assert chosen == ["mma-0", "folk-0", "blupi-0", "mma-1", "blupi-1", "mma-2"]
     assert len(corpus_songs(tmp_path, 20)) == 7, "every song with a beat, none without"
+    assert [p.stem for p in corpus_songs(tmp_path, 20, "heldout2")] == ["mma-9"], "the held-out sample asked for, alone"

@@ -12,6 +12,7 @@ PARTS = ("dev", "heldout", "heldout2")
 # the same tune books, other no-beat sounds: a measure of the shipped models that none of the
 # choices behind them was scored on (several were scored on heldout).
 SIDE = {"dev": "dev", "heldout": "heldout", "heldout2": "heldout"}
+HELD_OUT_PARTS = tuple(part for part in PARTS if SIDE[part] == "heldout")
 
 
 def digest(text: str) -> int:
