@@ -63,6 +63,7 @@ import sys
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict, astuple
 from pathlib import Path
 from typing import BinaryIO
 
@@ -263,7 +264,7 @@ def bar_data(data: list[dict], beat_models: list[Path], layout: BarLayout = SHIP
     def network_of(d: dict) -> tuple[Ensemble, str]:
         models = tuple(beat_models) if fold_models is None or d["val"] else (fold_models[d["fold"]],)
         if models not in networks:
-            made_by = hashlib.sha1(b"".join(p.read_bytes() for p in models) + bytes([layout.rhythm, layout.key, layout.chords]) + code).hexdigest()[:12]
+            made_by = hashlib.sha1(b"".join(p.read_bytes() for p in models) + bytes(astuple(layout)) + code).hexdigest()[:12]
             networks[models] = (Ensemble.load(list(models)), made_by)
         return networks[models]
 
@@ -528,7 +529,7 @@ def main() -> None:
             **({"tempo_loss": args.tempo_loss} if args.tempo_loss else {}),
             **({"stretch": list(args.stretch)} if args.stretch != STRETCH else {}),
             **({"tempo_balance": args.tempo_balance} if args.tempo_balance else {}),
-            **({"beat_model": [p.name for p in beat_models], "rhythm": layout.rhythm, "key": layout.key, "chords": layout.chords, "frame_network_noise": args.frame_network_noise,
+            **({"beat_model": [p.name for p in beat_models], **asdict(layout), "frame_network_noise": args.frame_network_noise,
                 "stack": [p.name for p in args.stack or []]} if bar else {})}
     export(model, mean, std, args.causal, args.out, info, pos_weight)
     print(json.dumps(info))
