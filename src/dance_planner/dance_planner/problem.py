@@ -1,10 +1,11 @@
 """The mapping problem as arrays: segments x candidate clips, and the five criteria.
 
 With x_i the candidate assigned to segment i (N segments, K candidates):
-  C1 beat         mean_i b(w_i) (1/2 + a_i / 2),  w = min_m |T_seg * m / T_clip - 1| over m in {1/2, 1, 2},
+  C1 beat         mean_i b(w_i) a_i^(1/2),  w = min_m |T_seg * m / T_clip - 1| over m in {1/2, 1, 2},
                   b(w) = 1 - w / 0.1 for w <= 0.1, else 0 (the minimum); a the clip's own Beat
                   Alignment Score played at that tempo and level (motion_library.features.predicted_alignment): the
-                  tempo may match while the moves' speed minima fall between the beats
+                  tempo may match while the moves' speed minima fall between the beats, and such a clip
+                  gets no C1; the square root keeps one that hits some of them in the running
   C2 repetition   mean over same-label pairs (i < j) of sim(x_i, x_j); 1 when no label repeats.
                   sim = 1 for the same clip, else exp(-|f_i - f_j|) on standardised (I, S, D)
   C3 intensity    mean_i 1 - |music intensity_i - motion intensity(x_i)|, both in [0, 1]
@@ -35,7 +36,10 @@ from music_analyzer.features import min_max_scale
 DEFAULT_WEIGHTS = {c: float(DANCE_PLANNER[f"weights.{c}"].default) for c in CRITERIA}  # type: ignore[arg-type]
 MAX_WARP = 0.1
 LEVELS = (0.5, 1.0, 2.0)
-ALIGNMENT_FLOOR = 0.5  # a tempo match counts half even when the moves' speed minima miss the beats
+# C1 weighs a clip's predicted alignment a as FLOOR + (1 - FLOOR) a^EXPONENT (bench/eval_dance.py
+# compares such terms on the dance itself)
+ALIGNMENT_EXPONENT = 0.5
+ALIGNMENT_FLOOR = 0.0
 POSE_SCALE = 1.0  # rad
 VELOCITY_SCALE = 4.0  # rad per beat
 
@@ -132,7 +136,9 @@ class Problem:
         self.feasible = (speed <= self.velocity_limit * (1 + 1e-9)) & (self.warp <= MAX_WARP)
         beat = np.where(self.warp <= MAX_WARP, 1.0 - self.warp / MAX_WARP, 0.0)
         self.alignment = self._alignment(beat > 0)
-        beat = beat * (ALIGNMENT_FLOOR + (1.0 - ALIGNMENT_FLOOR) * self.alignment)
+        # a clip whose moves miss the beats must lose C1, yet a penalty harsher than the root weakens
+        # C1 against the other criteria (src/dance_planner/README.md: the exponents compared)
+        beat = beat * (ALIGNMENT_FLOOR + (1.0 - ALIGNMENT_FLOOR) * self.alignment ** ALIGNMENT_EXPONENT)
         intensity = min_max_scale(cand.features[:, 0])
         self.unary = {
             "beat": beat,

@@ -74,7 +74,7 @@ def test_speed_infeasible_candidates_are_excluded() -> None:
     assert not q.feasible[:, 1].any() and q.feasible[:, 0].all()
 
 
-def test_beat_criterion_halves_for_a_clip_whose_speed_minima_fall_between_the_beats() -> None:
+def test_beat_criterion_is_lost_for_a_clip_whose_speed_minima_fall_between_the_beats() -> None:
     from motion_library.features import PROFILE_FRAMES_PER_BEAT
 
     p = hand_made()
@@ -84,5 +84,5 @@ def test_beat_criterion_halves_for_a_clip_whose_speed_minima_fall_between_the_be
     profiles = [on_beat, between, on_beat, on_beat]
     aligned = Problem(p.segments, Candidates(**{**p.candidates.__dict__, "speed_profile": profiles}), {}, 3.36)
     assert aligned.alignment[0, 0] > 0.9 and aligned.alignment[0, 1] < 0.05
-    assert aligned.unary["beat"][0, 0] == pytest.approx(p.unary["beat"][0, 0] * (0.5 + 0.5 * aligned.alignment[0, 0]))
-    assert aligned.unary["beat"][0, 1] == pytest.approx(p.unary["beat"][0, 1] * 0.5, rel=0.05)
+    assert aligned.unary["beat"][0, 0] == pytest.approx(p.unary["beat"][0, 0] * np.sqrt(aligned.alignment[0, 0]))
+    assert p.unary["beat"][0, 1] > 0.5 and aligned.unary["beat"][0, 1] < 0.25 * p.unary["beat"][0, 1]

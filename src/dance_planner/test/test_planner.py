@@ -88,3 +88,22 @@ def test_beats_between_segments_hold_the_pose_rather_than_jump(library: MotionLi
     assert synthesis.peak_speed_ratio <= 1.0, synthesis.notes
     gap = (synthesis.times > beats[16] + 0.01) & (synthesis.times < beats[18] - 0.01)
     assert np.allclose(synthesis.positions[gap], clip.pose_at(16.0), atol=1e-6)
+
+
+def test_a_loud_fast_song_gets_clips_whose_moves_land_on_its_beats(library: MotionLibrary) -> None:
+    """At 139 BPM the loudest clips within 10 % warp (hammer_time, hips_bounce) move with their speed
+    minima between the beats, where the eye and the bas see no beat; the plan takes clips whose
+    moves land on the beats, however loud the music."""
+    from dance_planner.planner import candidates_of, solve
+    from dance_planner.problem import Problem, Segments, check_weights
+
+    segments = Segments(tempo_bpm=np.full(6, 139.0), labels="ABABAB", clusters=np.array([0, 1] * 3),
+                        intensity=np.array([1.0, 0.9] * 3), centroids=np.array([[0.0], [1.0]]))
+    problem = Problem(segments, candidates_of(library.entries, library.kinematics), check_weights({}),
+                      float(library.robot.joints.velocity_limit.min()))
+    keys = [e.key for e in library.entries]
+    for loud in ("hammer_time", "hips_bounce"):
+        assert problem.feasible[0, keys.index(loud)] and problem.alignment[0, keys.index(loud)] < 0.2
+    chosen = solve(problem).assignment
+    alignment = problem.alignment[np.arange(6), chosen]
+    assert alignment.min() >= 0.4, [(keys[k], round(a, 2)) for k, a in zip(chosen, alignment)]

@@ -1,0 +1,126 @@
+"""The dance against the true beats, on corpus songs: each song is analysed, planned (ours or a
+baseline), physics-checked and danced in MuJoCo with the calibrated latency, as `dance experiment`
+dances it, and the simulated motion beats are scored against the song's true beats (true bas, its
+chance level, the median offset, the hit rate) and against the beats we found (bas). With several
+--alignment-term values, each song is planned once with each: the beat criterion C1 weighs a
+clip's predicted alignment a as F + (1 - F) a^X (dance_planner.problem.ALIGNMENT_EXPONENT X and
+ALIGNMENT_FLOOR F), and each term's difference from the first is given with a paired bootstrap
+95 % interval over the songs. About 3 s a song and term here.
+
+    .venv/bin/python bench/eval_dance.py --corpus corpus --part dev --every 13 --count 100 --alignment-term 0.5 --alignment-term 1,0.5
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from compare import difference_text, paired_differences  # noqa: E402
+from report import emit  # noqa: E402
+
+import dance_planner.problem as problem  # noqa: E402
+from dance.calibration import read_latency_offset  # noqa: E402
+from dance.experiment import corpus_songs, reference_for  # noqa: E402
+from dance.perform import perform_in_sim  # noqa: E402
+from dance_planner.physics_check import plan_standing  # noqa: E402
+from dance_planner.planner import BASELINES  # noqa: E402
+from motion_library.library import MotionLibrary  # noqa: E402
+from music_analyzer.analysis import analyze  # noqa: E402
+from music_analyzer.corpus.split import PARTS  # noqa: E402
+
+METRICS = ("true_bas", "true_bas_chance", "bas", "true_offset_median_ms", "true_hit_rate")
+
+
+def _alignment_term(text: str) -> tuple[float, float]:
+    """X or X,F: the exponent X in [0, 10) and the floor F in [0, 1] (default 0)."""
+    parts = text.split(",")
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        values = []
+    if len(values) not in (1, 2) or not 0.0 <= values[0] < 10.0 or (len(values) == 2 and not 0.0 <= values[1] <= 1.0):
+        raise argparse.ArgumentTypeError(f"expected X or X,F with an exponent X in [0, 10) and a floor F in [0, 1], got {text!r}")
+    return values[0], values[1] if len(values) == 2 else 0.0
+
+
+def _label(exponent: float, floor: float) -> str:
+    return f"{floor:g} + {1 - floor:g} a^{exponent:g}" if floor else f"a^{exponent:g}"
+
+
+def dance(song: Path, library: MotionLibrary, method: str, latency_offset: float, analysis=None) -> dict:
+    """One song planned with ``method`` (ours or a baseline) and danced; its measures and criteria."""
+    analysis = analysis or analyze(song)
+    standing = plan_standing(analysis, library, None, baseline=None if method == "ours" else method, seed=0, accept_falling=True)
+    report = perform_in_sim(analysis, standing.plan, library, latency_offset=latency_offset, reference_beats=reference_for(song)).report
+    truth = report["reference"] or {}
+
+    def value(x: float | None) -> float:
+        return float("nan") if x is None else float(x)
+
+    return {"true_bas": value(truth.get("bas")), "true_bas_chance": value(truth.get("bas_chance")), "bas": value(report["bas"]),
+            "true_offset_median_ms": value((truth.get("beat_offset_ms") or {}).get("median")),
+            "true_hit_rate": value(truth.get("hit_rate")), "fell": bool(report["fell"]),
+            "criteria": {k: round(float(v), 4) for k, v in standing.plan.criteria.items()},
+            "clips": [s.clip for s in standing.plan.segments]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--corpus", type=Path, default=Path("corpus"))
+    parser.add_argument("--part", choices=PARTS, default="dev")
+    parser.add_argument("--every", type=int, default=13, metavar="K", help="every K-th song of the part, its sources in turn")
+    parser.add_argument("--offset", type=int, default=0, metavar="J", help="starting from the J-th")
+    parser.add_argument("--count", type=int, default=100, metavar="N", help="at most N songs")
+    parser.add_argument("--method", choices=("ours", *BASELINES), default="ours")
+    parser.add_argument("--alignment-term", type=_alignment_term, action="append", metavar="X[,F]",
+                        help="C1's alignment term F + (1 - F) a^X (repeatable; default the planner's: "
+                             f"{problem.ALIGNMENT_EXPONENT},{problem.ALIGNMENT_FLOOR})")
+    parser.add_argument("--json", type=Path, help="also write the result here")
+    args = parser.parse_args()
+    if args.every < 1 or args.offset < 0 or args.count < 1:
+        parser.error(f"--every >= 1, --offset >= 0, --count >= 1; got {args.every}, {args.offset}, {args.count}")
+    terms = args.alignment_term or [(problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR)]
+    if len(set(terms)) != len(terms):
+        parser.error("--alignment-term: each term once")
+    try:
+        songs = corpus_songs(args.corpus, 10**9, args.part)[args.offset::args.every][:args.count]
+    except FileNotFoundError as error:
+        parser.error(f"--corpus: {error}")
+    if not songs:
+        parser.error(f"--corpus {args.corpus} --part {args.part}: no song with beats at offset {args.offset}")
+    library, latency = MotionLibrary(), read_latency_offset()
+    rows, started = [], time.perf_counter()
+    for song in songs:
+        analysis = analyze(song)
+        row: dict = {"song": song.name}
+        for exponent, floor in terms:
+            problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR = exponent, floor
+            row[_label(exponent, floor)] = dance(song, library, args.method, latency, analysis)
+        rows.append(row)
+        print(f"{song.name}: " + " ".join(f"{_label(*t)} {row[_label(*t)]['true_bas']:.2f}" for t in terms), file=sys.stderr, flush=True)
+    labels = [_label(*t) for t in terms]
+    values = {x: np.array([[r[x][m] for m in METRICS] for r in rows]) for x in labels}
+    result: dict = {"benchmark": "dance_evaluation", "part": args.part, "method": args.method, "songs": len(rows),
+                    "latency_offset_s": latency, "seconds": round(time.perf_counter() - started, 1),
+                    "mean": {x: dict(zip(METRICS, np.round(np.nanmean(values[x], axis=0), 3).tolist())) for x in labels},
+                    "fell": {x: int(sum(r[x]["fell"] for r in rows)) for x in labels}, "difference": {}, "rows": rows}
+    lines = [f"| C1 alignment term ({args.method}) | songs | " + " | ".join(METRICS) + " | fell |", "|---|---|" + "---|" * (len(METRICS) + 1)]
+    for x in labels:
+        lines.append(f"| {x} | {len(rows)} | " + " | ".join(f"{v:.3f}" for v in np.nanmean(values[x], axis=0)) + f" | {result['fell'][x]} |")
+    for x in labels[1:]:
+        difference = np.nan_to_num(values[x] - values[labels[0]])
+        result["difference"][x] = paired_differences(difference, METRICS)
+        ups = int((difference[:, 0] > 0.05).sum())
+        downs = int((difference[:, 0] < -0.05).sum())
+        lines.append(f"| {x} - {labels[0]}, true bas | | {difference_text(*result['difference'][x]['true_bas'])} ({ups} up, {downs} down) | | | | | |")
+    emit(lines, result, args.json)
+
+
+if __name__ == "__main__":
+    main()
