@@ -3,11 +3,12 @@ baseline), physics-checked and danced in MuJoCo with the calibrated latency, as 
 dances it, and the simulated motion beats are scored against the song's true beats (true bas, its
 chance level, the median offset, the hit rate) and against the beats we found (bas). With several
 --alignment-term values, each song is planned once with each: the beat criterion C1 weighs a
-clip's predicted alignment a as F + (1 - F) a^X (dance_planner.problem.ALIGNMENT_EXPONENT X and
-ALIGNMENT_FLOOR F), and each term's difference from the first is given with a paired bootstrap
-95 % interval over the songs. About 3 s a song and term here.
+clip's predicted alignment a as F + (1 - F) a^X, and a clip of a below M is no candidate where
+another reaches M (dance_planner.problem.ALIGNMENT_EXPONENT X, ALIGNMENT_FLOOR F, MIN_ALIGNMENT M);
+each term's difference from the first is given with a paired bootstrap 95 % interval over the
+songs. About 3 s a song and term here.
 
-    .venv/bin/python bench/eval_dance.py --corpus corpus --part dev --every 13 --count 100 --alignment-term 0.5 --alignment-term 1,0.5
+    .venv/bin/python bench/eval_dance.py --corpus corpus --part dev --every 13 --count 100 --alignment-term 0.5,0,0.3 --alignment-term 1,0.5,0
 """
 
 from __future__ import annotations
@@ -37,20 +38,25 @@ from music_analyzer.corpus.split import PARTS  # noqa: E402
 METRICS = ("true_bas", "true_bas_chance", "bas", "true_offset_median_ms", "true_hit_rate")
 
 
-def _alignment_term(text: str) -> tuple[float, float]:
-    """X or X,F: the exponent X in [0, 10) and the floor F in [0, 1] (default 0)."""
-    parts = text.split(",")
+Term = tuple[float, float, float]  # exponent, floor, least alignment
+
+
+def _alignment_term(text: str) -> Term:
+    """X[,F[,M]]: the exponent X in [0, 10), the floor F in [0, 1] (default 0) and the least
+    alignment M in [0, 1] (default the planner's)."""
     try:
-        values = [float(p) for p in parts]
+        values = [float(p) for p in text.split(",")]
     except ValueError:
         values = []
-    if len(values) not in (1, 2) or not 0.0 <= values[0] < 10.0 or (len(values) == 2 and not 0.0 <= values[1] <= 1.0):
-        raise argparse.ArgumentTypeError(f"expected X or X,F with an exponent X in [0, 10) and a floor F in [0, 1], got {text!r}")
-    return values[0], values[1] if len(values) == 2 else 0.0
+    if not 1 <= len(values) <= 3 or not 0.0 <= values[0] < 10.0 or not all(0.0 <= v <= 1.0 for v in values[1:]):
+        raise argparse.ArgumentTypeError(f"expected X[,F[,M]] with an exponent X in [0, 10), a floor F and a least alignment M "
+                                         f"in [0, 1], got {text!r}")
+    defaults = (0.0, 0.0, problem.MIN_ALIGNMENT)
+    return values[0], *(values[1:] + list(defaults[len(values):]))  # type: ignore[return-value]
 
 
-def _label(exponent: float, floor: float) -> str:
-    return f"{floor:g} + {1 - floor:g} a^{exponent:g}" if floor else f"a^{exponent:g}"
+def _label(exponent: float, floor: float, least: float) -> str:
+    return (f"{floor:g} + {1 - floor:g} a^{exponent:g}" if floor else f"a^{exponent:g}") + f", a >= {least:g}"
 
 
 def dance(song: Path, library: MotionLibrary, method: str, latency_offset: float, analysis=None) -> dict:
@@ -78,14 +84,14 @@ def main() -> None:
     parser.add_argument("--offset", type=int, default=0, metavar="J", help="starting from the J-th")
     parser.add_argument("--count", type=int, default=100, metavar="N", help="at most N songs")
     parser.add_argument("--method", choices=("ours", *BASELINES), default="ours")
-    parser.add_argument("--alignment-term", type=_alignment_term, action="append", metavar="X[,F]",
-                        help="C1's alignment term F + (1 - F) a^X (repeatable; default the planner's: "
-                             f"{problem.ALIGNMENT_EXPONENT},{problem.ALIGNMENT_FLOOR})")
+    parser.add_argument("--alignment-term", type=_alignment_term, action="append", metavar="X[,F[,M]]",
+                        help="C1's alignment term F + (1 - F) a^X and the least alignment M of a candidate (repeatable; "
+                             f"default the planner's: {problem.ALIGNMENT_EXPONENT:g},{problem.ALIGNMENT_FLOOR:g},{problem.MIN_ALIGNMENT:g})")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
     if args.every < 1 or args.offset < 0 or args.count < 1:
         parser.error(f"--every >= 1, --offset >= 0, --count >= 1; got {args.every}, {args.offset}, {args.count}")
-    terms = args.alignment_term or [(problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR)]
+    terms = args.alignment_term or [(problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR, problem.MIN_ALIGNMENT)]
     if len(set(terms)) != len(terms):
         parser.error("--alignment-term: each term once")
     try:
@@ -99,9 +105,9 @@ def main() -> None:
     for song in songs:
         analysis = analyze(song)
         row: dict = {"song": song.name}
-        for exponent, floor in terms:
-            problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR = exponent, floor
-            row[_label(exponent, floor)] = dance(song, library, args.method, latency, analysis)
+        for term in terms:
+            problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR, problem.MIN_ALIGNMENT = term
+            row[_label(*term)] = dance(song, library, args.method, latency, analysis)
         rows.append(row)
         print(f"{song.name}: " + " ".join(f"{_label(*t)} {row[_label(*t)]['true_bas']:.2f}" for t in terms), file=sys.stderr, flush=True)
     labels = [_label(*t) for t in terms]

@@ -381,7 +381,7 @@ def test_pooled_beat_folds_are_scored_as_one_set_of_songs_beside_a_baseline_of_o
 def test_the_dance_evaluation_refuses_a_bad_alignment_term_and_a_missing_corpus(tmp_path: Path) -> None:
     bad = subprocess.run([sys.executable, str(BENCH / "eval_dance.py"), "--alignment-term", "0.5,2"], capture_output=True,
                          text=True, timeout=120)
-    assert bad.returncode == 2 and "--alignment-term: expected X or X,F" in bad.stderr and "'0.5,2'" in bad.stderr, bad.stderr
+    assert bad.returncode == 2 and "--alignment-term: expected X[,F[,M]]" in bad.stderr and "'0.5,2'" in bad.stderr, bad.stderr
     missing = subprocess.run([sys.executable, str(BENCH / "eval_dance.py"), "--corpus", str(tmp_path)], capture_output=True,
                              text=True, timeout=120)
     assert missing.returncode == 2 and f"--corpus: {tmp_path}/manifest.json: no corpus here" in missing.stderr, missing.stderr

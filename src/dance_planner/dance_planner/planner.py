@@ -252,7 +252,7 @@ def plan_dance(
                       float(joints.velocity_limit.min()))
     keys = [e.key for e in entries]
     for segment, excluded in (exclude or {}).items():
-        problem.feasible[segment, [c for c, key in enumerate(keys) if key in excluded]] = False
+        problem.exclude(segment, [c for c, key in enumerate(keys) if key in excluded])
     _check_warp(problem, analysis)
     result = solve(problem, solver, baseline, seed)
     x = result.assignment

@@ -40,6 +40,9 @@ LEVELS = (0.5, 1.0, 2.0)
 # compares such terms on the dance itself)
 ALIGNMENT_EXPONENT = 0.5
 ALIGNMENT_FLOOR = 0.0
+# where some clip the robot can play in tempo lands its moves on the beats (predicted alignment at
+# least this), a clip whose moves miss them is no candidate (bench/eval_dance.py --min-alignment)
+MIN_ALIGNMENT = 0.3
 POSE_SCALE = 1.0  # rad
 VELOCITY_SCALE = 4.0  # rad per beat
 
@@ -111,7 +114,8 @@ class Problem:
     warp: np.ndarray = field(init=False)
     level: np.ndarray = field(init=False)
     alignment: np.ndarray = field(init=False)  # (N, K) in [0, 1]
-    feasible: np.ndarray = field(init=False)
+    possible: np.ndarray = field(init=False)  # (N, K) within MAX_WARP and the speed limit, not excluded
+    feasible: np.ndarray = field(init=False)  # (N, K) the candidates: possible, and on the beat where any possible one is
     unary: dict[str, np.ndarray] = field(init=False)  # (N, K) per criterion, in [0, 1]
     similarity: np.ndarray = field(init=False)  # (K, K)
     motion_distance: np.ndarray = field(init=False)  # (K, K) in [0, 1]
@@ -133,9 +137,10 @@ class Problem:
         self.warp = np.take_along_axis(warps, best[None], axis=0)[0]
         self.level = np.asarray(LEVELS)[best]
         speed = cand.peak_speed[None, :] * ratio * self.level
-        self.feasible = (speed <= self.velocity_limit * (1 + 1e-9)) & (self.warp <= MAX_WARP)
+        self.possible = (speed <= self.velocity_limit * (1 + 1e-9)) & (self.warp <= MAX_WARP)
         beat = np.where(self.warp <= MAX_WARP, 1.0 - self.warp / MAX_WARP, 0.0)
         self.alignment = self._alignment(beat > 0)
+        self.feasible = self._on_beat_where_possible()
         # a clip whose moves miss the beats must lose C1, yet a penalty harsher than the root weakens
         # C1 against the other criteria (src/dance_planner/README.md: the exponents compared)
         beat = beat * (ALIGNMENT_FLOOR + (1.0 - ALIGNMENT_FLOOR) * self.alignment ** ALIGNMENT_EXPONENT)
@@ -152,6 +157,16 @@ class Problem:
         i, j = np.triu_indices(n, 1)
         keep = labels[i] == labels[j]
         self.pairs = np.column_stack([i[keep], j[keep]])
+
+    def exclude(self, segment: int, candidates: list[int]) -> None:
+        """``candidates`` are no longer possible for ``segment`` (the physics check's exclusions after a
+        fall); the candidates of that segment follow."""
+        self.possible[segment, candidates] = False
+        self.feasible[segment] = self._on_beat_where_possible()[segment]
+
+    def _on_beat_where_possible(self) -> np.ndarray:
+        on_beat = self.possible & (self.alignment >= MIN_ALIGNMENT)
+        return np.where(on_beat.any(axis=1, keepdims=True), on_beat, self.possible)
 
     def _alignment(self, needed: np.ndarray) -> np.ndarray:
         """a of C1 where ``needed`` (elsewhere the tempo term is 0 anyway), once per clip, level and tempo."""

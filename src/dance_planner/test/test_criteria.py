@@ -86,3 +86,18 @@ def test_beat_criterion_is_lost_for_a_clip_whose_speed_minima_fall_between_the_b
     assert aligned.alignment[0, 0] > 0.9 and aligned.alignment[0, 1] < 0.05
     assert aligned.unary["beat"][0, 0] == pytest.approx(p.unary["beat"][0, 0] * np.sqrt(aligned.alignment[0, 0]))
     assert p.unary["beat"][0, 1] > 0.5 and aligned.unary["beat"][0, 1] < 0.25 * p.unary["beat"][0, 1]
+
+
+def test_a_clip_whose_moves_miss_the_beats_is_a_candidate_only_where_no_other_lands_on_them() -> None:
+    from motion_library.features import PROFILE_FRAMES_PER_BEAT
+
+    p = hand_made()
+    beat = np.arange(16 * PROFILE_FRAMES_PER_BEAT) / PROFILE_FRAMES_PER_BEAT
+    on_beat, between = np.abs(np.sin(np.pi * beat)), np.abs(np.cos(np.pi * beat))
+    profiles = [on_beat, between, on_beat, on_beat]
+    q = Problem(p.segments, Candidates(**{**p.candidates.__dict__, "speed_profile": profiles}), {}, 3.36)
+    assert q.possible[0, 1] and not q.feasible[0, 1] and q.feasible[0, 0]
+    on_beat_ones = [k for k in (0, 2, 3) if q.possible[0, k]]
+    q.exclude(0, on_beat_ones)  # the physics check sent them back: the clip that misses the beats is what is left
+    assert q.feasible[0, 1] and not q.feasible[0, on_beat_ones].any()
+    assert not q.feasible[1, 1] and q.feasible[1, 0], "the other segments keep their on-beat candidates"

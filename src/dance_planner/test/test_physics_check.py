@@ -27,10 +27,12 @@ class Clips:
 
 @pytest.fixture(scope="module")
 def with_a_toppling_clip(default_analysis: MusicAnalysis) -> Clips:
-    """Calmer composed clips near the song's tempo and a big, intense clip that topples the robot."""
+    """Calmer composed clips near the song's tempo and a big, intense clip that topples the robot: it
+    leans over and swings its arms on every beat (its moves land on the beats, so it is a candidate)."""
     robot = load_robot()
     kinematics = Kinematics(robot)
-    keyframes = [{"beat": 0, "pose": {}}, {"beat": 4, "pose": LEAN}, {"beat": 12, "pose": LEAN}, {"beat": 16, "pose": {}}]
+    swing = {**LEAN, "l_shoulder_pitch": -2.2, "r_shoulder_pitch": -2.2}
+    keyframes = [{"beat": 0, "pose": {}}] + [{"beat": b, "pose": LEAN if b % 2 else swing} for b in range(2, 15)] + [{"beat": 16, "pose": {}}]
     raw = {"name": "topple", "beats": 16, "tempo_bpm": round(default_analysis.tempo_bpm, 1), "keyframes": keyframes}
     topple = analyse(clip_from_dict(raw, robot.joints), kinematics)
     near = [e for e in MotionLibrary(["composed"]).entries if abs(e.clip.tempo_bpm / default_analysis.tempo_bpm - 1) < 0.1

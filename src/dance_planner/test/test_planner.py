@@ -92,8 +92,8 @@ def test_beats_between_segments_hold_the_pose_rather_than_jump(library: MotionLi
 
 def test_a_loud_fast_song_gets_clips_whose_moves_land_on_its_beats(library: MotionLibrary) -> None:
     """At 139 BPM the loudest clips within 10 % warp (hammer_time, hips_bounce) move with their speed
-    minima between the beats, where the eye and the bas see no beat; the plan takes clips whose
-    moves land on the beats, however loud the music."""
+    minima between the beats, where the eye and the bas see no beat: they are no candidates while
+    other clips land on the beats, and the plan takes those, however loud the music."""
     from dance_planner.planner import candidates_of, solve
     from dance_planner.problem import Problem, Segments, check_weights
 
@@ -103,7 +103,8 @@ def test_a_loud_fast_song_gets_clips_whose_moves_land_on_its_beats(library: Moti
                       float(library.robot.joints.velocity_limit.min()))
     keys = [e.key for e in library.entries]
     for loud in ("hammer_time", "hips_bounce"):
-        assert problem.feasible[0, keys.index(loud)] and problem.alignment[0, keys.index(loud)] < 0.2
+        assert problem.possible[0, keys.index(loud)] and problem.alignment[0, keys.index(loud)] < 0.2
+        assert not problem.feasible[0, keys.index(loud)]
     chosen = solve(problem).assignment
     alignment = problem.alignment[np.arange(6), chosen]
     assert alignment.min() >= 0.4, [(keys[k], round(a, 2)) for k, a in zip(chosen, alignment)]
