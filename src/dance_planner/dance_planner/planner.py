@@ -180,6 +180,7 @@ def solve(problem: Problem, solver: str = "auto", baseline: str | None = None, s
         else:
             only = {c: (problem.weights[c] if c in ("beat", "intensity") else 0.0) for c in CRITERIA}
             sub = Problem(problem.segments, problem.candidates, only, problem.velocity_limit)
+            sub.possible, sub.feasible = problem.possible.copy(), problem.feasible.copy()  # the exclusions too
             result = exact(Objective.of(sub))
         result.solver = baseline
         return result

@@ -15,10 +15,11 @@ With x_i the candidate assigned to segment i (N segments, K candidates):
   C5 connectivity mean over boundaries of 1 - d / d_max, d = |dq| / 1 rad + |dv| / 4 rad per beat
                   the pose and velocity jump from x_i's last frame to x_i+1's first, d_max the
                   largest such jump between any two candidates
-E = sum_c k_c E_Cc, computed in objective.py alone. Hard constraints: a candidate is feasible for
-a segment when it needs at most MAX_WARP of time warp (at its best level: a beat match within
-10 %) and, played so, its peak joint speed stays within the robot's speed limit. This module
-holds the terms; the objective combines them.
+E = sum_c k_c E_Cc, computed in objective.py alone. Hard constraints: a clip is possible for a
+segment when it needs at most MAX_WARP of time warp (at its best level: a beat match within
+10 %) and, played so, its peak joint speed stays within the robot's speed limit; it is feasible
+(a candidate) when it is possible and, if any possible clip's predicted alignment reaches
+MIN_ALIGNMENT, its own does. This module holds the terms; the objective combines them.
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ LEVELS = (0.5, 1.0, 2.0)
 ALIGNMENT_EXPONENT = 0.5
 ALIGNMENT_FLOOR = 0.0
 # where some clip the robot can play in tempo lands its moves on the beats (predicted alignment at
-# least this), a clip whose moves miss them is no candidate (bench/eval_dance.py --min-alignment)
+# least this), a clip whose moves miss them is no candidate (bench/eval_dance.py compares values)
 MIN_ALIGNMENT = 0.3
 POSE_SCALE = 1.0  # rad
 VELOCITY_SCALE = 4.0  # rad per beat

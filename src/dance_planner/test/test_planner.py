@@ -108,3 +108,12 @@ def test_a_loud_fast_song_gets_clips_whose_moves_land_on_its_beats(library: Moti
     chosen = solve(problem).assignment
     alignment = problem.alignment[np.arange(6), chosen]
     assert alignment.min() >= 0.4, [(keys[k], round(a, 2)) for k, a in zip(chosen, alignment)]
+
+
+@pytest.mark.parametrize("baseline", [None, "beat-intensity", "random", "lowest"])
+def test_an_excluded_clip_is_not_planned_by_any_method(baseline: str | None, analysis: MusicAnalysis,
+                                                      library: MotionLibrary) -> None:
+    """The physics check excludes a clip from a segment after a fall: no method may plan it there."""
+    first = plan_dance(analysis, library, baseline=baseline)
+    again = plan_dance(analysis, library, baseline=baseline, exclude={0: {first.segments[0].clip}})
+    assert again.segments[0].clip != first.segments[0].clip
