@@ -91,16 +91,24 @@ def cmd_analyze(args: argparse.Namespace) -> int:
 
 
 def cmd_clips(args: argparse.Namespace) -> int:
+    from motion_library.features import predicted_alignment
+    from motion_library.library import speed_profile_of
+
     library = _library(args)
     rows = []
     for entry in library.entries:
         clip, f = entry.clip, entry.features
+        profile = entry.speed_profile if entry.speed_profile is not None else speed_profile_of(clip, library.kinematics)
         rows.append({"clip": entry.key, "beats": clip.beats, "tempo_bpm": clip.tempo_bpm, "tags": list(clip.tags),
                      "intensity": f.intensity, "span": f.span, "density": f.density,
-                     "beat_agreement": entry.beat_agreement})
-    print(f"{'clip':28s} {'BPM':>5} {'I (m)':>7} {'S (m)':>7} {'D':>6} {'beats on beat':>13}")
+                     "beat_agreement": entry.beat_agreement,
+                     "predicted_alignment": predicted_alignment(profile, 60.0 / clip.tempo_bpm)})
+    # beats on beat: motion beats (a hold counts where the motion arrives) on a declared beat; bas:
+    # the planner's predicted alignment at the clip's own tempo (a hold's speed minimum is mid-hold)
+    print(f"{'clip':28s} {'BPM':>5} {'I (m)':>7} {'S (m)':>7} {'D':>6} {'beats on beat':>13} {'bas':>5}")
     for r in rows:
-        print(f"{r['clip']:28s} {r['tempo_bpm']:5.0f} {r['intensity']:7.2f} {r['span']:7.2f} {r['density']:6.3f} {r['beat_agreement']:13.0%}")
+        print(f"{r['clip']:28s} {r['tempo_bpm']:5.0f} {r['intensity']:7.2f} {r['span']:7.2f} {r['density']:6.3f} "
+              f"{r['beat_agreement']:13.0%} {r['predicted_alignment']:5.2f}")
     print(f"{len(rows)} clips ({len({e.clip.name for e in library.entries})} files) from {', '.join(map(str, library.folders))}")
     checks = []
     if args.check:

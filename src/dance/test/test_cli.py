@@ -65,3 +65,16 @@ def test_perform_in_sim_writes_the_report(tmp_path: Path) -> None:
     assert data["limit_violations"] == 0 and data["peak_speed_ratio"] <= 0.7 + 1e-9
     assert data["bas"] > 0.3
     assert set(data["plan"]["criteria"]) == {"beat", "repetition", "intensity", "transition", "connectivity"}
+
+
+def test_clips_lists_each_clips_predicted_alignment_beside_its_beats_on_beat(tmp_path: Path) -> None:
+    """twist_easy holds each pose for a whole beat: its motion arrives on the beats (every motion beat
+    on a beat) while the bas's speed minima fall mid-hold, between them (the planner's alignment)."""
+    out = tmp_path / "clips.json"
+    result = run("clips", "--json", str(out))
+    assert result.returncode == 0, result.stderr
+    rows = {r["clip"]: r for r in json.loads(out.read_text())["clips"]}
+    assert rows["twist_easy"]["beat_agreement"] == 1.0 and rows["twist_easy"]["predicted_alignment"] < 0.1
+    assert rows["robot_bounce"]["predicted_alignment"] > 0.5
+    line = next(x for x in result.stdout.splitlines() if x.startswith("twist_easy "))
+    assert line.split()[-2:] == ["100%", f"{rows['twist_easy']['predicted_alignment']:.2f}"]
