@@ -27,12 +27,10 @@ from report import emit  # noqa: E402
 
 import dance_planner.problem as problem  # noqa: E402
 from dance.calibration import read_latency_offset  # noqa: E402
-from dance.experiment import corpus_songs, reference_for  # noqa: E402
-from dance.perform import perform_in_sim  # noqa: E402
-from dance_planner.physics_check import plan_standing  # noqa: E402
+from dance.experiment import corpus_songs, dance_once, reference_for  # noqa: E402
 from dance_planner.planner import BASELINES  # noqa: E402
 from motion_library.library import MotionLibrary  # noqa: E402
-from music_analyzer.analysis import analyze  # noqa: E402
+from music_analyzer.analysis import MusicAnalysis, analyze  # noqa: E402
 from music_analyzer.corpus.split import PARTS  # noqa: E402
 
 METRICS = ("true_bas", "true_bas_chance", "bas", "true_offset_median_ms", "true_hit_rate")
@@ -59,21 +57,12 @@ def _label(exponent: float, floor: float, least: float) -> str:
     return (f"{floor:g} + {1 - floor:g} a^{exponent:g}" if floor else f"a^{exponent:g}") + f", a >= {least:g}"
 
 
-def dance(song: Path, library: MotionLibrary, method: str, latency_offset: float, analysis=None) -> dict:
+def dance(analysis: MusicAnalysis, library: MotionLibrary, method: str, latency_offset: float,
+          reference: np.ndarray | None) -> dict:
     """One song planned with ``method`` (ours or a baseline) and danced; its measures and criteria."""
-    analysis = analysis or analyze(song)
-    standing = plan_standing(analysis, library, None, baseline=None if method == "ours" else method, seed=0, accept_falling=True)
-    report = perform_in_sim(analysis, standing.plan, library, latency_offset=latency_offset, reference_beats=reference_for(song)).report
-    truth = report["reference"] or {}
-
-    def value(x: float | None) -> float:
-        return float("nan") if x is None else float(x)
-
-    return {"true_bas": value(truth.get("bas")), "true_bas_chance": value(truth.get("bas_chance")), "bas": value(report["bas"]),
-            "true_offset_median_ms": value((truth.get("beat_offset_ms") or {}).get("median")),
-            "true_hit_rate": value(truth.get("hit_rate")), "fell": bool(report["fell"]),
-            "criteria": {k: round(float(v), 4) for k, v in standing.plan.criteria.items()},
-            "clips": [s.clip for s in standing.plan.segments]}
+    plan, measured = dance_once(analysis, library, library, method, latency_offset, reference)
+    return {**{m: measured[m] for m in METRICS}, "fell": bool(measured["fell"]),
+            "criteria": {k: round(float(v), 4) for k, v in plan.criteria.items()}, "clips": [s.clip for s in plan.segments]}
 
 
 def main() -> None:
@@ -103,11 +92,11 @@ def main() -> None:
     library, latency = MotionLibrary(), read_latency_offset()
     rows, started = [], time.perf_counter()
     for song in songs:
-        analysis = analyze(song)
+        analysis, reference = analyze(song), reference_for(song)
         row: dict = {"song": song.name}
         for term in terms:
             problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR, problem.MIN_ALIGNMENT = term
-            row[_label(*term)] = dance(song, library, args.method, latency, analysis)
+            row[_label(*term)] = dance(analysis, library, args.method, latency, reference)
         rows.append(row)
         print(f"{song.name}: " + " ".join(f"{_label(*t)} {row[_label(*t)]['true_bas']:.2f}" for t in terms), file=sys.stderr, flush=True)
     labels = [_label(*t) for t in terms]

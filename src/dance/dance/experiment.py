@@ -28,7 +28,7 @@ from dance_planner.physics_check import plan_standing
 from dance_planner.planner import Plan
 from dance_planner.problem import CRITERIA
 from motion_library.library import LibraryPart, MotionLibrary, section_of
-from music_analyzer.analysis import analyze
+from music_analyzer.analysis import MusicAnalysis, analyze
 
 METHODS = ("ours", "ours-with-mocap", "beat-intensity", "random", "lowest")
 MEASURED = ("bas", "beat_offset_median_ms", "beat_offset_p95_ms", "fell", "replans", "limit_violations", "repeated_motion",
@@ -73,6 +73,33 @@ def _with_mocap(library: MotionLibrary) -> MotionLibrary:
     return _WITH_MOCAP[id(library)]
 
 
+def dance_once(analysis: MusicAnalysis, clips: MotionLibrary | LibraryPart, library: MotionLibrary, method: str,
+               latency_offset: float, reference: np.ndarray | None, seed: int = 0) -> tuple[Plan, dict[str, float]]:
+    """The song planned with ``method`` (``ours*``: our planner; else a baseline) from ``clips``,
+    physics-checked and danced in MuJoCo: the plan and its ``MEASURED`` figures (NaN where there is
+    nothing to measure at; the ``true_*`` ones against ``reference``, the true beats, if given)."""
+    standing = plan_standing(analysis, clips, None, baseline=None if method.startswith("ours") else method, seed=seed,
+                             accept_falling=True)
+    plan = standing.plan
+    report = perform_in_sim(analysis, plan, library, latency_offset=latency_offset, reference_beats=reference).report
+    mocap = {e.clip.name for e in clips.entries if section_of(e.clip.source) == "mocap"}
+    offsets = report["beat_offset_ms"]
+    truth = report["reference"] or {}
+
+    def value(x: float | None) -> float:  # None: nothing to measure at
+        return float("nan") if x is None else float(x)
+
+    return plan, {
+        "bas": report["bas"], "beat_offset_median_ms": value(offsets["median"]), "beat_offset_p95_ms": value(offsets["p95"]),
+        "fell": float(report["fell"]), "limit_violations": float(report["limit_violations"]),
+        "repeated_motion": repeated_motion(plan), "replans": float(standing.rounds - 1),
+        "mocap_share": float(np.mean([s.clip.split("~")[0] in mocap for s in plan.segments])),
+        "true_bas": value(truth.get("bas")),
+        "true_bas_chance": value(truth.get("bas_chance")),
+        "true_offset_median_ms": value((truth.get("beat_offset_ms") or {}).get("median")),
+        "true_hit_rate": value(truth.get("hit_rate"))}
+
+
 def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: int = 0) -> list[Row]:
     analysis = analyze(song)
     reference = reference_for(song)
@@ -84,26 +111,8 @@ def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: in
             if "mocap" in sections:
                 continue  # the library holds the mocap clips already: the same as ours
             clips = _with_mocap(library)
-        baseline = None if method.startswith("ours") else method
-        standing = plan_standing(analysis, clips, None, baseline=baseline, seed=seed, accept_falling=True)
-        plan = standing.plan
-        report = perform_in_sim(analysis, plan, library, latency_offset=latency_offset, reference_beats=reference).report
-        mocap = {e.clip.name for e in clips.entries if section_of(e.clip.source) == "mocap"}
-        offsets = report["beat_offset_ms"]
-        truth = report["reference"] or {}
-
-        def value(x: float | None) -> float:  # None: nothing to measure at
-            return float("nan") if x is None else float(x)
-
-        rows.append(Row(song.name, method, plan.score, dict(plan.criteria), {
-            "bas": report["bas"], "beat_offset_median_ms": value(offsets["median"]), "beat_offset_p95_ms": value(offsets["p95"]),
-            "fell": float(report["fell"]), "limit_violations": float(report["limit_violations"]),
-            "repeated_motion": repeated_motion(plan), "replans": float(standing.rounds - 1),
-            "mocap_share": float(np.mean([s.clip.split("~")[0] in mocap for s in plan.segments])),
-            "true_bas": value(truth.get("bas")),
-            "true_bas_chance": value(truth.get("bas_chance")),
-            "true_offset_median_ms": value((truth.get("beat_offset_ms") or {}).get("median")),
-            "true_hit_rate": value(truth.get("hit_rate"))}))
+        plan, measured = dance_once(analysis, clips, library, method, latency_offset, reference, seed)
+        rows.append(Row(song.name, method, plan.score, dict(plan.criteria), measured))
     return rows
 
 

@@ -105,6 +105,13 @@ class Segments:
     centroids: np.ndarray  # (n_clusters, n_features)
 
 
+def _on_beat_where_possible(possible: np.ndarray, alignment: np.ndarray) -> np.ndarray:
+    """Of the possible candidates (of each row: a segment), those whose predicted alignment reaches
+    MIN_ALIGNMENT, where any does; all of them where none does."""
+    on_beat = possible & (alignment >= MIN_ALIGNMENT)
+    return np.where(on_beat.any(axis=-1, keepdims=True), on_beat, possible)
+
+
 @dataclass
 class Problem:
     segments: Segments
@@ -141,7 +148,7 @@ class Problem:
         self.possible = (speed <= self.velocity_limit * (1 + 1e-9)) & (self.warp <= MAX_WARP)
         beat = np.where(self.warp <= MAX_WARP, 1.0 - self.warp / MAX_WARP, 0.0)
         self.alignment = self._alignment(beat > 0)
-        self.feasible = self._on_beat_where_possible()
+        self.feasible = _on_beat_where_possible(self.possible, self.alignment)
         # a clip whose moves miss the beats must lose C1, yet a penalty harsher than the root weakens
         # C1 against the other criteria (src/dance_planner/README.md: the exponents compared)
         beat = beat * (ALIGNMENT_FLOOR + (1.0 - ALIGNMENT_FLOOR) * self.alignment ** ALIGNMENT_EXPONENT)
@@ -163,11 +170,7 @@ class Problem:
         """``candidates`` are no longer possible for ``segment`` (the physics check's exclusions after a
         fall); the candidates of that segment follow."""
         self.possible[segment, candidates] = False
-        self.feasible[segment] = self._on_beat_where_possible()[segment]
-
-    def _on_beat_where_possible(self) -> np.ndarray:
-        on_beat = self.possible & (self.alignment >= MIN_ALIGNMENT)
-        return np.where(on_beat.any(axis=1, keepdims=True), on_beat, self.possible)
+        self.feasible[segment] = _on_beat_where_possible(self.possible[segment], self.alignment[segment])
 
     def _alignment(self, needed: np.ndarray) -> np.ndarray:
         """a of C1 where ``needed`` (elsewhere the tempo term is 0 anyway), once per clip, level and tempo."""
