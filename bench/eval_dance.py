@@ -6,14 +6,19 @@ chance level, the median offset, the hit rate) and against the beats we found (b
 clip's predicted alignment a as F + (1 - F) a^X, and a clip of a below M is no candidate where
 another reaches M (dance_planner.problem.ALIGNMENT_EXPONENT X, ALIGNMENT_FLOOR F, MIN_ALIGNMENT M);
 each term's difference from the first is given with a paired bootstrap 95 % interval over the
-songs. About 3 s a song and term here.
+songs. ``--clips`` dances another clip library; ``--baseline`` takes an earlier run's --json (of
+another library, say) and gives the first term's differences from that run's first term on the
+songs both danced, with the same interval. About 3 s a song and term here.
 
     .venv/bin/python bench/eval_dance.py --corpus corpus --part dev --every 13 --count 100 --alignment-term 0.5,0,0.3 --alignment-term 1,0.5,0
+    .venv/bin/python bench/eval_dance.py --corpus corpus --part dev --clips my_clips --json mine.json
+    .venv/bin/python bench/eval_dance.py --corpus corpus --part dev --baseline mine.json
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -28,7 +33,9 @@ from report import emit  # noqa: E402
 import dance_planner.problem as problem  # noqa: E402
 from dance.calibration import read_latency_offset  # noqa: E402
 from dance.experiment import corpus_songs, dance_once, reference_for  # noqa: E402
+from dance_nodes.parameters import CRITERIA  # noqa: E402
 from dance_planner.planner import BASELINES  # noqa: E402
+from motion_library.errors import ClipError  # noqa: E402
 from motion_library.library import MotionLibrary  # noqa: E402
 from music_analyzer.analysis import MusicAnalysis, analyze  # noqa: E402
 from music_analyzer.corpus.split import PARTS  # noqa: E402
@@ -76,20 +83,29 @@ def main() -> None:
     parser.add_argument("--alignment-term", type=_alignment_term, action="append", metavar="X[,F[,M]]",
                         help="C1's alignment term F + (1 - F) a^X and the least alignment M of a candidate (repeatable; "
                              f"default the planner's: {problem.ALIGNMENT_EXPONENT:g},{problem.ALIGNMENT_FLOOR:g},{problem.MIN_ALIGNMENT:g})")
+    parser.add_argument("--clips", action="append", metavar="FOLDER",
+                        help="the clip library: a folder of clip files or a section (composed, mocap); repeatable "
+                             "(default: the bundled composed clips)")
+    parser.add_argument("--baseline", type=Path, metavar="JSON", help="an earlier run's --json: the first term's differences from its first term")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
+    baseline = read_baseline(parser, args.baseline) if args.baseline else None
     if args.every < 1 or args.offset < 0 or args.count < 1:
         parser.error(f"--every >= 1, --offset >= 0, --count >= 1; got {args.every}, {args.offset}, {args.count}")
     terms = args.alignment_term or [(problem.ALIGNMENT_EXPONENT, problem.ALIGNMENT_FLOOR, problem.MIN_ALIGNMENT)]
     if len(set(terms)) != len(terms):
         parser.error("--alignment-term: each term once")
     try:
+        library = MotionLibrary(args.clips)
+    except ClipError as error:
+        parser.error(f"--clips: {error}")
+    try:
         songs = corpus_songs(args.corpus, 10**9, args.part)[args.offset::args.every][:args.count]
     except FileNotFoundError as error:
         parser.error(f"--corpus: {error}")
     if not songs:
         parser.error(f"--corpus {args.corpus} --part {args.part}: no song with beats at offset {args.offset}")
-    library, latency = MotionLibrary(), read_latency_offset()
+    latency = read_latency_offset()
     rows, started = [], time.perf_counter()
     for song in songs:
         analysis, reference = analyze(song), reference_for(song)
@@ -102,6 +118,7 @@ def main() -> None:
     labels = [_label(*t) for t in terms]
     values = {x: np.array([[r[x][m] for m in METRICS] for r in rows]) for x in labels}
     result: dict = {"benchmark": "dance_evaluation", "part": args.part, "method": args.method, "songs": len(rows),
+                    "clips": [str(f) for f in library.folders],
                     "latency_offset_s": latency, "seconds": round(time.perf_counter() - started, 1),
                     "mean": {x: dict(zip(METRICS, np.round(np.nanmean(values[x], axis=0), 3).tolist())) for x in labels},
                     "fell": {x: int(sum(r[x]["fell"] for r in rows)) for x in labels}, "difference": {}, "rows": rows}
@@ -114,7 +131,41 @@ def main() -> None:
         ups = int((difference[:, 0] > 0.05).sum())
         downs = int((difference[:, 0] < -0.05).sum())
         lines.append(f"| {x} - {labels[0]}, true bas | | {difference_text(*result['difference'][x]['true_bas'])} ({ups} up, {downs} down) | | | | | |")
+    if baseline is not None:
+        lines += against_baseline(rows, labels[0], baseline, result)
     emit(lines, result, args.json)
+
+
+def read_baseline(parser: argparse.ArgumentParser, path: Path) -> dict[str, dict]:
+    """An earlier run's first term, by song, or a parser error naming the file and what is wrong."""
+    try:
+        earlier = json.loads(path.read_text())
+        first = next(iter(earlier["mean"]))
+        return {row["song"]: row[first] for row in earlier["rows"]}
+    except (OSError, ValueError, KeyError, StopIteration, TypeError) as error:
+        parser.error(f"--baseline {path}: not the --json of bench/eval_dance.py ({type(error).__name__}: {error})")
+
+
+def against_baseline(rows: list[dict], label: str, baseline: dict[str, dict], result: dict) -> list[str]:
+    """The ``label`` term's differences from the baseline's on the songs both danced: the measures
+    and the plan's criteria, each with its paired interval (also into ``result``)."""
+    common = [r for r in rows if r["song"] in baseline]
+    if not common:
+        return ["no song of the baseline was danced here"]
+    names = [*METRICS, *(f"C {c}" for c in CRITERIA)]
+
+    def values(measured: dict) -> list[float]:
+        return [measured[m] for m in METRICS] + [measured["criteria"].get(c, np.nan) for c in CRITERIA]
+
+    difference = np.nan_to_num(np.array([values(r[label]) for r in common]) - np.array([values(baseline[r["song"]]) for r in common]))
+    result["against_baseline"] = {"songs": len(common), "difference": paired_differences(difference, names),
+                                  "fell": int(sum(r[label]["fell"] for r in common)) - int(sum(baseline[r["song"]]["fell"] for r in common))}
+    ups, downs = int((difference[:, 0] > 0.05).sum()), int((difference[:, 0] < -0.05).sum())
+    lines = [f"| {label} - the baseline's, {len(common)} songs | difference [95 % interval] |", "|---|---|"]
+    lines += [f"| {n} | {difference_text(*result['against_baseline']['difference'][n])} |" for n in names]
+    lines.append(f"| songs up / down by more than 0.05 true bas | {ups} / {downs} |")
+    lines.append(f"| falls, more than the baseline's | {result['against_baseline']['fell']} |")
+    return lines
 
 
 if __name__ == "__main__":

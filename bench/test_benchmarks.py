@@ -386,3 +386,28 @@ def test_the_dance_evaluation_refuses_a_bad_alignment_term_and_a_missing_corpus(
                              text=True, timeout=120)
     assert missing.returncode == 2 and f"--corpus: {tmp_path}/manifest.json: no corpus here" in missing.stderr, missing.stderr
     assert "Traceback" not in bad.stderr + missing.stderr
+
+
+def test_the_dance_evaluation_compares_a_run_with_an_earlier_one_song_by_song(tmp_path: Path) -> None:
+    sys.path.insert(0, str(BENCH))
+    import eval_dance
+
+    def row(song: str, true_bas: float, fell: bool = False) -> dict:
+        measured = {m: 0.5 for m in eval_dance.METRICS}
+        return {"song": song, "term": {**measured, "true_bas": true_bas, "fell": fell, "criteria": {c: 0.5 for c in eval_dance.CRITERIA}}}
+
+    baseline = {r["song"]: r["term"] for r in [row("a", 0.5), row("b", 0.6), row("gone", 0.9)]}
+    result: dict = {}
+    lines = eval_dance.against_baseline([row("a", 0.9), row("b", 0.6, fell=True), row("new", 0.1)], "term", baseline, result)
+    against = result["against_baseline"]
+    assert against["songs"] == 2, "only the songs both runs danced"
+    assert against["difference"]["true_bas"][0] == 0.2 and against["difference"]["C intensity"][0] == 0.0
+    assert against["fell"] == 1 and "| songs up / down by more than 0.05 true bas | 1 / 0 |" in lines
+    broken = tmp_path / "broken.json"
+    broken.write_text('{"mean": {}}')
+    bad = subprocess.run([sys.executable, str(BENCH / "eval_dance.py"), "--baseline", str(broken)], capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and f"--baseline {broken}: not the --json of bench/eval_dance.py" in bad.stderr, bad.stderr
+    nowhere = subprocess.run([sys.executable, str(BENCH / "eval_dance.py"), "--clips", str(tmp_path / "none")], capture_output=True,
+                             text=True, timeout=120)
+    assert nowhere.returncode == 2 and f"--clips: {tmp_path / 'none'}: clip library folder does not exist" in nowhere.stderr, nowhere.stderr
+    assert "Traceback" not in bad.stderr + nowhere.stderr

@@ -2,4 +2,4 @@
 # ros2 param describe /music_player <name> on a running graph). Set here only what you change.
 music_player:
   ros__parameters:
-    latency_offset: -0.0309     # s; written by dance calibrate
+    latency_offset: -0.0345     # s; written by dance calibrate

@@ -68,13 +68,19 @@ def test_perform_in_sim_writes_the_report(tmp_path: Path) -> None:
 
 
 def test_clips_lists_each_clips_predicted_alignment_beside_its_beats_on_beat(tmp_path: Path) -> None:
-    """twist_easy holds each pose for a whole beat: its motion arrives on the beats (every motion beat
-    on a beat) while the bas's speed minima fall mid-hold, between them (the planner's alignment)."""
+    """A clip that holds each pose for a whole beat has its motion arrive on the beats (every motion
+    beat on a beat) while the bas's speed minima fall mid-hold, between them (the planner's
+    alignment); a clip swinging between the same poses, turning on every beat, has both there."""
+    swing = {"l_shoulder_pitch": 1.0, "r_shoulder_pitch": 1.0}
+    for name, every in (("held", 2), ("swung", 1)):
+        keyframes = [{"beat": b, "pose": swing if (b // every) % 2 else {}} for b in range(9)]
+        clip = {"name": name, "beats": 8, "tempo_bpm": 90, "keyframes": keyframes}
+        (tmp_path / f"{name}.yaml").write_text(json.dumps(clip))
     out = tmp_path / "clips.json"
-    result = run("clips", "--json", str(out))
+    result = run("clips", "--clips", str(tmp_path), "--json", str(out))
     assert result.returncode == 0, result.stderr
     rows = {r["clip"]: r for r in json.loads(out.read_text())["clips"]}
-    assert rows["twist_easy"]["beat_agreement"] == 1.0 and rows["twist_easy"]["predicted_alignment"] < 0.1
-    assert rows["robot_bounce"]["predicted_alignment"] > 0.5
-    line = next(x for x in result.stdout.splitlines() if x.startswith("twist_easy "))
-    assert line.split()[-2:] == ["100%", f"{rows['twist_easy']['predicted_alignment']:.2f}"]
+    assert rows["held"]["beat_agreement"] == 1.0 and rows["held"]["predicted_alignment"] < 0.1
+    assert rows["swung"]["beat_agreement"] == 1.0 and rows["swung"]["predicted_alignment"] > 0.8
+    line = next(x for x in result.stdout.splitlines() if x.startswith("held "))
+    assert line.split()[-2:] == ["100%", f"{rows['held']['predicted_alignment']:.2f}"]

@@ -90,24 +90,44 @@ def test_beats_between_segments_hold_the_pose_rather_than_jump(library: MotionLi
     assert np.allclose(synthesis.positions[gap], clip.pose_at(16.0), atol=1e-6)
 
 
-def test_a_loud_fast_song_gets_clips_whose_moves_land_on_its_beats(library: MotionLibrary) -> None:
-    """At 139 BPM the loudest clips within 10 % warp (hammer_time, hips_bounce) move with their speed
-    minima between the beats, where the eye and the bas see no beat: they are no candidates while
-    other clips land on the beats, and the plan takes those, however loud the music."""
+def test_a_clip_whose_moves_miss_the_beats_is_no_candidate(library: MotionLibrary, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A clip that turns halfway between its beats has its speed minima there, where the eye and
+    the bas see no beat: it is no candidate while other clips land on the beats, even where its
+    intensity is the music's and intensity weighs ten times the rest; without the rule it is planned."""
+    import dance_planner.problem
     from dance_planner.planner import candidates_of, solve
-    from dance_planner.problem import Problem, Segments, check_weights
+    from dance_planner.problem import MIN_ALIGNMENT, Problem, Segments, check_weights
+    from motion_library.clip import clip_from_dict
+    from motion_library.library import analyse
+    from music_analyzer.features import min_max_scale
 
+    def crouch(depth: float) -> dict[str, float]:
+        return {f"{side}_{joint}": rest + k * depth for side in "lr"
+                for joint, rest, k in (("hip_pitch", 0.35, 1), ("knee", 0.7, 2), ("ankle_pitch", 0.35, 1))}
+
+    up = {"l_shoulder_pitch": 1.2, "r_shoulder_pitch": 1.2, "l_elbow": 0.5, "r_elbow": 0.5, **crouch(0.0)}
+    down = {"l_shoulder_pitch": 0.4, "r_shoulder_pitch": 0.4, "l_elbow": 1.0, "r_elbow": 1.0, **crouch(0.25)}
+    middle = {n: (up[n] + down[n]) / 2 for n in up}
+    turns = [{"beat": b + 0.5, "pose": up if b % 2 else down} for b in range(16)]
+    keyframes = [{"beat": 0, "pose": middle}, *turns, {"beat": 16, "pose": middle}]
+    raw = {"name": "off_beat_pump", "beats": 16, "tempo_bpm": 139, "keyframes": keyframes}
+    entries = [analyse(clip_from_dict(raw, library.robot.joints), library.kinematics), *library.entries]
+    candidates = candidates_of(entries, library.kinematics)
+    loudness = float(min_max_scale(candidates.features[:, 0])[0])
     segments = Segments(tempo_bpm=np.full(6, 139.0), labels="ABABAB", clusters=np.array([0, 1] * 3),
-                        intensity=np.array([1.0, 0.9] * 3), centroids=np.array([[0.0], [1.0]]))
-    problem = Problem(segments, candidates_of(library.entries, library.kinematics), check_weights({}),
-                      float(library.robot.joints.velocity_limit.min()))
-    keys = [e.key for e in library.entries]
-    for loud in ("hammer_time", "hips_bounce"):
-        assert problem.possible[0, keys.index(loud)] and problem.alignment[0, keys.index(loud)] < 0.2
-        assert not problem.feasible[0, keys.index(loud)]
-    chosen = solve(problem).assignment
+                        intensity=np.full(6, loudness), centroids=np.array([[0.0], [1.0]]))
+
+    def plan() -> tuple[Problem, np.ndarray]:
+        problem = Problem(segments, candidates, check_weights({"intensity": 10.0}), float(library.robot.joints.velocity_limit.min()))
+        return problem, solve(problem).assignment
+
+    problem, chosen = plan()
+    assert problem.possible[:, 0].all() and problem.alignment[0, 0] < 0.1
+    assert not problem.feasible[:, 0].any()
     alignment = problem.alignment[np.arange(6), chosen]
-    assert alignment.min() >= 0.4, [(keys[k], round(a, 2)) for k, a in zip(chosen, alignment)]
+    assert 0 not in chosen and alignment.min() >= MIN_ALIGNMENT, [(entries[k].key, round(a, 2)) for k, a in zip(chosen, alignment)]
+    monkeypatch.setattr(dance_planner.problem, "MIN_ALIGNMENT", 0.0)
+    assert 0 in plan()[1], "without the rule the off-beat clip fits the music best"
 
 
 @pytest.mark.parametrize("baseline", [None, "beat-intensity", "random", "lowest"])

@@ -5,6 +5,7 @@ files are the library (hand-editable, read by everything else); this module is h
 composed. A phrase is 16 beats, two eight-counts: the second eight-count varies the first.
 Legs keep both feet flat: a knee bounce flexes hip, knee and ankle together (torso stays
 upright), a sway rolls hips and ankles as a parallelogram, a twist turns both hip yaws.
+Every count is a stop (``STOP``): the body's speed minima, its motion beats, are on the counts.
 """
 
 from __future__ import annotations
@@ -44,7 +45,14 @@ def arms(l_pitch: float, l_roll: float, l_elbow: float, r_pitch: float, r_roll: 
 
 
 def alternate(every: float, first: Pose, second: Pose) -> Pattern:
-    return lambda b: first if int(b // every) % 2 == 0 else second
+    """``first`` on beat 0, ``second`` on beat ``every``, back by ``2 every``: moving all the way,
+    turning on those beats (the counts between are on the way). A pose held for beats and left in
+    the last one would put the motion's speed minimum (its motion beat) mid-hold, half a beat off
+    the music's."""
+    def pose(b: float) -> Pose:
+        toward = 1.0 - abs((b / every) % 2.0 - 1.0)  # 0 on first's beats, 1 on second's
+        return {n: (1.0 - toward) * first[n] + toward * second[n] for n in first}
+    return pose
 
 
 def beat_parity(b: float) -> int:
@@ -148,6 +156,7 @@ PHRASES: dict[str, tuple[str, str, str, str, float, bool, list[str]]] = {
 }
 
 HALF_BEAT_LEGS = {"bounce"}
+STOP = 0.125  # of a step: the pose of each count is held this long either side of it, a stop on the count
 SPEED_MARGIN = 1.15  # keep the native-tempo speed this far under the limit: room for a 10 % warp
 GROUPS = {"head": ("head_",), "arms": ("l_shoulder", "l_elbow", "r_shoulder", "r_elbow"), "legs": ("l_hip", "l_knee", "l_ankle", "r_hip", "r_knee", "r_ankle")}
 
@@ -171,11 +180,19 @@ def limit_speed(beats: np.ndarray, poses: dict[str, np.ndarray], tempo: float, v
             poses[name] = mean[k] + factor * (values[:, k] - mean[k])
 
 
+def stops(counts: np.ndarray, step: float) -> np.ndarray:
+    """The keyframe beats: each count held from STOP steps before it to STOP steps after (the
+    first and last from the clip's ends)."""
+    held = np.stack([counts - STOP * step, counts + STOP * step], axis=1).ravel()
+    return np.unique(np.clip(held, 0.0, counts[-1]))
+
+
 def compose(name: str) -> dict:
     first, second, leg, head, tempo, mirrorable, tags = PHRASES[name]
     step = 0.5 if leg in HALF_BEAT_LEGS else 1.0
-    beats = np.arange(0.0, 16.0 + 1e-9, step)
-    raw = [{**(ARMS[first] if b < 8 else ARMS[second])(b), **LEGS[leg](b), **HEAD[head](b)} for b in beats]
+    beats = stops(np.arange(0.0, 16.0 + 1e-9, step), step)
+    counts = np.round(beats / step) * step  # each keyframe holds the pose of its count
+    raw = [{**(ARMS[first] if c < 8 else ARMS[second])(c), **LEGS[leg](c), **HEAD[head](c)} for c in counts]
     poses = {n: np.array([p[n] for p in raw]) for n in raw[0]}
     joints = load_robot().joints
     limit_speed(beats, poses, tempo, float(joints.velocity_limit.min()))

@@ -86,7 +86,9 @@ def speed_minima(points: np.ndarray, rate_hz: float = BAS_FPS, smoothing_frames:
 def minima_of_speed(speed: np.ndarray, smoothing_frames: float, min_prominence: float = 0.0) -> np.ndarray:
     """speed_minima of a speed series, ``speed[i]`` the speed between frames i and i + 1."""
     smooth = scipy.ndimage.gaussian_filter1d(speed, smoothing_frames)
-    minima = scipy.signal.argrelextrema(smooth, np.less)[0]
+    # find_peaks, not argrelextrema's strict test: a minimum exactly between two frames (a motion
+    # symmetric about a beat) is two equal speeds, and it is a motion beat
+    minima = scipy.signal.find_peaks(-smooth)[0]
     minima = minima[(minima > 0) & (minima < smooth.size - 1)]
     if min_prominence > 0 and minima.size:
         span = float(smooth.max() - smooth.min())

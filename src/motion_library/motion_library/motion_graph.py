@@ -7,7 +7,8 @@ b's first (``transition_cost``: the joint-space distance of the poses, in rad, p
 velocities, in rad per beat, times ``VELOCITY_WEIGHT``) and their native tempi are within 10 %
 of each other (so a composition has one tempo). A clip's own next piece is always an edge. A
 composition strings ``pieces_per_clip`` pieces along edges; at each junction the two poses are
-averaged into one keyframe, and the curve through the keyframes is PCHIP like any clip's: so a
+averaged into one keyframe (the keyframes on either side that hold a pose into the junction, a
+stop on its count, hold the average), and the curve through the keyframes is PCHIP like any clip's: so a
 composed clip is continuous in position and velocity, and its beats stay on keyframes. Walks are
 seeded and deterministic; each takes, at every step, one of the ``branching`` cheapest edges
 that leave its clip, so compositions mix clips rather than replay one.
@@ -52,6 +53,15 @@ class Piece:
         inside = self.clip.keyframe_beats[(self.clip.keyframe_beats > self.start_beat) & (self.clip.keyframe_beats < end)]
         beats = np.concatenate([[self.start_beat], inside, [end]])
         return beats - self.start_beat, self.clip.pose_at(beats)
+
+
+def _hold(poses: np.ndarray, pose: np.ndarray) -> None:
+    """Set ``poses[0]`` and the poses after it that hold it (equal to it) to ``pose``, in place."""
+    held = poses[0].copy()
+    for row in poses:
+        if not np.allclose(row, held, atol=1e-9):
+            break
+        row[:] = pose
 
 
 def cut(clip: Clip, beats_per_piece: int = 4) -> list[Piece]:
@@ -114,8 +124,10 @@ class MotionGraph:
         offset = 0
         for k, piece in enumerate(pieces):
             local_beats, local_poses = piece.keyframes()
-            if k > 0:  # the junction: one keyframe, the mean of both poses
-                poses[-1][-1] = 0.5 * (poses[-1][-1] + local_poses[0])
+            if k > 0:  # the junction: one keyframe, the mean of both poses, and a stop on it stays one
+                mean = 0.5 * (poses[-1][-1] + local_poses[0])
+                _hold(poses[-1][::-1], mean)
+                _hold(local_poses, mean)
                 local_beats, local_poses = local_beats[1:], local_poses[1:]
             beats.append(local_beats + offset)
             poses.append(local_poses.copy())

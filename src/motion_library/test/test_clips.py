@@ -90,6 +90,19 @@ def test_default_library_spread_and_cache(tmp_path: Path) -> None:
     assert library.reload() is False, "nothing changed: features come from the cache"
 
 
+def test_the_bundled_clips_move_on_their_beats() -> None:
+    """Played at its own tempo, every bundled clip has a speed minimum (a motion beat) at every
+    beat, the slow and wide ones (sways, squats, reaches) as much as the quick ones: each count is
+    a stop. The planner bars clips that miss the beats (a predicted bas under 0.3) where others fit."""
+    from motion_library.features import predicted_alignment
+
+    entries = MotionLibrary().entries
+    alignment = {e.key: predicted_alignment(e.speed_profile, 60.0 / e.clip.tempo_bpm) for e in entries}
+    assert min(alignment.values()) >= 0.8, sorted((round(a, 2), k) for k, a in alignment.items())[:5]
+    wide = max(entries, key=lambda e: e.features.span)
+    assert "squat" in wide.clip.tags and alignment[wide.key] >= 0.9
+
+
 def test_an_edited_clip_file_invalidates_the_cache(tmp_path: Path) -> None:
     path = tmp_path / "test_clip.yaml"
     path.write_text(yaml.safe_dump(clip()))

@@ -65,3 +65,19 @@ def test_predicted_alignment_of_stops_on_and_between_the_beats_and_of_a_fast_hal
     assert predicted_alignment(bounce, 60 / 60) > 0.9
     assert predicted_alignment(bounce, 60 / 136) < predicted_alignment(bounce, 60 / 60) - 0.3
     assert predicted_alignment(np.abs(np.sin(np.pi * beat)), 0.5, beats_per_music_beat=2.0) > 0.95, "half time: every other beat"
+
+
+def test_a_turn_on_a_frame_is_a_motion_beat() -> None:
+    """A point that turns exactly on a frame moves as far in the step before as in the step after:
+    the two equal speeds are one minimum, on that frame (so a clip symmetric about its beats
+    predicts, and scores, its beats)."""
+    from motion_library.features import PROFILE_FRAMES_PER_BEAT, predicted_alignment, speed_minima, speed_profile
+
+    frames = np.arange(8 * 60 + 1)
+    points = np.zeros((frames.size, 1, 3))
+    points[:, 0, 0] = np.cos(np.pi * frames / 60)  # turns every 60 frames
+    assert np.allclose(speed_minima(points, rate_hz=60.0), np.arange(60, 8 * 60, 60), atol=1e-6)
+    beat = np.arange(16 * PROFILE_FRAMES_PER_BEAT + 1) / PROFILE_FRAMES_PER_BEAT
+    fine = np.zeros((beat.size, 1, 3))
+    fine[:, 0, 0] = np.cos(np.pi * beat)
+    assert predicted_alignment(speed_profile(fine), 0.5) > 0.95

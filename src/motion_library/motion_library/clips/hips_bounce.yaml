@@ -9,98 +9,197 @@ keyframes:
 - beat: 0
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 0.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 1
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 1.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 2
+- beat: 0.0625
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 2.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 0.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 3
+- beat: 0.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 0.9375
   pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 3.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 1.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 4
+- beat: 1.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 1.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 1.9375
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 4.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 5.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 6
+- beat: 2.0625
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 6.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 2.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 7
+- beat: 2.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 2.9375
   pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 7.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 3.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 8
+- beat: 3.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 3.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 3.9375
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 8.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 9
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 9.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 10
+- beat: 4.0625
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 10.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 4.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 11
+- beat: 4.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 4.9375
   pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 11.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 5.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 12
+- beat: 5.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 5.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 5.9375
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 12.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 13
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 13.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 14
+- beat: 6.0625
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 14.5
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 6.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 15
+- beat: 6.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 6.9375
   pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
-- beat: 15.5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+- beat: 7.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 7.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 7.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 7.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 8.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 8.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 8.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 8.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 9.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 9.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 9.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 9.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 10.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 10.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 10.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 10.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 11.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 11.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 11.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 11.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 12.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 12.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 12.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 12.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 13.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 13.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 13.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 13.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 14.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 14.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 14.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 14.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 15.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 15.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 15.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.9, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.37, r_elbow: 1.9, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
+- beat: 15.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,
     r_shoulder_pitch: -0.2, r_shoulder_roll: -0.9}
 - beat: 16
   pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.9, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: -0.2, l_shoulder_roll: 0.9, r_ankle_pitch: 0.51, r_elbow: 1.9, r_hip_pitch: 0.51, r_knee: 1.02,

@@ -8,67 +8,133 @@ mirrorable: false
 keyframes:
 - beat: 0
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 0.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 1
+- beat: 0.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 1.5
+- beat: 0.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 2
+- beat: 0.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 0.9375
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 2.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 3
+- beat: 1.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 3.5
+- beat: 1.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 4
+- beat: 1.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 1.9375
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 4.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 5
+- beat: 2.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 5.5
+- beat: 2.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 6
+- beat: 2.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 2.9375
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 6.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 7
+- beat: 3.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 7.5
+- beat: 3.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 8
+- beat: 3.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 3.9375
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 8.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 9
+- beat: 4.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 9.5
+- beat: 4.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 10
+- beat: 4.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 4.9375
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 10.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 11
+- beat: 5.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 11.5
+- beat: 5.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 12
+- beat: 5.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 5.9375
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 12.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 13
+- beat: 6.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 13.5
+- beat: 6.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 14
+- beat: 6.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 6.9375
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 14.5
-  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
-- beat: 15
+- beat: 7.0625
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
-- beat: 15.5
+- beat: 7.4375
   pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 7.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 7.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 8.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 8.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 8.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 8.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 9.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 9.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 9.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 9.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 10.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 10.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 10.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 10.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 11.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 11.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 11.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 11.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 12.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 12.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 12.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 12.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 13.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 13.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 13.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 13.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 14.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 14.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 14.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 14.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 15.0625
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
+- beat: 15.4375
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 15.5625
+  pose: {l_ankle_pitch: 0.37, l_hip_pitch: 0.37, l_knee: 0.74, r_ankle_pitch: 0.37, r_hip_pitch: 0.37, r_knee: 0.74}
+- beat: 15.9375
+  pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}
 - beat: 16
   pose: {l_ankle_pitch: 0.51, l_hip_pitch: 0.51, l_knee: 1.02, r_ankle_pitch: 0.51, r_hip_pitch: 0.51, r_knee: 1.02}

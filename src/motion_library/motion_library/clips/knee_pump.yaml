@@ -7,101 +7,200 @@ tags: [legs, bounce, arms]
 mirrorable: false
 keyframes:
 - beat: 0
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 0.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 1
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 1.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 2
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 2.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 3
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 3.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 4
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 4.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 5.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 6
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 6.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.388, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.388}
-- beat: 7
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.458, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.458, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 7.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.458, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.599, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.458, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.599, r_shoulder_roll: -0.268}
-- beat: 8
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.578, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.578, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 8.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.578, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.578, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 9
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.247, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.247, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
-- beat: 9.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.247, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.247, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
-- beat: 10
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.578, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.578, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 10.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.578, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.578, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 11
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.247, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.247, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
-- beat: 11.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.247, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.247, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
-- beat: 12
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.578, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.578, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 12.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.578, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.578, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 13
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.247, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.247, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
-- beat: 13.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.247, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.247, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
-- beat: 14
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.578, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.578, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 14.5
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.37, l_elbow: 1.578, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.578, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
-- beat: 15
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.51, l_elbow: 1.247, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.247, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
-- beat: 15.5
-  pose: {head_tilt: 0.095, l_ankle_pitch: 0.37, l_elbow: 1.247, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.689, l_shoulder_roll: 0.268, r_ankle_pitch: 0.37, r_elbow: 1.247, r_hip_pitch: 0.37,
-    r_knee: 0.74, r_shoulder_pitch: 0.689, r_shoulder_roll: -0.268}
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 0.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 0.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 0.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 0.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 1.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 1.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 1.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 1.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 2.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 2.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 2.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 2.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 3.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 3.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 3.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 3.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 4.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 4.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 4.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 4.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 5.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 5.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 5.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 5.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 6.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.365, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.365}
+- beat: 6.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 6.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 6.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 7.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.453, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.453, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.275}
+- beat: 7.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 7.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.453, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.631, l_shoulder_roll: 0.32, r_ankle_pitch: 0.37, r_elbow: 1.453, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.631, r_shoulder_roll: -0.32}
+- beat: 7.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 8.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 8.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 8.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 8.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 9.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 9.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 9.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 9.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 10.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 10.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 10.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 10.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 11.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 11.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 11.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 11.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 12.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 12.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 12.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 12.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 13.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 13.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 13.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 13.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 14.0625
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
+- beat: 14.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 14.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 14.9375
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 15.0625
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.51, l_elbow: 1.295, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.699, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.295, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.699, r_shoulder_roll: -0.275}
+- beat: 15.4375
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 15.5625
+  pose: {head_tilt: -0.1, l_ankle_pitch: 0.37, l_elbow: 1.419, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 0.811, l_shoulder_roll: 0.275, r_ankle_pitch: 0.37, r_elbow: 1.419, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 0.811, r_shoulder_roll: -0.275}
+- beat: 15.9375
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}
 - beat: 16
-  pose: {head_tilt: -0.295, l_ankle_pitch: 0.51, l_elbow: 1.578, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.989, l_shoulder_roll: 0.268, r_ankle_pitch: 0.51, r_elbow: 1.578, r_hip_pitch: 0.51,
-    r_knee: 1.02, r_shoulder_pitch: 0.989, r_shoulder_roll: -0.268}
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.51, l_elbow: 1.543, l_hip_pitch: 0.51, l_knee: 1.02, l_shoulder_pitch: 0.924, l_shoulder_roll: 0.275, r_ankle_pitch: 0.51, r_elbow: 1.543, r_hip_pitch: 0.51, r_knee: 1.02,
+    r_shoulder_pitch: 0.924, r_shoulder_roll: -0.275}

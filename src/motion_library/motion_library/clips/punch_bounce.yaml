@@ -7,53 +7,104 @@ tags: [arms, punch, bounce]
 mirrorable: false
 keyframes:
 - beat: 0
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.631, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.389, l_shoulder_roll: 0.152, r_ankle_pitch: 0.55, r_elbow: 1.273, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 0.947, r_shoulder_roll: -0.155}
-- beat: 1
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.201, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.03, l_shoulder_roll: 0.152, r_ankle_pitch: 0.37, r_elbow: 0.702, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.305, r_shoulder_roll: -0.155}
-- beat: 2
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.631, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.389, l_shoulder_roll: 0.152, r_ankle_pitch: 0.55, r_elbow: 1.273, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 0.947, r_shoulder_roll: -0.155}
-- beat: 3
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.201, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.03, l_shoulder_roll: 0.152, r_ankle_pitch: 0.37, r_elbow: 0.702, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.305, r_shoulder_roll: -0.155}
-- beat: 4
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.631, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.389, l_shoulder_roll: 0.152, r_ankle_pitch: 0.55, r_elbow: 1.273, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 0.947, r_shoulder_roll: -0.155}
-- beat: 5
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.201, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.03, l_shoulder_roll: 0.152, r_ankle_pitch: 0.37, r_elbow: 0.702, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.305, r_shoulder_roll: -0.155}
-- beat: 6
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.631, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.389, l_shoulder_roll: 0.152, r_ankle_pitch: 0.55, r_elbow: 1.273, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 0.947, r_shoulder_roll: -0.155}
-- beat: 7
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.201, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.03, l_shoulder_roll: 0.152, r_ankle_pitch: 0.37, r_elbow: 0.702, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.305, r_shoulder_roll: -0.155}
-- beat: 8
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.647, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.796, l_shoulder_roll: 0.184, r_ankle_pitch: 0.55, r_elbow: 1.305, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 1.028, r_shoulder_roll: -0.221}
-- beat: 9
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.234, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.111, l_shoulder_roll: 0.217, r_ankle_pitch: 0.37, r_elbow: 0.718, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.713, r_shoulder_roll: -0.188}
-- beat: 10
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.647, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.796, l_shoulder_roll: 0.184, r_ankle_pitch: 0.55, r_elbow: 1.305, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 1.028, r_shoulder_roll: -0.221}
-- beat: 11
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.234, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.111, l_shoulder_roll: 0.217, r_ankle_pitch: 0.37, r_elbow: 0.718, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.713, r_shoulder_roll: -0.188}
-- beat: 12
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.647, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.796, l_shoulder_roll: 0.184, r_ankle_pitch: 0.55, r_elbow: 1.305, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 1.028, r_shoulder_roll: -0.221}
-- beat: 13
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.234, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.111, l_shoulder_roll: 0.217, r_ankle_pitch: 0.37, r_elbow: 0.718, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.713, r_shoulder_roll: -0.188}
-- beat: 14
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.647, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.796, l_shoulder_roll: 0.184, r_ankle_pitch: 0.55, r_elbow: 1.305, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 1.028, r_shoulder_roll: -0.221}
-- beat: 15
-  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.234, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.111, l_shoulder_roll: 0.217, r_ankle_pitch: 0.37, r_elbow: 0.718, r_hip_pitch: 0.37, r_knee: 0.74,
-    r_shoulder_pitch: 1.713, r_shoulder_roll: -0.188}
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 0.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 0.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 1.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 1.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 2.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 2.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 3.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 3.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 4.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 4.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 5.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 5.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 6.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.661, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.385, l_shoulder_roll: 0.154, r_ankle_pitch: 0.55, r_elbow: 1.246, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 0.977, r_shoulder_roll: -0.158}
+- beat: 6.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 7.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.171, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.065, l_shoulder_roll: 0.154, r_ankle_pitch: 0.37, r_elbow: 0.736, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.298, r_shoulder_roll: -0.158}
+- beat: 7.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 8.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 8.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 9.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 9.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 10.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 10.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 11.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 11.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 12.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 12.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 13.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 13.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 14.125
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
+- beat: 14.875
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 15.125
+  pose: {head_tilt: 0.1, l_ankle_pitch: 0.37, l_elbow: 1.2, l_hip_pitch: 0.37, l_knee: 0.74, l_shoulder_pitch: 1.138, l_shoulder_roll: 0.212, r_ankle_pitch: 0.37, r_elbow: 0.75, r_hip_pitch: 0.37, r_knee: 0.74,
+    r_shoulder_pitch: 1.662, r_shoulder_roll: -0.187}
+- beat: 15.875
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}
 - beat: 16
-  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.647, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.796, l_shoulder_roll: 0.184, r_ankle_pitch: 0.55, r_elbow: 1.305, r_hip_pitch: 0.55, r_knee: 1.1,
-    r_shoulder_pitch: 1.028, r_shoulder_roll: -0.221}
+  pose: {head_tilt: -0.3, l_ankle_pitch: 0.55, l_elbow: 0.675, l_hip_pitch: 0.55, l_knee: 1.1, l_shoulder_pitch: 1.75, l_shoulder_roll: 0.183, r_ankle_pitch: 0.55, r_elbow: 1.275, r_hip_pitch: 0.55, r_knee: 1.1,
+    r_shoulder_pitch: 1.05, r_shoulder_roll: -0.217}

@@ -7,53 +7,70 @@ tags: [arms, reach, sway]
 mirrorable: false
 keyframes:
 - beat: 0
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 1
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 2
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
-- beat: 3
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
-- beat: 4
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 5
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 6
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
-- beat: 7
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
-- beat: 8
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 9
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 10
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
-- beat: 11
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
-- beat: 12
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 13
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
-- beat: 14
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
-- beat: 15
-  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.104, l_hip_roll: -0.12, l_shoulder_pitch: 0.026, l_shoulder_roll: 0.322, r_ankle_roll: 0.12, r_elbow: 0.196, r_hip_roll: -0.12, r_shoulder_pitch: 0.274,
-    r_shoulder_roll: -1.478}
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 0.125
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 0.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 1.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 1.875
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 2.125
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 2.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 3.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 3.875
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 4.125
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 4.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 5.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 5.875
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 6.125
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 6.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 7.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 7.875
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 8.125
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 8.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 9.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 9.875
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 10.125
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 10.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 11.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 11.875
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 12.125
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
+- beat: 12.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 13.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 13.875
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 14.125
+  pose: {head_pan: -0.5, l_ankle_roll: 0.12, l_elbow: 1.2, l_hip_roll: -0.12, l_shoulder_roll: 0.2, r_ankle_roll: 0.12, r_elbow: 0.1, r_hip_roll: -0.12, r_shoulder_pitch: 0.3, r_shoulder_roll: -1.6}
+- beat: 14.875
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 15.125
+  pose: {l_elbow: 0.65, l_shoulder_pitch: 0.15, l_shoulder_roll: 0.9, r_elbow: 0.65, r_shoulder_pitch: 0.15, r_shoulder_roll: -0.9}
+- beat: 15.875
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}
 - beat: 16
-  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.186, l_hip_roll: 0.12, l_shoulder_pitch: 0.277, l_shoulder_roll: 1.491, r_ankle_roll: -0.12, r_elbow: 1.114, r_hip_roll: 0.12, r_shoulder_pitch: 0.023,
-    r_shoulder_roll: -0.309}
+  pose: {head_pan: 0.5, l_ankle_roll: -0.12, l_elbow: 0.1, l_hip_roll: 0.12, l_shoulder_pitch: 0.3, l_shoulder_roll: 1.6, r_ankle_roll: -0.12, r_elbow: 1.2, r_hip_roll: 0.12, r_shoulder_roll: -0.2}

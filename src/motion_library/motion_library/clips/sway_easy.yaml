@@ -7,36 +7,70 @@ tags: [legs, sway]
 mirrorable: true
 keyframes:
 - beat: 0
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.454, l_hip_roll: 0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 1
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.454, l_hip_roll: 0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 2
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.454, l_hip_roll: -0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: 0.12, r_hip_roll: -0.12}
-- beat: 3
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.454, l_hip_roll: -0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: 0.12, r_hip_roll: -0.12}
-- beat: 4
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.454, l_hip_roll: 0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 5
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.454, l_hip_roll: 0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 6
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.454, l_hip_roll: -0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: 0.12, r_hip_roll: -0.12}
-- beat: 7
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.454, l_hip_roll: -0.12, l_shoulder_pitch: 0.089, l_shoulder_roll: 0.261, r_ankle_roll: 0.12, r_hip_roll: -0.12}
-- beat: 8
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.34, l_hip_roll: 0.12, l_shoulder_pitch: 0.944, l_shoulder_roll: 0.29, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 9
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.34, l_hip_roll: 0.12, l_shoulder_pitch: 0.944, l_shoulder_roll: 0.29, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 10
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.34, l_hip_roll: -0.12, l_shoulder_pitch: -0.482, l_shoulder_roll: 0.29, r_ankle_roll: 0.12, r_hip_roll: -0.12}
-- beat: 11
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.34, l_hip_roll: -0.12, l_shoulder_pitch: -0.482, l_shoulder_roll: 0.29, r_ankle_roll: 0.12, r_hip_roll: -0.12}
-- beat: 12
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.34, l_hip_roll: 0.12, l_shoulder_pitch: 0.944, l_shoulder_roll: 0.29, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 13
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.34, l_hip_roll: 0.12, l_shoulder_pitch: 0.944, l_shoulder_roll: 0.29, r_ankle_roll: -0.12, r_hip_roll: 0.12}
-- beat: 14
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.34, l_hip_roll: -0.12, l_shoulder_pitch: -0.482, l_shoulder_roll: 0.29, r_ankle_roll: 0.12, r_hip_roll: -0.12}
-- beat: 15
-  pose: {l_ankle_roll: 0.12, l_elbow: 0.34, l_hip_roll: -0.12, l_shoulder_pitch: -0.482, l_shoulder_roll: 0.29, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.47, l_hip_roll: 0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 0.125
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.47, l_hip_roll: 0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 0.875
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 1.125
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 1.875
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.47, l_hip_roll: -0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 2.125
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.47, l_hip_roll: -0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 2.875
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 3.125
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 3.875
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.47, l_hip_roll: 0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 4.125
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.47, l_hip_roll: 0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 4.875
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 5.125
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 5.875
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.47, l_hip_roll: -0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 6.125
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.47, l_hip_roll: -0.12, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 6.875
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 7.125
+  pose: {l_elbow: 0.47, l_shoulder_pitch: 0.059, l_shoulder_roll: 0.258}
+- beat: 7.875
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.327, l_hip_roll: 0.12, l_shoulder_pitch: 1.128, l_shoulder_roll: 0.293, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 8.125
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.327, l_hip_roll: 0.12, l_shoulder_pitch: 1.128, l_shoulder_roll: 0.293, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 8.875
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 9.125
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 9.875
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.327, l_hip_roll: -0.12, l_shoulder_pitch: -0.653, l_shoulder_roll: 0.293, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 10.125
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.327, l_hip_roll: -0.12, l_shoulder_pitch: -0.653, l_shoulder_roll: 0.293, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 10.875
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 11.125
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 11.875
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.327, l_hip_roll: 0.12, l_shoulder_pitch: 1.128, l_shoulder_roll: 0.293, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 12.125
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.327, l_hip_roll: 0.12, l_shoulder_pitch: 1.128, l_shoulder_roll: 0.293, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+- beat: 12.875
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 13.125
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 13.875
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.327, l_hip_roll: -0.12, l_shoulder_pitch: -0.653, l_shoulder_roll: 0.293, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 14.125
+  pose: {l_ankle_roll: 0.12, l_elbow: 0.327, l_hip_roll: -0.12, l_shoulder_pitch: -0.653, l_shoulder_roll: 0.293, r_ankle_roll: 0.12, r_hip_roll: -0.12}
+- beat: 14.875
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 15.125
+  pose: {l_elbow: 0.327, l_shoulder_pitch: 0.237, l_shoulder_roll: 0.293}
+- beat: 15.875
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.327, l_hip_roll: 0.12, l_shoulder_pitch: 1.128, l_shoulder_roll: 0.293, r_ankle_roll: -0.12, r_hip_roll: 0.12}
 - beat: 16
-  pose: {l_ankle_roll: -0.12, l_elbow: 0.34, l_hip_roll: 0.12, l_shoulder_pitch: 0.944, l_shoulder_roll: 0.29, r_ankle_roll: -0.12, r_hip_roll: 0.12}
+  pose: {l_ankle_roll: -0.12, l_elbow: 0.327, l_hip_roll: 0.12, l_shoulder_pitch: 1.128, l_shoulder_roll: 0.293, r_ankle_roll: -0.12, r_hip_roll: 0.12}

@@ -7,45 +7,100 @@ tags: [arms, swim, squat]
 mirrorable: false
 keyframes:
 - beat: 0
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 0.037,
+  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: -0.283,
     r_shoulder_roll: -0.3}
-- beat: 1
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 0.037,
+- beat: 0.125
+  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: -0.283,
     r_shoulder_roll: -0.3}
-- beat: 2
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 1.396,
+- beat: 0.875
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
     r_shoulder_roll: -0.3}
-- beat: 3
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 1.396,
+- beat: 1.125
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
     r_shoulder_roll: -0.3}
-- beat: 4
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 0.037, r_shoulder_roll: -0.3}
-- beat: 5
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 0.037, r_shoulder_roll: -0.3}
-- beat: 6
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 1.396, r_shoulder_roll: -0.3}
-- beat: 7
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 1.396, r_shoulder_roll: -0.3}
-- beat: 8
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 0.037,
+- beat: 1.875
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
     r_shoulder_roll: -0.3}
-- beat: 9
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 0.037,
+- beat: 2.125
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
     r_shoulder_roll: -0.3}
-- beat: 10
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 1.396,
+- beat: 2.875
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
     r_shoulder_roll: -0.3}
-- beat: 11
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 1.396,
+- beat: 3.125
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
     r_shoulder_roll: -0.3}
-- beat: 12
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 0.037, r_shoulder_roll: -0.3}
-- beat: 13
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 0.037, r_shoulder_roll: -0.3}
-- beat: 14
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 1.396, r_shoulder_roll: -0.3}
-- beat: 15
-  pose: {l_elbow: 0.3, l_shoulder_pitch: 0.104, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: 1.396, r_shoulder_roll: -0.3}
+- beat: 3.875
+  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: -0.283, r_shoulder_roll: -0.3}
+- beat: 4.125
+  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: -0.283, r_shoulder_roll: -0.3}
+- beat: 4.875
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 5.125
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 5.875
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
+    r_shoulder_roll: -0.3}
+- beat: 6.125
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
+    r_shoulder_roll: -0.3}
+- beat: 6.875
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 7.125
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 7.875
+  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: -0.283,
+    r_shoulder_roll: -0.3}
+- beat: 8.125
+  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: -0.283,
+    r_shoulder_roll: -0.3}
+- beat: 8.875
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 9.125
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 9.875
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
+    r_shoulder_roll: -0.3}
+- beat: 10.125
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
+    r_shoulder_roll: -0.3}
+- beat: 10.875
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 11.125
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 11.875
+  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: -0.283, r_shoulder_roll: -0.3}
+- beat: 12.125
+  pose: {l_elbow: 0.3, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_elbow: 0.3, r_shoulder_pitch: -0.283, r_shoulder_roll: -0.3}
+- beat: 12.875
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 13.125
+  pose: {l_ankle_pitch: 0.437, l_elbow: 0.3, l_hip_pitch: 0.437, l_knee: 0.875, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.437, r_elbow: 0.3, r_hip_pitch: 0.437, r_knee: 0.875, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 13.875
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
+    r_shoulder_roll: -0.3}
+- beat: 14.125
+  pose: {l_ankle_pitch: 0.525, l_elbow: 0.3, l_hip_pitch: 0.525, l_knee: 1.05, l_shoulder_pitch: -0.256, l_shoulder_roll: 0.3, r_ankle_pitch: 0.525, r_elbow: 0.3, r_hip_pitch: 0.525, r_knee: 1.05, r_shoulder_pitch: 1.756,
+    r_shoulder_roll: -0.3}
+- beat: 14.875
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 15.125
+  pose: {l_ankle_pitch: 0.612, l_elbow: 0.3, l_hip_pitch: 0.612, l_knee: 1.225, l_shoulder_pitch: 0.764, l_shoulder_roll: 0.3, r_ankle_pitch: 0.612, r_elbow: 0.3, r_hip_pitch: 0.612, r_knee: 1.225, r_shoulder_pitch: 0.736,
+    r_shoulder_roll: -0.3}
+- beat: 15.875
+  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: -0.283,
+    r_shoulder_roll: -0.3}
 - beat: 16
-  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.463, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: 0.037,
+  pose: {l_ankle_pitch: 0.7, l_elbow: 0.3, l_hip_pitch: 0.7, l_knee: 1.4, l_shoulder_pitch: 1.783, l_shoulder_roll: 0.3, r_ankle_pitch: 0.7, r_elbow: 0.3, r_hip_pitch: 0.7, r_knee: 1.4, r_shoulder_pitch: -0.283,
     r_shoulder_roll: -0.3}
