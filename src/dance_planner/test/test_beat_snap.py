@@ -77,16 +77,10 @@ def test_warp_is_monotone_and_bounded_even_for_alternating_shifts() -> None:
     assert np.allclose(phi[far], times[far]), "the identity far from any match"
 
 
-def test_segments_land_still_on_their_first_and_last_beats(library: MotionLibrary) -> None:
+def test_segments_land_still_on_their_first_and_last_beats(library: MotionLibrary, turning_between_beats) -> None:  # type: ignore[no-untyped-def]
     joints = library.robot.joints
     beats = np.arange(0.0, 20.0, 0.5)
-    from motion_library.clip import clip_from_dict
-
-    # an arm swing that turns on the half beats: moving fast through its first and last beat
-    turns = [{"beat": b + 0.5, "pose": {"l_shoulder_pitch": 1.0 if b % 2 else 0.2}} for b in range(16)]
-    raw = {"name": "swing_through", "beats": 16, "tempo_bpm": 120,
-           "keyframes": [{"beat": 0, "pose": {"l_shoulder_pitch": 0.6}}, *turns, {"beat": 16, "pose": {"l_shoulder_pitch": 0.6}}]}
-    clip = clip_from_dict(raw, joints)
+    clip = turning_between_beats("swing_through", 120, {"l_shoulder_pitch": 0.2}, {"l_shoulder_pitch": 1.0})
     placements = [Placement(clip, 1.0, 0, 16), Placement(clip, 1.0, 16, 16)]
     synthesis = synthesize(beats, placements, joints, 100.0, 20.0)
     speed = np.abs(synthesis.velocities).max(axis=1)

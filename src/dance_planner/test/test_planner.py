@@ -90,28 +90,22 @@ def test_beats_between_segments_hold_the_pose_rather_than_jump(library: MotionLi
     assert np.allclose(synthesis.positions[gap], clip.pose_at(16.0), atol=1e-6)
 
 
-def test_a_clip_whose_moves_miss_the_beats_is_no_candidate(library: MotionLibrary, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_clip_whose_moves_miss_the_beats_is_no_candidate(library: MotionLibrary, monkeypatch: pytest.MonkeyPatch,
+                                                           turning_between_beats) -> None:  # type: ignore[no-untyped-def]
     """A clip that turns halfway between its beats has its speed minima there, where the eye and
     the bas see no beat: it is no candidate while other clips land on the beats, even where its
     intensity is the music's and intensity weighs ten times the rest; without the rule it is planned."""
     import dance_planner.problem
     from dance_planner.planner import candidates_of, solve
     from dance_planner.problem import MIN_ALIGNMENT, Problem, Segments, check_weights
-    from motion_library.clip import clip_from_dict
+    from motion_library.choreography import arms, legs
     from motion_library.library import analyse
     from music_analyzer.features import min_max_scale
 
-    def crouch(depth: float) -> dict[str, float]:
-        return {f"{side}_{joint}": rest + k * depth for side in "lr"
-                for joint, rest, k in (("hip_pitch", 0.35, 1), ("knee", 0.7, 2), ("ankle_pitch", 0.35, 1))}
-
-    up = {"l_shoulder_pitch": 1.2, "r_shoulder_pitch": 1.2, "l_elbow": 0.5, "r_elbow": 0.5, **crouch(0.0)}
-    down = {"l_shoulder_pitch": 0.4, "r_shoulder_pitch": 0.4, "l_elbow": 1.0, "r_elbow": 1.0, **crouch(0.25)}
-    middle = {n: (up[n] + down[n]) / 2 for n in up}
-    turns = [{"beat": b + 0.5, "pose": up if b % 2 else down} for b in range(16)]
-    keyframes = [{"beat": 0, "pose": middle}, *turns, {"beat": 16, "pose": middle}]
-    raw = {"name": "off_beat_pump", "beats": 16, "tempo_bpm": 139, "keyframes": keyframes}
-    entries = [analyse(clip_from_dict(raw, library.robot.joints), library.kinematics), *library.entries]
+    up = {**arms(1.2, 0.25, 0.5, 1.2, -0.25, 0.5), **legs(crouch=0.0)}
+    down = {**arms(0.4, 0.25, 1.0, 0.4, -0.25, 1.0), **legs(crouch=0.25)}
+    pump = turning_between_beats("off_beat_pump", 139, down, up)
+    entries = [analyse(pump, library.kinematics), *library.entries]
     candidates = candidates_of(entries, library.kinematics)
     loudness = float(min_max_scale(candidates.features[:, 0])[0])
     segments = Segments(tempo_bpm=np.full(6, 139.0), labels="ABABAB", clusters=np.array([0, 1] * 3),
