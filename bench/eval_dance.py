@@ -40,7 +40,8 @@ from motion_library.library import MotionLibrary  # noqa: E402
 from music_analyzer.analysis import MusicAnalysis, analyze  # noqa: E402
 from music_analyzer.corpus.split import PARTS  # noqa: E402
 
-METRICS = ("true_bas", "true_bas_chance", "bas", "true_offset_median_ms", "true_hit_rate")
+METRICS = ("true_bas", "true_bas_chance", "bas", "true_offset_median_ms", "true_hit_rate", "true_precision",
+           "true_precision_chance", "true_density")
 
 
 Term = tuple[float, float, float]  # exponent, floor, least alignment
@@ -152,10 +153,12 @@ def against_baseline(rows: list[dict], label: str, baseline: dict[str, dict], re
     common = [r for r in rows if r["song"] in baseline]
     if not common:
         return ["no song of the baseline was danced here"]
-    names = [*METRICS, *(f"C {c}" for c in CRITERIA)]
+    # a run of an earlier version may lack the newer measures: those are left out, not taken as 0
+    measures = [m for m in METRICS if all(m in baseline[r["song"]] for r in common)]
+    names = [*measures, *(f"C {c}" for c in CRITERIA)]
 
     def values(measured: dict) -> list[float]:
-        return [measured[m] for m in METRICS] + [measured["criteria"].get(c, np.nan) for c in CRITERIA]
+        return [measured[m] for m in measures] + [measured["criteria"].get(c, np.nan) for c in CRITERIA]
 
     difference = np.nan_to_num(np.array([values(r[label]) for r in common]) - np.array([values(baseline[r["song"]]) for r in common]))
     result["against_baseline"] = {"songs": len(common), "difference": paired_differences(difference, names),

@@ -403,6 +403,11 @@ def test_the_dance_evaluation_compares_a_run_with_an_earlier_one_song_by_song(tm
     assert against["songs"] == 2, "only the songs both runs danced"
     assert against["difference"]["true_bas"][0] == 0.2 and against["difference"]["C intensity"][0] == 0.0
     assert against["fell"] == 1 and "| songs up / down by more than 0.05 true bas | 1 / 0 |" in lines
+    # a run of an earlier version, without the precision: no difference is made up for it
+    earlier = {song: {k: v for k, v in term.items() if k != "true_precision"} for song, term in baseline.items()}
+    eval_dance.against_baseline([row("a", 0.9)], "term", earlier, result)
+    assert "true_precision" not in result["against_baseline"]["difference"]
+    assert result["against_baseline"]["difference"]["true_bas"][0] == 0.4
     broken = tmp_path / "broken.json"
     broken.write_text('{"mean": {}}')
     bad = subprocess.run([sys.executable, str(BENCH / "eval_dance.py"), "--baseline", str(broken)], capture_output=True, text=True, timeout=120)

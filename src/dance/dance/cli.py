@@ -270,7 +270,8 @@ def cmd_perform(args: argparse.Namespace) -> int:
     if truth is not None:
         median = "n/a" if truth["beat_offset_ms"]["median"] is None else f"{truth['beat_offset_ms']['median']:.0f}"
         print(f"against the reference beats ({truth['beats']}): bas {truth['bas']:.3f} (chance {truth['bas_chance']:.3f}), "
-              f"beat offset median {median} ms, hit rate {truth['hit_rate']:.0%}")
+              f"beat offset median {median} ms, hit rate {truth['hit_rate']:.0%}; of the motion beats "
+              f"({truth['density']:.2f} a beat) {truth['precision']:.0%} on a beat (chance {truth['precision_chance']:.0%})")
     for fault in report["faults"]:
         print(f"fault: {fault}", file=sys.stderr)
     if args.report:

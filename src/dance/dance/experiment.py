@@ -33,7 +33,8 @@ from music_analyzer.analysis import MusicAnalysis, analyze
 METHODS = ("ours", "ours-with-mocap", "beat-intensity", "random", "lowest")
 MEASURED = ("bas", "beat_offset_median_ms", "beat_offset_p95_ms", "fell", "replans", "limit_violations", "repeated_motion",
             "mocap_share",
-            "true_bas", "true_bas_chance", "true_offset_median_ms", "true_hit_rate")
+            "true_bas", "true_bas_chance", "true_offset_median_ms", "true_hit_rate", "true_precision", "true_precision_chance",
+            "true_density")
 TRUTH_SUFFIXES = (".beats", ".txt", ".json")
 
 
@@ -97,7 +98,10 @@ def dance_once(analysis: MusicAnalysis, clips: MotionLibrary | LibraryPart, libr
         "true_bas": value(truth.get("bas")),
         "true_bas_chance": value(truth.get("bas_chance")),
         "true_offset_median_ms": value((truth.get("beat_offset_ms") or {}).get("median")),
-        "true_hit_rate": value(truth.get("hit_rate"))}
+        "true_hit_rate": value(truth.get("hit_rate")),
+        "true_precision": value(truth.get("precision")),
+        "true_precision_chance": value(truth.get("precision_chance")),
+        "true_density": value(truth.get("density"))}
 
 
 def run_song(song: Path, library: MotionLibrary, latency_offset: float, seed: int = 0) -> list[Row]:

@@ -15,7 +15,11 @@ calibrate` compensates.
 Against reference beats (the truth of the song, ``against_reference``), every reference beat of
 the danced span counts: bas, the offset to the nearest measured motion beat (median, p95), the
 hit rate (a motion beat within HIT_WINDOW), and bas's chance level: the same motion beats
-shifted by a random fraction of a beat, the mean over CHANCE_DRAWS shifts.
+shifted by a random fraction of a beat, the mean over CHANCE_DRAWS shifts. bas and the hit rate
+are recalls (each music beat looks for a motion beat), so a motion that stops more often scores
+higher on both; the precision (of the motion beats in the span, the share within HIT_WINDOW of a
+reference beat, with its chance level under the same shifts) and the density (motion beats a
+reference beat) tell a better-timed dance from a denser one.
 """
 
 from __future__ import annotations
@@ -67,9 +71,22 @@ def against_reference(reference: np.ndarray, start: float, end: float, measured_
     abs_ms = np.abs(offsets) * 1000.0
     period = float(np.median(np.diff(reference))) if reference.size > 1 else 0.5
     rng = np.random.default_rng(seed)
-    chance = [beat_alignment(beats, measured_beats + rng.uniform(-period / 2, period / 2))[0] for _ in range(CHANCE_DRAWS)]
+    shifts = rng.uniform(-period / 2, period / 2, CHANCE_DRAWS)
+    chance = [beat_alignment(beats, measured_beats + shift)[0] for shift in shifts]
+    inside = measured_beats[(measured_beats >= start) & (measured_beats < end)]
     finite = abs_ms[np.isfinite(abs_ms)]
     return {"beats": int(beats.size), "bas": float(bas), "bas_chance": float(np.mean(chance)) if beats.size else 0.0,
             "beat_offset_ms": {"median": float(np.median(finite)) if finite.size else None,
                                "p95": float(np.percentile(finite, 95)) if finite.size else None},
-            "hit_rate": float(np.mean(abs_ms <= HIT_WINDOW * 1000.0)) if beats.size else 0.0}
+            "hit_rate": float(np.mean(abs_ms <= HIT_WINDOW * 1000.0)) if beats.size else 0.0,
+            "motion_beats": int(inside.size),
+            "density": float(inside.size / beats.size) if beats.size else 0.0,
+            "precision": precision(inside, reference),
+            "precision_chance": float(np.mean([precision(inside + shift, reference) for shift in shifts]))}
+
+
+def precision(motion_beats: np.ndarray, reference: np.ndarray) -> float:
+    """The share of ``motion_beats`` within HIT_WINDOW of a ``reference`` beat (0.0 when there are none)."""
+    if motion_beats.size == 0 or reference.size == 0:
+        return 0.0
+    return float(np.mean(np.abs(_nearest(motion_beats, reference) - motion_beats) <= HIT_WINDOW))

@@ -23,3 +23,7 @@ def test_the_dance_lands_on_the_true_beats(meter: str, tmp_path: Path) -> None:
     assert truth["beats"] >= 16
     assert truth["bas"] >= 0.5 and truth["bas"] >= truth["bas_chance"] + 0.25, truth
     assert truth["beat_offset_ms"]["median"] <= 40.0, truth
+    # and the motion's stops are on the true beats, not only many. The 6/8 groove (66 dotted quarters
+    # a minute) is danced at twice its beat (clip level 2), so at most half the clip's counts are
+    # beats, and a bounce's top is a stop between two counts: its precision is about 0.4
+    assert truth["precision"] >= truth["precision_chance"] + 0.2, truth
