@@ -141,7 +141,7 @@ def cmd_import_bvh(args: argparse.Namespace) -> int:
     import numpy as np
 
     from dance_description import load_robot
-    from motion_library.mocap.importer import Importer
+    from motion_library.mocap.importer import DWELL, Importer
 
     if args.name and len(args.files) > 1:
         raise CliError("--name names the clips of one file; give one FILE or leave --name out")
@@ -149,14 +149,16 @@ def cmd_import_bvh(args: argparse.Namespace) -> int:
     reports = []
     for file in args.files:
         _, report = importer.run(file, Path(args.out), bpm=args.bpm, mapping=args.map, bars_per_clip=args.bars,
-                                 name=args.name, progress=print)
+                                 name=args.name, progress=print,
+                                 dwell=DWELL if args.dwell is None else args.dwell)
         reports.append(report.to_dict())
         kept = report.written
         print(f"{file}: {len(kept)} of {len(report.clips)} clips written to {args.out}, "
               f"{sum(c.bars[1] - c.bars[0] + 1 for c in kept)} of {report.bars} bars; "
               + (f"mean direction error {np.mean([c.direction_error_deg for c in kept]):.1f} deg "
                  f"({np.mean([c.first_direction_error_deg for c in kept]):.1f} deg before the physics retries, "
-                 f"{np.mean([c.rest_direction_error_deg for c in kept]):.1f} deg standing still)" if kept else "none passed"))
+                 f"{np.mean([c.rest_direction_error_deg for c in kept]):.1f} deg standing still), predicted bas median "
+                 f"{np.median([c.predicted_alignment for c in kept]):.2f}" if kept else "none passed"))
     if args.json:
         Path(args.json).write_text(json.dumps({"imports": reports}, indent=1) + "\n")
         print(f"report JSON: {args.json}")
@@ -503,6 +505,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--bars", type=int, default=4, choices=range(1, 9), metavar="1..8",
                    help="bars of four beats per clip (default 4: sixteen beats)")
     p.add_argument("--name", help="the clips' name stem (default: the file's stem)")
+    p.add_argument("--dwell", type=float, metavar="D",
+                   help="slow the motion to 1 - D of the dancer's speed at every count, so each count is a stop (0 <= D < 1; "
+                        "default motion_library.mocap.importer.DWELL, 0.6; 0: the take's own timing)")
     p.add_argument("--json", metavar="REPORT", help="write the import report (per clip: attempt, direction error) as JSON")
     p.add_argument("--robot", default=ROBOT.default, help=f"robot description name or folder (default {ROBOT.default})")
     p.set_defaults(func=cmd_import_bvh)

@@ -27,6 +27,8 @@ CASES = {
     "experiment missing song": (["experiment", "/no/such/song.wav"], "no such song"),
     "experiment missing corpus": (["experiment", str(SONG), "--corpus", "/no/such/corpus"], "no corpus here"),
     "import-bvh missing file": (["import-bvh", "/no/such/take.bvh", "--out", "clips"], "/no/such/take.bvh"),
+    "import-bvh dwell of one": (["import-bvh", "/no/such/take.bvh", "--out", "clips", "--dwell", "1"],
+                                "--dwell 1.0: expected a number from 0"),
     "live missing file": (["live", "--input", "/no/such/song.wav"], "/no/such/song.wav"),
     "live no such sound device": (["live", "--input", "no such sound card"], "no such sound card"),
     "live unknown robot": (["live", "--input", str(SONG), "--robot", "no_such_robot"], "known robots"),

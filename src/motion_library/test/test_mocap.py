@@ -13,7 +13,7 @@ from humanoids import BPM, FAMILIES, INVENTED_MAP, humanoid_bvh
 from dance_description import load_robot
 from motion_library.errors import BvhError
 from motion_library.mocap.bvh import parse_bvh, read_bvh
-from motion_library.mocap.importer import KEYS_PER_BEAT, Importer
+from motion_library.mocap.importer import DWELL, KEYS_PER_BEAT, Importer, count_time
 from motion_library.mocap.skeleton import find_skeleton
 
 ROBOT = load_robot()
@@ -150,3 +150,32 @@ def test_the_tempo_given_replaces_the_motions(tmp_path: Path) -> None:
         importer.run(take, bpm=900.0)
     with pytest.raises(BvhError, match="shorter than one clip of 16 beats"):
         importer.run(take, bpm=40.0)
+
+
+def test_the_count_time_warp_slows_the_motion_on_every_count_and_keeps_the_counts() -> None:
+    beat = np.linspace(0.0, 4.0, 4 * 96 + 1)
+    warped = count_time(beat, DWELL)
+    assert np.all(np.diff(warped) > 0), "the take runs forward"
+    on_count = np.isclose(beat % 1.0, 0.0)
+    assert np.allclose(warped[on_count], beat[on_count]), "each count shows the take's own count"
+    rate = np.gradient(warped, beat)
+    assert rate[on_count][1:-1] == pytest.approx(1.0 - DWELL, abs=0.01)
+    assert rate[np.isclose(beat % 1.0, 0.5)] == pytest.approx(1.0 + DWELL, abs=0.01)
+    assert np.array_equal(count_time(beat, 0.0), beat)
+
+
+def test_a_public_take_is_imported_with_a_stop_on_every_count() -> None:
+    """The dancer of bvhtools' test3 (not ours) stops on few counts: the take's own timing predicts
+    a bas under 0.3 for most clips; slowed on the counts, most predict 0.7 or more."""
+    importer = Importer(ROBOT, check=False)
+    own_clips, own = importer.run(public_take("test3.bvh"), dwell=0.0)
+    stressed_clips, stressed = importer.run(public_take("test3.bvh"))
+    assert stressed.dwell == DWELL and [c.name for c in own.clips] == [c.name for c in stressed.clips]
+    before = np.array([c.predicted_alignment for c in own.clips])
+    after = np.array([c.predicted_alignment for c in stressed.clips])
+    assert np.median(before) < 0.3 and np.median(after) >= 0.7, (before, after)
+    assert np.mean(after > before) >= 0.9
+    # the warp moves the motion in time between the counts: on each count the pose is the take's
+    for a, b in zip(own_clips, stressed_clips):
+        assert np.allclose(a.keyframe_poses[::KEYS_PER_BEAT], b.keyframe_poses[::KEYS_PER_BEAT])
+        assert not np.allclose(a.keyframe_poses, b.keyframe_poses)

@@ -2,7 +2,7 @@
 name: bvhtools_test3_bars_017_020
 beats: 16
 tempo_bpm: 144.0
-description: retargeted from test3.bvh, bars 17-20
+description: retargeted from test3.bvh, bars 17-20, slowed to 40% on the counts
 tags: [mocap, imported]
 mirrorable: true
 keyframes:
@@ -11,512 +11,509 @@ keyframes:
     l_hip_roll: -0.056, l_hip_pitch: 0.172, l_knee: 0.6815, l_ankle_pitch: 0.4667, l_ankle_roll: 0.0441, r_hip_yaw: 0.0365, r_hip_roll: 0.018, r_hip_pitch: 0.3176, r_knee: 0.7518, r_ankle_pitch: 0.3914,
     r_ankle_roll: -0.0299}
 - beat: 0.125
-  pose: {head_pan: -0.0056, head_tilt: -0.1829, l_shoulder_pitch: -0.0422, l_shoulder_roll: 0.1463, l_elbow: 0.3266, r_shoulder_pitch: -0.0521, r_shoulder_roll: -0.209, r_elbow: 0.379, l_hip_yaw: 0.0388,
-    l_hip_roll: -0.058, l_hip_pitch: 0.1741, l_knee: 0.6801, l_ankle_pitch: 0.4647, l_ankle_roll: 0.0448, r_hip_yaw: 0.0358, r_hip_roll: 0.0159, r_hip_pitch: 0.3204, r_knee: 0.7523, r_ankle_pitch: 0.3907,
-    r_ankle_roll: -0.0292}
+  pose: {head_pan: -0.0053, head_tilt: -0.1835, l_shoulder_pitch: -0.044, l_shoulder_roll: 0.146, l_elbow: 0.32, r_shoulder_pitch: -0.0539, r_shoulder_roll: -0.2085, r_elbow: 0.3814, l_hip_yaw: 0.0392,
+    l_hip_roll: -0.057, l_hip_pitch: 0.173, l_knee: 0.6808, l_ankle_pitch: 0.4657, l_ankle_roll: 0.0445, r_hip_yaw: 0.0361, r_hip_roll: 0.017, r_hip_pitch: 0.319, r_knee: 0.752, r_ankle_pitch: 0.3911, r_ankle_roll: -0.0296}
 - beat: 0.25
-  pose: {head_pan: -0.0061, head_tilt: -0.1823, l_shoulder_pitch: -0.0413, l_shoulder_roll: 0.1468, l_elbow: 0.3379, r_shoulder_pitch: -0.0491, r_shoulder_roll: -0.2106, r_elbow: 0.3751, l_hip_yaw: 0.0386,
-    l_hip_roll: -0.0597, l_hip_pitch: 0.1754, l_knee: 0.6789, l_ankle_pitch: 0.4634, l_ankle_roll: 0.0454, r_hip_yaw: 0.0357, r_hip_roll: 0.0143, r_hip_pitch: 0.3225, r_knee: 0.7529, r_ankle_pitch: 0.3903,
-    r_ankle_roll: -0.0286}
+  pose: {head_pan: -0.0057, head_tilt: -0.1827, l_shoulder_pitch: -0.0418, l_shoulder_roll: 0.1465, l_elbow: 0.3294, r_shoulder_pitch: -0.0513, r_shoulder_roll: -0.2093, r_elbow: 0.378, l_hip_yaw: 0.0387,
+    l_hip_roll: -0.0584, l_hip_pitch: 0.1745, l_knee: 0.6798, l_ankle_pitch: 0.4644, l_ankle_roll: 0.0449, r_hip_yaw: 0.0357, r_hip_roll: 0.0156, r_hip_pitch: 0.321, r_knee: 0.7524, r_ankle_pitch: 0.3906,
+    r_ankle_roll: -0.0291}
 - beat: 0.375
-  pose: {head_pan: -0.006, head_tilt: -0.1825, l_shoulder_pitch: -0.0426, l_shoulder_roll: 0.1455, l_elbow: 0.3464, r_shoulder_pitch: -0.0475, r_shoulder_roll: -0.2135, r_elbow: 0.3726, l_hip_yaw: 0.0391,
-    l_hip_roll: -0.0618, l_hip_pitch: 0.1756, l_knee: 0.6774, l_ankle_pitch: 0.4623, l_ankle_roll: 0.0461, r_hip_yaw: 0.0362, r_hip_roll: 0.0121, r_hip_pitch: 0.3242, r_knee: 0.7542, r_ankle_pitch: 0.3906,
-    r_ankle_roll: -0.0278}
+  pose: {head_pan: -0.0062, head_tilt: -0.1822, l_shoulder_pitch: -0.0415, l_shoulder_roll: 0.1466, l_elbow: 0.3424, r_shoulder_pitch: -0.048, r_shoulder_roll: -0.2117, r_elbow: 0.3735, l_hip_yaw: 0.0387,
+    l_hip_roll: -0.0605, l_hip_pitch: 0.1757, l_knee: 0.6783, l_ankle_pitch: 0.4629, l_ankle_roll: 0.0457, r_hip_yaw: 0.0358, r_hip_roll: 0.0134, r_hip_pitch: 0.3233, r_knee: 0.7533, r_ankle_pitch: 0.3903,
+    r_ankle_roll: -0.0283}
 - beat: 0.5
   pose: {head_pan: -0.0055, head_tilt: -0.1833, l_shoulder_pitch: -0.0447, l_shoulder_roll: 0.1428, l_elbow: 0.3523, r_shoulder_pitch: -0.0474, r_shoulder_roll: -0.2167, r_elbow: 0.3723, l_hip_yaw: 0.04,
     l_hip_roll: -0.0645, l_hip_pitch: 0.175, l_knee: 0.6757, l_ankle_pitch: 0.4615, l_ankle_roll: 0.0471, r_hip_yaw: 0.0371, r_hip_roll: 0.0094, r_hip_pitch: 0.3257, r_knee: 0.7561, r_ankle_pitch: 0.3913,
     r_ankle_roll: -0.0268}
 - beat: 0.625
-  pose: {head_pan: -0.0051, head_tilt: -0.1844, l_shoulder_pitch: -0.0456, l_shoulder_roll: 0.1409, l_elbow: 0.356, r_shoulder_pitch: -0.049, r_shoulder_roll: -0.2184, r_elbow: 0.3739, l_hip_yaw: 0.0403,
-    l_hip_roll: -0.0671, l_hip_pitch: 0.1741, l_knee: 0.6741, l_ankle_pitch: 0.4607, l_ankle_roll: 0.048, r_hip_yaw: 0.0374, r_hip_roll: 0.0068, r_hip_pitch: 0.3266, r_knee: 0.7581, r_ankle_pitch: 0.3923,
-    r_ankle_roll: -0.0259}
+  pose: {head_pan: -0.0051, head_tilt: -0.1849, l_shoulder_pitch: -0.0451, l_shoulder_roll: 0.1408, l_elbow: 0.357, r_shoulder_pitch: -0.0505, r_shoulder_roll: -0.2185, r_elbow: 0.3754, l_hip_yaw: 0.0399,
+    l_hip_roll: -0.0683, l_hip_pitch: 0.1736, l_knee: 0.6734, l_ankle_pitch: 0.4603, l_ankle_roll: 0.0484, r_hip_yaw: 0.0369, r_hip_roll: 0.0056, r_hip_pitch: 0.3268, r_knee: 0.7591, r_ankle_pitch: 0.393,
+    r_ankle_roll: -0.0255}
 - beat: 0.75
-  pose: {head_pan: -0.0051, head_tilt: -0.1854, l_shoulder_pitch: -0.0443, l_shoulder_roll: 0.1411, l_elbow: 0.3572, r_shoulder_pitch: -0.0519, r_shoulder_roll: -0.2182, r_elbow: 0.3767, l_hip_yaw: 0.0392,
-    l_hip_roll: -0.0693, l_hip_pitch: 0.1732, l_knee: 0.6729, l_ankle_pitch: 0.4601, l_ankle_roll: 0.0487, r_hip_yaw: 0.0363, r_hip_roll: 0.0046, r_hip_pitch: 0.3267, r_knee: 0.7599, r_ankle_pitch: 0.3936,
-    r_ankle_roll: -0.0252}
+  pose: {head_pan: -0.0053, head_tilt: -0.1861, l_shoulder_pitch: -0.0424, l_shoulder_roll: 0.1421, l_elbow: 0.3564, r_shoulder_pitch: -0.0538, r_shoulder_roll: -0.2174, r_elbow: 0.3783, l_hip_yaw: 0.0377,
+    l_hip_roll: -0.0709, l_hip_pitch: 0.1724, l_knee: 0.6721, l_ankle_pitch: 0.4596, l_ankle_roll: 0.0492, r_hip_yaw: 0.0348, r_hip_roll: 0.003, r_hip_pitch: 0.3264, r_knee: 0.7613, r_ankle_pitch: 0.3948,
+    r_ankle_roll: -0.0247}
 - beat: 0.875
-  pose: {head_pan: -0.0053, head_tilt: -0.1863, l_shoulder_pitch: -0.0417, l_shoulder_roll: 0.1425, l_elbow: 0.3559, r_shoulder_pitch: -0.0542, r_shoulder_roll: -0.2171, r_elbow: 0.3784, l_hip_yaw: 0.0372,
-    l_hip_roll: -0.0714, l_hip_pitch: 0.1721, l_knee: 0.6719, l_ankle_pitch: 0.4594, l_ankle_roll: 0.0494, r_hip_yaw: 0.0342, r_hip_roll: 0.0025, r_hip_pitch: 0.3263, r_knee: 0.7617, r_ankle_pitch: 0.3952,
-    r_ankle_roll: -0.0246}
+  pose: {head_pan: -0.0055, head_tilt: -0.1866, l_shoulder_pitch: -0.04, l_shoulder_roll: 0.1432, l_elbow: 0.3541, r_shoulder_pitch: -0.0544, r_shoulder_roll: -0.2163, r_elbow: 0.3776, l_hip_yaw: 0.036,
+    l_hip_roll: -0.0725, l_hip_pitch: 0.1716, l_knee: 0.6714, l_ankle_pitch: 0.4591, l_ankle_roll: 0.0497, r_hip_yaw: 0.033, r_hip_roll: 0.0014, r_hip_pitch: 0.326, r_knee: 0.7627, r_ankle_pitch: 0.396,
+    r_ankle_roll: -0.0243}
 - beat: 1
   pose: {head_pan: -0.0057, head_tilt: -0.1868, l_shoulder_pitch: -0.0386, l_shoulder_roll: 0.1437, l_elbow: 0.3522, r_shoulder_pitch: -0.054, r_shoulder_roll: -0.2157, r_elbow: 0.3761, l_hip_yaw: 0.0349,
     l_hip_roll: -0.0735, l_hip_pitch: 0.1712, l_knee: 0.671, l_ankle_pitch: 0.4588, l_ankle_roll: 0.05, r_hip_yaw: 0.0319, r_hip_roll: 0.0004, r_hip_pitch: 0.3258, r_knee: 0.7634, r_ankle_pitch: 0.3967,
     r_ankle_roll: -0.024}
 - beat: 1.125
-  pose: {head_pan: -0.0062, head_tilt: -0.1865, l_shoulder_pitch: -0.0349, l_shoulder_roll: 0.1438, l_elbow: 0.3459, r_shoulder_pitch: -0.0514, r_shoulder_roll: -0.2142, r_elbow: 0.3701, l_hip_yaw: 0.0323,
-    l_hip_roll: -0.0753, l_hip_pitch: 0.1708, l_knee: 0.6702, l_ankle_pitch: 0.458, l_ankle_roll: 0.0506, r_hip_yaw: 0.0292, r_hip_roll: -0.0014, r_hip_pitch: 0.3255, r_knee: 0.7647, r_ankle_pitch: 0.3979,
-    r_ankle_roll: -0.0234}
+  pose: {head_pan: -0.0059, head_tilt: -0.1867, l_shoulder_pitch: -0.0369, l_shoulder_roll: 0.1438, l_elbow: 0.3494, r_shoulder_pitch: -0.0528, r_shoulder_roll: -0.215, r_elbow: 0.3734, l_hip_yaw: 0.0337,
+    l_hip_roll: -0.0743, l_hip_pitch: 0.1709, l_knee: 0.6707, l_ankle_pitch: 0.4584, l_ankle_roll: 0.0502, r_hip_yaw: 0.0307, r_hip_roll: -0.0004, r_hip_pitch: 0.3256, r_knee: 0.7641, r_ankle_pitch: 0.3973,
+    r_ankle_roll: -0.0237}
 - beat: 1.25
-  pose: {head_pan: -0.0065, head_tilt: -0.1851, l_shoulder_pitch: -0.0311, l_shoulder_roll: 0.1428, l_elbow: 0.3377, r_shoulder_pitch: -0.0498, r_shoulder_roll: -0.2127, r_elbow: 0.3653, l_hip_yaw: 0.0291,
-    l_hip_roll: -0.077, l_hip_pitch: 0.1712, l_knee: 0.6695, l_ankle_pitch: 0.4569, l_ankle_roll: 0.0511, r_hip_yaw: 0.0261, r_hip_roll: -0.0031, r_hip_pitch: 0.3255, r_knee: 0.7657, r_ankle_pitch: 0.3989,
-    r_ankle_roll: -0.0228}
+  pose: {head_pan: -0.0063, head_tilt: -0.1862, l_shoulder_pitch: -0.034, l_shoulder_roll: 0.1436, l_elbow: 0.344, r_shoulder_pitch: -0.0509, r_shoulder_roll: -0.2138, r_elbow: 0.3687, l_hip_yaw: 0.0315,
+    l_hip_roll: -0.0757, l_hip_pitch: 0.1709, l_knee: 0.6701, l_ankle_pitch: 0.4577, l_ankle_roll: 0.0507, r_hip_yaw: 0.0285, r_hip_roll: -0.0018, r_hip_pitch: 0.3254, r_knee: 0.765, r_ankle_pitch: 0.3982,
+    r_ankle_roll: -0.0233}
 - beat: 1.375
-  pose: {head_pan: -0.0067, head_tilt: -0.1831, l_shoulder_pitch: -0.0281, l_shoulder_roll: 0.1409, l_elbow: 0.3292, r_shoulder_pitch: -0.0511, r_shoulder_roll: -0.2114, r_elbow: 0.3642, l_hip_yaw: 0.0255,
-    l_hip_roll: -0.079, l_hip_pitch: 0.1718, l_knee: 0.6685, l_ankle_pitch: 0.4556, l_ankle_roll: 0.0518, r_hip_yaw: 0.0225, r_hip_roll: -0.0051, r_hip_pitch: 0.3258, r_knee: 0.7667, r_ankle_pitch: 0.4,
-    r_ankle_roll: -0.0221}
+  pose: {head_pan: -0.0067, head_tilt: -0.1842, l_shoulder_pitch: -0.0295, l_shoulder_roll: 0.1421, l_elbow: 0.3336, r_shoulder_pitch: -0.0498, r_shoulder_roll: -0.2121, r_elbow: 0.3641, l_hip_yaw: 0.0276,
+    l_hip_roll: -0.0779, l_hip_pitch: 0.1715, l_knee: 0.6691, l_ankle_pitch: 0.4564, l_ankle_roll: 0.0514, r_hip_yaw: 0.0245, r_hip_roll: -0.0039, r_hip_pitch: 0.3256, r_knee: 0.7661, r_ankle_pitch: 0.3993,
+    r_ankle_roll: -0.0225}
 - beat: 1.5
   pose: {head_pan: -0.0066, head_tilt: -0.1813, l_shoulder_pitch: -0.0262, l_shoulder_roll: 0.1384, l_elbow: 0.3223, r_shoulder_pitch: -0.0549, r_shoulder_roll: -0.2099, r_elbow: 0.3659, l_hip_yaw: 0.0214,
     l_hip_roll: -0.0815, l_hip_pitch: 0.1723, l_knee: 0.6674, l_ankle_pitch: 0.4543, l_ankle_roll: 0.0527, r_hip_yaw: 0.0184, r_hip_roll: -0.0076, r_hip_pitch: 0.326, r_knee: 0.768, r_ankle_pitch: 0.4014,
     r_ankle_roll: -0.0213}
 - beat: 1.625
-  pose: {head_pan: -0.0063, head_tilt: -0.1806, l_shoulder_pitch: -0.0244, l_shoulder_roll: 0.1358, l_elbow: 0.3185, r_shoulder_pitch: -0.0605, r_shoulder_roll: -0.208, r_elbow: 0.3684, l_hip_yaw: 0.0161,
-    l_hip_roll: -0.0844, l_hip_pitch: 0.1727, l_knee: 0.6661, l_ankle_pitch: 0.4527, l_ankle_roll: 0.0536, r_hip_yaw: 0.0131, r_hip_roll: -0.0105, r_hip_pitch: 0.3258, r_knee: 0.7696, r_ankle_pitch: 0.4032,
-    r_ankle_roll: -0.0203}
+  pose: {head_pan: -0.0061, head_tilt: -0.1807, l_shoulder_pitch: -0.0231, l_shoulder_roll: 0.1345, l_elbow: 0.3176, r_shoulder_pitch: -0.0636, r_shoulder_roll: -0.207, r_elbow: 0.3699, l_hip_yaw: 0.0128,
+    l_hip_roll: -0.086, l_hip_pitch: 0.173, l_knee: 0.6654, l_ankle_pitch: 0.4518, l_ankle_roll: 0.0542, r_hip_yaw: 0.0098, r_hip_roll: -0.0122, r_hip_pitch: 0.3257, r_knee: 0.7705, r_ankle_pitch: 0.4043,
+    r_ankle_roll: -0.0197}
 - beat: 1.75
-  pose: {head_pan: -0.006, head_tilt: -0.1811, l_shoulder_pitch: -0.022, l_shoulder_roll: 0.1336, l_elbow: 0.3176, r_shoulder_pitch: -0.0661, r_shoulder_roll: -0.2063, r_elbow: 0.3711, l_hip_yaw: 0.0098,
-    l_hip_roll: -0.0875, l_hip_pitch: 0.1733, l_knee: 0.6648, l_ankle_pitch: 0.4509, l_ankle_roll: 0.0547, r_hip_yaw: 0.0068, r_hip_roll: -0.0136, r_hip_pitch: 0.3256, r_knee: 0.7713, r_ankle_pitch: 0.4053,
-    r_ankle_roll: -0.0192}
+  pose: {head_pan: -0.006, head_tilt: -0.1821, l_shoulder_pitch: -0.0204, l_shoulder_roll: 0.1325, l_elbow: 0.3186, r_shoulder_pitch: -0.0697, r_shoulder_roll: -0.2055, r_elbow: 0.3729, l_hip_yaw: 0.0048,
+    l_hip_roll: -0.09, l_hip_pitch: 0.1739, l_knee: 0.6637, l_ankle_pitch: 0.4494, l_ankle_roll: 0.0555, r_hip_yaw: 0.0018, r_hip_roll: -0.0161, r_hip_pitch: 0.3255, r_knee: 0.7726, r_ankle_pitch: 0.4068,
+    r_ankle_roll: -0.0184}
 - beat: 1.875
-  pose: {head_pan: -0.006, head_tilt: -0.1825, l_shoulder_pitch: -0.02, l_shoulder_roll: 0.1322, l_elbow: 0.3192, r_shoulder_pitch: -0.0707, r_shoulder_roll: -0.2054, r_elbow: 0.3733, l_hip_yaw: 0.0033,
-    l_hip_roll: -0.0907, l_hip_pitch: 0.1741, l_knee: 0.6634, l_ankle_pitch: 0.4489, l_ankle_roll: 0.0558, r_hip_yaw: 0.0003, r_hip_roll: -0.0169, r_hip_pitch: 0.3254, r_knee: 0.773, r_ankle_pitch: 0.4073,
-    r_ankle_roll: -0.0181}
+  pose: {head_pan: -0.0061, head_tilt: -0.1834, l_shoulder_pitch: -0.0195, l_shoulder_roll: 0.1316, l_elbow: 0.3204, r_shoulder_pitch: -0.0722, r_shoulder_roll: -0.2054, r_elbow: 0.3742, l_hip_yaw: -0.0002,
+    l_hip_roll: -0.0924, l_hip_pitch: 0.1745, l_knee: 0.6627, l_ankle_pitch: 0.4479, l_ankle_roll: 0.0564, r_hip_yaw: -0.0031, r_hip_roll: -0.0186, r_hip_pitch: 0.3255, r_knee: 0.7739, r_ankle_pitch: 0.4083,
+    r_ankle_roll: -0.0175}
 - beat: 2
   pose: {head_pan: -0.0062, head_tilt: -0.1842, l_shoulder_pitch: -0.0194, l_shoulder_roll: 0.131, l_elbow: 0.3214, r_shoulder_pitch: -0.0731, r_shoulder_roll: -0.2056, r_elbow: 0.3748, l_hip_yaw: -0.003,
     l_hip_roll: -0.0939, l_hip_pitch: 0.1749, l_knee: 0.6621, l_ankle_pitch: 0.4469, l_ankle_roll: 0.0569, r_hip_yaw: -0.006, r_hip_roll: -0.0201, r_hip_pitch: 0.3255, r_knee: 0.7746, r_ankle_pitch: 0.4091,
     r_ankle_roll: -0.017}
 - beat: 2.125
-  pose: {head_pan: -0.0066, head_tilt: -0.1859, l_shoulder_pitch: -0.0209, l_shoulder_roll: 0.1289, l_elbow: 0.322, r_shoulder_pitch: -0.0739, r_shoulder_roll: -0.2065, r_elbow: 0.3752, l_hip_yaw: -0.0093,
-    l_hip_roll: -0.097, l_hip_pitch: 0.1759, l_knee: 0.6608, l_ankle_pitch: 0.445, l_ankle_roll: 0.0579, r_hip_yaw: -0.0123, r_hip_roll: -0.0233, r_hip_pitch: 0.3256, r_knee: 0.7761, r_ankle_pitch: 0.4109,
-    r_ankle_roll: -0.0158}
+  pose: {head_pan: -0.0064, head_tilt: -0.185, l_shoulder_pitch: -0.0199, l_shoulder_roll: 0.1301, l_elbow: 0.3217, r_shoulder_pitch: -0.0735, r_shoulder_roll: -0.206, r_elbow: 0.3751, l_hip_yaw: -0.0059,
+    l_hip_roll: -0.0953, l_hip_pitch: 0.1754, l_knee: 0.6615, l_ankle_pitch: 0.446, l_ankle_roll: 0.0574, r_hip_yaw: -0.0088, r_hip_roll: -0.0216, r_hip_pitch: 0.3255, r_knee: 0.7753, r_ankle_pitch: 0.4099,
+    r_ankle_roll: -0.0164}
 - beat: 2.25
-  pose: {head_pan: -0.0071, head_tilt: -0.1873, l_shoulder_pitch: -0.0255, l_shoulder_roll: 0.1262, l_elbow: 0.3233, r_shoulder_pitch: -0.075, r_shoulder_roll: -0.2069, r_elbow: 0.3744, l_hip_yaw: -0.017,
-    l_hip_roll: -0.0999, l_hip_pitch: 0.1771, l_knee: 0.6597, l_ankle_pitch: 0.443, l_ankle_roll: 0.059, r_hip_yaw: -0.0199, r_hip_roll: -0.0263, r_hip_pitch: 0.3251, r_knee: 0.7774, r_ankle_pitch: 0.413,
-    r_ankle_roll: -0.0146}
+  pose: {head_pan: -0.0067, head_tilt: -0.1863, l_shoulder_pitch: -0.0218, l_shoulder_roll: 0.1283, l_elbow: 0.3221, r_shoulder_pitch: -0.0741, r_shoulder_roll: -0.2067, r_elbow: 0.3751, l_hip_yaw: -0.011,
+    l_hip_roll: -0.0977, l_hip_pitch: 0.1762, l_knee: 0.6605, l_ankle_pitch: 0.4445, l_ankle_roll: 0.0582, r_hip_yaw: -0.014, r_hip_roll: -0.024, r_hip_pitch: 0.3255, r_knee: 0.7764, r_ankle_pitch: 0.4114,
+    r_ankle_roll: -0.0155}
 - beat: 2.375
-  pose: {head_pan: -0.0077, head_tilt: -0.1886, l_shoulder_pitch: -0.0336, l_shoulder_roll: 0.1242, l_elbow: 0.3293, r_shoulder_pitch: -0.0768, r_shoulder_roll: -0.2061, r_elbow: 0.3718, l_hip_yaw: -0.0262,
-    l_hip_roll: -0.1026, l_hip_pitch: 0.1782, l_knee: 0.6588, l_ankle_pitch: 0.4412, l_ankle_roll: 0.06, r_hip_yaw: -0.0291, r_hip_roll: -0.0292, r_hip_pitch: 0.3238, r_knee: 0.7785, r_ankle_pitch: 0.4154,
-    r_ankle_roll: -0.0135}
+  pose: {head_pan: -0.0073, head_tilt: -0.1879, l_shoulder_pitch: -0.0285, l_shoulder_roll: 0.125, l_elbow: 0.3249, r_shoulder_pitch: -0.0758, r_shoulder_roll: -0.2068, r_elbow: 0.3737, l_hip_yaw: -0.021,
+    l_hip_roll: -0.1012, l_hip_pitch: 0.1776, l_knee: 0.6592, l_ankle_pitch: 0.4421, l_ankle_roll: 0.0595, r_hip_yaw: -0.0239, r_hip_roll: -0.0277, r_hip_pitch: 0.3246, r_knee: 0.778, r_ankle_pitch: 0.414,
+    r_ankle_roll: -0.0141}
 - beat: 2.5
   pose: {head_pan: -0.0083, head_tilt: -0.1897, l_shoulder_pitch: -0.0438, l_shoulder_roll: 0.1238, l_elbow: 0.3392, r_shoulder_pitch: -0.0775, r_shoulder_roll: -0.2048, r_elbow: 0.3663, l_hip_yaw: -0.0357,
     l_hip_roll: -0.105, l_hip_pitch: 0.1793, l_knee: 0.6583, l_ankle_pitch: 0.4395, l_ankle_roll: 0.0607, r_hip_yaw: -0.0385, r_hip_roll: -0.0317, r_hip_pitch: 0.3221, r_knee: 0.7793, r_ankle_pitch: 0.4178,
     r_ankle_roll: -0.0126}
 - beat: 2.625
-  pose: {head_pan: -0.0087, head_tilt: -0.1902, l_shoulder_pitch: -0.0523, l_shoulder_roll: 0.125, l_elbow: 0.3467, r_shoulder_pitch: -0.0743, r_shoulder_roll: -0.2042, r_elbow: 0.3585, l_hip_yaw: -0.0439,
-    l_hip_roll: -0.1068, l_hip_pitch: 0.1807, l_knee: 0.6579, l_ankle_pitch: 0.4378, l_ankle_roll: 0.0613, r_hip_yaw: -0.0467, r_hip_roll: -0.0336, r_hip_pitch: 0.321, r_knee: 0.7798, r_ankle_pitch: 0.4196,
-    r_ankle_roll: -0.0119}
+  pose: {head_pan: -0.0089, head_tilt: -0.1902, l_shoulder_pitch: -0.0554, l_shoulder_roll: 0.1259, l_elbow: 0.3483, r_shoulder_pitch: -0.0709, r_shoulder_roll: -0.2044, r_elbow: 0.3542, l_hip_yaw: -0.0478,
+    l_hip_roll: -0.1076, l_hip_pitch: 0.1817, l_knee: 0.6577, l_ankle_pitch: 0.4369, l_ankle_roll: 0.0616, r_hip_yaw: -0.0506, r_hip_roll: -0.0345, r_hip_pitch: 0.3208, r_knee: 0.7799, r_ankle_pitch: 0.4203,
+    r_ankle_roll: -0.0115}
 - beat: 2.75
-  pose: {head_pan: -0.009, head_tilt: -0.1901, l_shoulder_pitch: -0.0574, l_shoulder_roll: 0.1268, l_elbow: 0.3482, r_shoulder_pitch: -0.0671, r_shoulder_roll: -0.2047, r_elbow: 0.3506, l_hip_yaw: -0.0508,
-    l_hip_roll: -0.1082, l_hip_pitch: 0.1826, l_knee: 0.6575, l_ankle_pitch: 0.4361, l_ankle_roll: 0.0618, r_hip_yaw: -0.0537, r_hip_roll: -0.0352, r_hip_pitch: 0.3207, r_knee: 0.7799, r_ankle_pitch: 0.4207,
-    r_ankle_roll: -0.0113}
+  pose: {head_pan: -0.0092, head_tilt: -0.1895, l_shoulder_pitch: -0.0597, l_shoulder_roll: 0.1281, l_elbow: 0.3463, r_shoulder_pitch: -0.0596, r_shoulder_roll: -0.2053, r_elbow: 0.3444, l_hip_yaw: -0.0557,
+    l_hip_roll: -0.1092, l_hip_pitch: 0.1843, l_knee: 0.6571, l_ankle_pitch: 0.4347, l_ankle_roll: 0.0621, r_hip_yaw: -0.0585, r_hip_roll: -0.0364, r_hip_pitch: 0.3208, r_knee: 0.7799, r_ankle_pitch: 0.4212,
+    r_ankle_roll: -0.0108}
 - beat: 2.875
-  pose: {head_pan: -0.0092, head_tilt: -0.1893, l_shoulder_pitch: -0.0602, l_shoulder_roll: 0.1285, l_elbow: 0.3453, r_shoulder_pitch: -0.057, r_shoulder_roll: -0.2054, r_elbow: 0.3423, l_hip_yaw: -0.0571,
-    l_hip_roll: -0.1095, l_hip_pitch: 0.1848, l_knee: 0.657, l_ankle_pitch: 0.4342, l_ankle_roll: 0.0621, r_hip_yaw: -0.0599, r_hip_roll: -0.0367, r_hip_pitch: 0.3209, r_knee: 0.7799, r_ankle_pitch: 0.4213,
-    r_ankle_roll: -0.0107}
+  pose: {head_pan: -0.0093, head_tilt: -0.1888, l_shoulder_pitch: -0.061, l_shoulder_roll: 0.1293, l_elbow: 0.3426, r_shoulder_pitch: -0.0506, r_shoulder_roll: -0.2052, r_elbow: 0.337, l_hip_yaw: -0.0602,
+    l_hip_roll: -0.1101, l_hip_pitch: 0.1859, l_knee: 0.6568, l_ankle_pitch: 0.4332, l_ankle_roll: 0.0623, r_hip_yaw: -0.0629, r_hip_roll: -0.0374, r_hip_pitch: 0.321, r_knee: 0.78, r_ankle_pitch: 0.4216,
+    r_ankle_roll: -0.0104}
 - beat: 3
   pose: {head_pan: -0.0094, head_tilt: -0.1884, l_shoulder_pitch: -0.0615, l_shoulder_roll: 0.1299, l_elbow: 0.34, r_shoulder_pitch: -0.0449, r_shoulder_roll: -0.2047, r_elbow: 0.3321, l_hip_yaw: -0.0627,
     l_hip_roll: -0.1107, l_hip_pitch: 0.1869, l_knee: 0.6565, l_ankle_pitch: 0.4324, l_ankle_roll: 0.0625, r_hip_yaw: -0.0654, r_hip_roll: -0.038, r_hip_pitch: 0.3212, r_knee: 0.78, r_ankle_pitch: 0.4218,
     r_ankle_roll: -0.0102}
 - beat: 3.125
-  pose: {head_pan: -0.0096, head_tilt: -0.1874, l_shoulder_pitch: -0.0612, l_shoulder_roll: 0.1306, l_elbow: 0.3335, r_shoulder_pitch: -0.033, r_shoulder_roll: -0.2023, r_elbow: 0.3215, l_hip_yaw: -0.0676,
-    l_hip_roll: -0.1116, l_hip_pitch: 0.1886, l_knee: 0.6562, l_ankle_pitch: 0.4309, l_ankle_roll: 0.0627, r_hip_yaw: -0.0703, r_hip_roll: -0.0391, r_hip_pitch: 0.3213, r_knee: 0.78, r_ankle_pitch: 0.4222,
-    r_ankle_roll: -0.0099}
+  pose: {head_pan: -0.0095, head_tilt: -0.1879, l_shoulder_pitch: -0.0614, l_shoulder_roll: 0.1303, l_elbow: 0.337, r_shoulder_pitch: -0.0393, r_shoulder_roll: -0.2037, r_elbow: 0.327, l_hip_yaw: -0.065,
+    l_hip_roll: -0.1111, l_hip_pitch: 0.1877, l_knee: 0.6564, l_ankle_pitch: 0.4317, l_ankle_roll: 0.0626, r_hip_yaw: -0.0677, r_hip_roll: -0.0385, r_hip_pitch: 0.3213, r_knee: 0.78, r_ankle_pitch: 0.422,
+    r_ankle_roll: -0.0101}
 - beat: 3.25
-  pose: {head_pan: -0.0099, head_tilt: -0.1863, l_shoulder_pitch: -0.0603, l_shoulder_roll: 0.1308, l_elbow: 0.3284, r_shoulder_pitch: -0.0243, r_shoulder_roll: -0.2, r_elbow: 0.3152, l_hip_yaw: -0.072,
-    l_hip_roll: -0.1119, l_hip_pitch: 0.19, l_knee: 0.6564, l_ankle_pitch: 0.4299, l_ankle_roll: 0.0627, r_hip_yaw: -0.0747, r_hip_roll: -0.0395, r_hip_pitch: 0.3209, r_knee: 0.7797, r_ankle_pitch: 0.4225,
-    r_ankle_roll: -0.0097}
+  pose: {head_pan: -0.0097, head_tilt: -0.1871, l_shoulder_pitch: -0.061, l_shoulder_roll: 0.1307, l_elbow: 0.3321, r_shoulder_pitch: -0.0307, r_shoulder_roll: -0.2017, r_elbow: 0.3196, l_hip_yaw: -0.0687,
+    l_hip_roll: -0.1117, l_hip_pitch: 0.1889, l_knee: 0.6562, l_ankle_pitch: 0.4307, l_ankle_roll: 0.0627, r_hip_yaw: -0.0714, r_hip_roll: -0.0393, r_hip_pitch: 0.3213, r_knee: 0.78, r_ankle_pitch: 0.4223,
+    r_ankle_roll: -0.0098}
 - beat: 3.375
-  pose: {head_pan: -0.0105, head_tilt: -0.185, l_shoulder_pitch: -0.0597, l_shoulder_roll: 0.1305, l_elbow: 0.3261, r_shoulder_pitch: -0.0187, r_shoulder_roll: -0.1991, r_elbow: 0.3139, l_hip_yaw: -0.0758,
-    l_hip_roll: -0.1111, l_hip_pitch: 0.1911, l_knee: 0.6572, l_ankle_pitch: 0.4296, l_ankle_roll: 0.0624, r_hip_yaw: -0.0785, r_hip_roll: -0.0388, r_hip_pitch: 0.3197, r_knee: 0.7787, r_ankle_pitch: 0.4226,
-    r_ankle_roll: -0.0099}
+  pose: {head_pan: -0.0101, head_tilt: -0.1858, l_shoulder_pitch: -0.0599, l_shoulder_roll: 0.1307, l_elbow: 0.3267, r_shoulder_pitch: -0.0213, r_shoulder_roll: -0.1992, r_elbow: 0.3138, l_hip_yaw: -0.074,
+    l_hip_roll: -0.1118, l_hip_pitch: 0.1905, l_knee: 0.6566, l_ankle_pitch: 0.4296, l_ankle_roll: 0.0627, r_hip_yaw: -0.0766, r_hip_roll: -0.0395, r_hip_pitch: 0.3205, r_knee: 0.7794, r_ankle_pitch: 0.4226,
+    r_ankle_roll: -0.0097}
 - beat: 3.5
   pose: {head_pan: -0.0117, head_tilt: -0.1834, l_shoulder_pitch: -0.0599, l_shoulder_roll: 0.1298, l_elbow: 0.3262, r_shoulder_pitch: -0.0133, r_shoulder_roll: -0.1994, r_elbow: 0.3143, l_hip_yaw: -0.0781,
     l_hip_roll: -0.1086, l_hip_pitch: 0.1921, l_knee: 0.6591, l_ankle_pitch: 0.4301, l_ankle_roll: 0.0617, r_hip_yaw: -0.0808, r_hip_roll: -0.0364, r_hip_pitch: 0.3179, r_knee: 0.7765, r_ankle_pitch: 0.4218,
     r_ankle_roll: -0.0106}
 - beat: 3.625
-  pose: {head_pan: -0.0136, head_tilt: -0.1819, l_shoulder_pitch: -0.0605, l_shoulder_roll: 0.129, l_elbow: 0.3256, r_shoulder_pitch: -0.0055, r_shoulder_roll: -0.1993, r_elbow: 0.3142, l_hip_yaw: -0.0769,
-    l_hip_roll: -0.1041, l_hip_pitch: 0.1926, l_knee: 0.6619, l_ankle_pitch: 0.4319, l_ankle_roll: 0.0603, r_hip_yaw: -0.0796, r_hip_roll: -0.0317, r_hip_pitch: 0.3159, r_knee: 0.7731, r_ankle_pitch: 0.42,
-    r_ankle_roll: -0.0122}
+  pose: {head_pan: -0.0148, head_tilt: -0.1813, l_shoulder_pitch: -0.0602, l_shoulder_roll: 0.1288, l_elbow: 0.3239, r_shoulder_pitch: -0.0005, r_shoulder_roll: -0.1988, r_elbow: 0.3149, l_hip_yaw: -0.0744,
+    l_hip_roll: -0.101, l_hip_pitch: 0.1926, l_knee: 0.6637, l_ankle_pitch: 0.4333, l_ankle_roll: 0.0593, r_hip_yaw: -0.0771, r_hip_roll: -0.0285, r_hip_pitch: 0.3149, r_knee: 0.7711, r_ankle_pitch: 0.4185,
+    r_ankle_roll: -0.0133}
 - beat: 3.75
-  pose: {head_pan: -0.016, head_tilt: -0.181, l_shoulder_pitch: -0.0591, l_shoulder_roll: 0.1287, l_elbow: 0.3212, r_shoulder_pitch: 0.0037, r_shoulder_roll: -0.1983, r_elbow: 0.3172, l_hip_yaw: -0.0709,
-    l_hip_roll: -0.0982, l_hip_pitch: 0.1923, l_knee: 0.6653, l_ankle_pitch: 0.4348, l_ankle_roll: 0.0584, r_hip_yaw: -0.0737, r_hip_roll: -0.0255, r_hip_pitch: 0.3143, r_knee: 0.7693, r_ankle_pitch: 0.417,
-    r_ankle_roll: -0.0143}
+  pose: {head_pan: -0.0178, head_tilt: -0.1811, l_shoulder_pitch: -0.0561, l_shoulder_roll: 0.1289, l_elbow: 0.3153, r_shoulder_pitch: 0.0106, r_shoulder_roll: -0.1975, r_elbow: 0.3241, l_hip_yaw: -0.063,
+    l_hip_roll: -0.0932, l_hip_pitch: 0.1913, l_knee: 0.668, l_ankle_pitch: 0.4377, l_ankle_roll: 0.0568, r_hip_yaw: -0.0659, r_hip_roll: -0.0203, r_hip_pitch: 0.3135, r_knee: 0.7665, r_ankle_pitch: 0.4142,
+    r_ankle_roll: -0.0162}
 - beat: 3.875
-  pose: {head_pan: -0.0184, head_tilt: -0.1812, l_shoulder_pitch: -0.0549, l_shoulder_roll: 0.129, l_elbow: 0.3132, r_shoulder_pitch: 0.0126, r_shoulder_roll: -0.1973, r_elbow: 0.3271, l_hip_yaw: -0.06,
-    l_hip_roll: -0.0917, l_hip_pitch: 0.1908, l_knee: 0.6687, l_ankle_pitch: 0.4387, l_ankle_roll: 0.0563, r_hip_yaw: -0.0629, r_hip_roll: -0.0186, r_hip_pitch: 0.3133, r_knee: 0.7657, r_ankle_pitch: 0.4133,
-    r_ankle_roll: -0.0168}
+  pose: {head_pan: -0.0196, head_tilt: -0.1817, l_shoulder_pitch: -0.0526, l_shoulder_roll: 0.1293, l_elbow: 0.3086, r_shoulder_pitch: 0.0167, r_shoulder_roll: -0.1967, r_elbow: 0.3356, l_hip_yaw: -0.052,
+    l_hip_roll: -0.088, l_hip_pitch: 0.1896, l_knee: 0.6704, l_ankle_pitch: 0.441, l_ankle_roll: 0.0551, r_hip_yaw: -0.0549, r_hip_roll: -0.0148, r_hip_pitch: 0.3133, r_knee: 0.7639, r_ankle_pitch: 0.411,
+    r_ankle_roll: -0.0182}
 - beat: 4
   pose: {head_pan: -0.0204, head_tilt: -0.1824, l_shoulder_pitch: -0.0508, l_shoulder_roll: 0.1298, l_elbow: 0.305, r_shoulder_pitch: 0.0199, r_shoulder_roll: -0.1961, r_elbow: 0.3442, l_hip_yaw: -0.0444,
     l_hip_roll: -0.085, l_hip_pitch: 0.1883, l_knee: 0.6718, l_ankle_pitch: 0.4431, l_ankle_roll: 0.0541, r_hip_yaw: -0.0473, r_hip_roll: -0.0115, r_hip_pitch: 0.3135, r_knee: 0.7625, r_ankle_pitch: 0.4089,
     r_ankle_roll: -0.0194}
 - beat: 4.125
-  pose: {head_pan: -0.0213, head_tilt: -0.184, l_shoulder_pitch: -0.0513, l_shoulder_roll: 0.1315, l_elbow: 0.3006, r_shoulder_pitch: 0.0244, r_shoulder_roll: -0.1929, r_elbow: 0.3664, l_hip_yaw: -0.0242,
-    l_hip_roll: -0.0782, l_hip_pitch: 0.1852, l_knee: 0.6742, l_ankle_pitch: 0.4481, l_ankle_roll: 0.0518, r_hip_yaw: -0.0272, r_hip_roll: -0.0045, r_hip_pitch: 0.3152, r_knee: 0.7598, r_ankle_pitch: 0.4039,
-    r_ankle_roll: -0.022}
+  pose: {head_pan: -0.0209, head_tilt: -0.1831, l_shoulder_pitch: -0.0507, l_shoulder_roll: 0.1305, l_elbow: 0.3027, r_shoulder_pitch: 0.0222, r_shoulder_roll: -0.1949, r_elbow: 0.3542, l_hip_yaw: -0.0354,
+    l_hip_roll: -0.0819, l_hip_pitch: 0.1869, l_knee: 0.6729, l_ankle_pitch: 0.4454, l_ankle_roll: 0.053, r_hip_yaw: -0.0384, r_hip_roll: -0.0083, r_hip_pitch: 0.3142, r_knee: 0.7613, r_ankle_pitch: 0.4066,
+    r_ankle_roll: -0.0206}
 - beat: 4.25
-  pose: {head_pan: -0.0207, head_tilt: -0.1851, l_shoulder_pitch: -0.0566, l_shoulder_roll: 0.1333, l_elbow: 0.2998, r_shoulder_pitch: 0.0258, r_shoulder_roll: -0.1861, r_elbow: 0.3873, l_hip_yaw: -0.0007,
-    l_hip_roll: -0.0712, l_hip_pitch: 0.1817, l_knee: 0.6762, l_ankle_pitch: 0.4534, l_ankle_roll: 0.0492, r_hip_yaw: -0.0037, r_hip_roll: 0.0027, r_hip_pitch: 0.318, r_knee: 0.7573, r_ankle_pitch: 0.3984,
-    r_ankle_roll: -0.0248}
+  pose: {head_pan: -0.0212, head_tilt: -0.1843, l_shoulder_pitch: -0.0524, l_shoulder_roll: 0.1319, l_elbow: 0.3003, r_shoulder_pitch: 0.0249, r_shoulder_roll: -0.1915, r_elbow: 0.3718, l_hip_yaw: -0.0188,
+    l_hip_roll: -0.0766, l_hip_pitch: 0.1844, l_knee: 0.6747, l_ankle_pitch: 0.4493, l_ankle_roll: 0.0512, r_hip_yaw: -0.0218, r_hip_roll: -0.0028, r_hip_pitch: 0.3158, r_knee: 0.7592, r_ankle_pitch: 0.4026,
+    r_ankle_roll: -0.0227}
 - beat: 4.375
-  pose: {head_pan: -0.0193, head_tilt: -0.1859, l_shoulder_pitch: -0.0636, l_shoulder_roll: 0.1339, l_elbow: 0.3001, r_shoulder_pitch: 0.0252, r_shoulder_roll: -0.1769, r_elbow: 0.3994, l_hip_yaw: 0.0243,
-    l_hip_roll: -0.064, l_hip_pitch: 0.1779, l_knee: 0.678, l_ankle_pitch: 0.4591, l_ankle_roll: 0.0465, r_hip_yaw: 0.0213, r_hip_roll: 0.0099, r_hip_pitch: 0.3213, r_knee: 0.7549, r_ankle_pitch: 0.3927,
-    r_ankle_roll: -0.0275}
+  pose: {head_pan: -0.0201, head_tilt: -0.1855, l_shoulder_pitch: -0.0598, l_shoulder_roll: 0.1339, l_elbow: 0.3, r_shoulder_pitch: 0.0258, r_shoulder_roll: -0.182, r_elbow: 0.3952, l_hip_yaw: 0.0107, l_hip_roll: -0.0679,
+    l_hip_pitch: 0.18, l_knee: 0.677, l_ankle_pitch: 0.456, l_ankle_roll: 0.0479, r_hip_yaw: 0.0077, r_hip_roll: 0.0061, r_hip_pitch: 0.3195, r_knee: 0.7562, r_ankle_pitch: 0.3957, r_ankle_roll: -0.0261}
 - beat: 4.5
   pose: {head_pan: -0.0181, head_tilt: -0.1866, l_shoulder_pitch: -0.0695, l_shoulder_roll: 0.1333, l_elbow: 0.2998, r_shoulder_pitch: 0.0219, r_shoulder_roll: -0.1696, r_elbow: 0.4016, l_hip_yaw: 0.0486,
     l_hip_roll: -0.0573, l_hip_pitch: 0.1741, l_knee: 0.6795, l_ankle_pitch: 0.4645, l_ankle_roll: 0.0439, r_hip_yaw: 0.0456, r_hip_roll: 0.0164, r_hip_pitch: 0.3245, r_knee: 0.7528, r_ankle_pitch: 0.3875,
     r_ankle_roll: -0.0299}
 - beat: 4.625
-  pose: {head_pan: -0.0175, head_tilt: -0.1872, l_shoulder_pitch: -0.0718, l_shoulder_roll: 0.1342, l_elbow: 0.3005, r_shoulder_pitch: 0.0133, r_shoulder_roll: -0.1689, r_elbow: 0.4013, l_hip_yaw: 0.0697,
-    l_hip_roll: -0.0516, l_hip_pitch: 0.1714, l_knee: 0.6805, l_ankle_pitch: 0.469, l_ankle_roll: 0.0417, r_hip_yaw: 0.0667, r_hip_roll: 0.0217, r_hip_pitch: 0.3279, r_knee: 0.7507, r_ankle_pitch: 0.3827,
-    r_ankle_roll: -0.0317}
+  pose: {head_pan: -0.0174, head_tilt: -0.1873, l_shoulder_pitch: -0.0713, l_shoulder_roll: 0.1359, l_elbow: 0.3021, r_shoulder_pitch: 0.0068, r_shoulder_roll: -0.1712, r_elbow: 0.4019, l_hip_yaw: 0.0794,
+    l_hip_roll: -0.0489, l_hip_pitch: 0.1708, l_knee: 0.681, l_ankle_pitch: 0.4708, l_ankle_roll: 0.0407, r_hip_yaw: 0.0765, r_hip_roll: 0.0242, r_hip_pitch: 0.33, r_knee: 0.7495, r_ankle_pitch: 0.3801,
+    r_ankle_roll: -0.0325}
 - beat: 4.75
-  pose: {head_pan: -0.0173, head_tilt: -0.187, l_shoulder_pitch: -0.0701, l_shoulder_roll: 0.138, l_elbow: 0.3046, r_shoulder_pitch: 0.0014, r_shoulder_roll: -0.174, r_elbow: 0.4015, l_hip_yaw: 0.0865,
-    l_hip_roll: -0.0467, l_hip_pitch: 0.1709, l_knee: 0.6815, l_ankle_pitch: 0.4721, l_ankle_roll: 0.0398, r_hip_yaw: 0.0837, r_hip_roll: 0.0262, r_hip_pitch: 0.3318, r_knee: 0.7482, r_ankle_pitch: 0.3779,
-    r_ankle_roll: -0.0331}
+  pose: {head_pan: -0.0173, head_tilt: -0.1863, l_shoulder_pitch: -0.0674, l_shoulder_roll: 0.1421, l_elbow: 0.3107, r_shoulder_pitch: -0.0071, r_shoulder_roll: -0.1788, r_elbow: 0.3979, l_hip_yaw: 0.0965,
+    l_hip_roll: -0.0432, l_hip_pitch: 0.1717, l_knee: 0.6824, l_ankle_pitch: 0.4738, l_ankle_roll: 0.0385, r_hip_yaw: 0.0939, r_hip_roll: 0.0295, r_hip_pitch: 0.3347, r_knee: 0.7458, r_ankle_pitch: 0.3743,
+    r_ankle_roll: -0.0341}
 - beat: 4.875
-  pose: {head_pan: -0.0174, head_tilt: -0.1861, l_shoulder_pitch: -0.0665, l_shoulder_roll: 0.1434, l_elbow: 0.3131, r_shoulder_pitch: -0.0094, r_shoulder_roll: -0.1802, r_elbow: 0.3955, l_hip_yaw: 0.0991,
-    l_hip_roll: -0.0421, l_hip_pitch: 0.172, l_knee: 0.6827, l_ankle_pitch: 0.4743, l_ankle_roll: 0.0381, r_hip_yaw: 0.0965, r_hip_roll: 0.0304, r_hip_pitch: 0.3354, r_knee: 0.745, r_ankle_pitch: 0.3732,
-    r_ankle_roll: -0.0345}
+  pose: {head_pan: -0.0176, head_tilt: -0.1855, l_shoulder_pitch: -0.0647, l_shoulder_roll: 0.1464, l_elbow: 0.3195, r_shoulder_pitch: -0.0145, r_shoulder_roll: -0.1827, r_elbow: 0.3877, l_hip_yaw: 0.1043,
+    l_hip_roll: -0.0398, l_hip_pitch: 0.1728, l_knee: 0.6834, l_ankle_pitch: 0.4753, l_ankle_roll: 0.0373, r_hip_yaw: 0.1017, r_hip_roll: 0.0326, r_hip_pitch: 0.3369, r_knee: 0.7433, r_ankle_pitch: 0.3711,
+    r_ankle_roll: -0.0351}
 - beat: 5
   pose: {head_pan: -0.0178, head_tilt: -0.185, l_shoulder_pitch: -0.0634, l_shoulder_roll: 0.1489, l_elbow: 0.3256, r_shoulder_pitch: -0.0187, r_shoulder_roll: -0.1844, r_elbow: 0.3787, l_hip_yaw: 0.108,
     l_hip_roll: -0.0378, l_hip_pitch: 0.1734, l_knee: 0.6841, l_ankle_pitch: 0.4761, l_ankle_roll: 0.0366, r_hip_yaw: 0.1055, r_hip_roll: 0.0344, r_hip_pitch: 0.3378, r_knee: 0.7419, r_ankle_pitch: 0.3695,
     r_ankle_roll: -0.0357}
 - beat: 5.125
-  pose: {head_pan: -0.0185, head_tilt: -0.1841, l_shoulder_pitch: -0.0616, l_shoulder_roll: 0.1536, l_elbow: 0.3404, r_shoulder_pitch: -0.0282, r_shoulder_roll: -0.1876, r_elbow: 0.3529, l_hip_yaw: 0.1138,
-    l_hip_roll: -0.0346, l_hip_pitch: 0.1741, l_knee: 0.6853, l_ankle_pitch: 0.4776, l_ankle_roll: 0.0354, r_hip_yaw: 0.1114, r_hip_roll: 0.0374, r_hip_pitch: 0.339, r_knee: 0.7397, r_ankle_pitch: 0.3672,
-    r_ankle_roll: -0.0367}
+  pose: {head_pan: -0.0181, head_tilt: -0.1845, l_shoulder_pitch: -0.0626, l_shoulder_roll: 0.1512, l_elbow: 0.3324, r_shoulder_pitch: -0.0231, r_shoulder_roll: -0.1859, r_elbow: 0.3672, l_hip_yaw: 0.1108,
+    l_hip_roll: -0.0363, l_hip_pitch: 0.1738, l_knee: 0.6847, l_ankle_pitch: 0.4768, l_ankle_roll: 0.036, r_hip_yaw: 0.1084, r_hip_roll: 0.0359, r_hip_pitch: 0.3384, r_knee: 0.7408, r_ankle_pitch: 0.3683,
+    r_ankle_roll: -0.0362}
 - beat: 5.25
-  pose: {head_pan: -0.0187, head_tilt: -0.1833, l_shoulder_pitch: -0.0586, l_shoulder_roll: 0.1566, l_elbow: 0.352, r_shoulder_pitch: -0.0355, r_shoulder_roll: -0.1909, r_elbow: 0.3266, l_hip_yaw: 0.118,
-    l_hip_roll: -0.0329, l_hip_pitch: 0.1742, l_knee: 0.6857, l_ankle_pitch: 0.4786, l_ankle_roll: 0.0347, r_hip_yaw: 0.1157, r_hip_roll: 0.0389, r_hip_pitch: 0.3399, r_knee: 0.7386, r_ankle_pitch: 0.3659,
-    r_ankle_roll: -0.0372}
+  pose: {head_pan: -0.0186, head_tilt: -0.1839, l_shoulder_pitch: -0.061, l_shoulder_roll: 0.1544, l_elbow: 0.3436, r_shoulder_pitch: -0.0301, r_shoulder_roll: -0.1884, r_elbow: 0.3464, l_hip_yaw: 0.1149,
+    l_hip_roll: -0.0341, l_hip_pitch: 0.1741, l_knee: 0.6854, l_ankle_pitch: 0.4779, l_ankle_roll: 0.0352, r_hip_yaw: 0.1124, r_hip_roll: 0.0378, r_hip_pitch: 0.3392, r_knee: 0.7394, r_ankle_pitch: 0.3668,
+    r_ankle_roll: -0.0368}
 - beat: 5.375
-  pose: {head_pan: -0.0179, head_tilt: -0.1825, l_shoulder_pitch: -0.0521, l_shoulder_roll: 0.1582, l_elbow: 0.3553, r_shoulder_pitch: -0.0403, r_shoulder_roll: -0.1929, r_elbow: 0.3087, l_hip_yaw: 0.1216,
-    l_hip_roll: -0.0325, l_hip_pitch: 0.174, l_knee: 0.6855, l_ankle_pitch: 0.479, l_ankle_roll: 0.0345, r_hip_yaw: 0.1193, r_hip_roll: 0.0392, r_hip_pitch: 0.341, r_knee: 0.7385, r_ankle_pitch: 0.365,
-    r_ankle_roll: -0.0372}
+  pose: {head_pan: -0.0185, head_tilt: -0.183, l_shoulder_pitch: -0.0565, l_shoulder_roll: 0.1575, l_elbow: 0.3555, r_shoulder_pitch: -0.038, r_shoulder_roll: -0.1923, r_elbow: 0.3158, l_hip_yaw: 0.1198,
+    l_hip_roll: -0.0325, l_hip_pitch: 0.1741, l_knee: 0.6857, l_ankle_pitch: 0.4789, l_ankle_roll: 0.0345, r_hip_yaw: 0.1175, r_hip_roll: 0.0392, r_hip_pitch: 0.3403, r_knee: 0.7384, r_ankle_pitch: 0.3654,
+    r_ankle_roll: -0.0373}
 - beat: 5.5
   pose: {head_pan: -0.0164, head_tilt: -0.1813, l_shoulder_pitch: -0.0421, l_shoulder_roll: 0.1596, l_elbow: 0.3508, r_shoulder_pitch: -0.0463, r_shoulder_roll: -0.1921, r_elbow: 0.3047, l_hip_yaw: 0.1242,
     l_hip_roll: -0.0327, l_hip_pitch: 0.1739, l_knee: 0.6851, l_ankle_pitch: 0.479, l_ankle_roll: 0.0344, r_hip_yaw: 0.1219, r_hip_roll: 0.0389, r_hip_pitch: 0.3421, r_knee: 0.7387, r_ankle_pitch: 0.3645,
     r_ankle_roll: -0.0372}
 - beat: 5.625
-  pose: {head_pan: -0.0153, head_tilt: -0.1794, l_shoulder_pitch: -0.0313, l_shoulder_roll: 0.1617, l_elbow: 0.3442, r_shoulder_pitch: -0.0557, r_shoulder_roll: -0.1894, r_elbow: 0.3104, l_hip_yaw: 0.1249,
-    l_hip_roll: -0.0324, l_hip_pitch: 0.1742, l_knee: 0.6851, l_ankle_pitch: 0.479, l_ankle_roll: 0.0342, r_hip_yaw: 0.1227, r_hip_roll: 0.0391, r_hip_pitch: 0.3426, r_knee: 0.7385, r_ankle_pitch: 0.364,
-    r_ankle_roll: -0.0374}
+  pose: {head_pan: -0.0151, head_tilt: -0.1783, l_shoulder_pitch: -0.0265, l_shoulder_roll: 0.1628, l_elbow: 0.3414, r_shoulder_pitch: -0.0605, r_shoulder_roll: -0.1878, r_elbow: 0.3131, l_hip_yaw: 0.1247,
+    l_hip_roll: -0.0319, l_hip_pitch: 0.1745, l_knee: 0.6854, l_ankle_pitch: 0.4791, l_ankle_roll: 0.034, r_hip_yaw: 0.1225, r_hip_roll: 0.0397, r_hip_pitch: 0.3425, r_knee: 0.7381, r_ankle_pitch: 0.3638,
+    r_ankle_roll: -0.0376}
 - beat: 5.75
-  pose: {head_pan: -0.015, head_tilt: -0.1775, l_shoulder_pitch: -0.0234, l_shoulder_roll: 0.1634, l_elbow: 0.3393, r_shoulder_pitch: -0.0633, r_shoulder_roll: -0.1867, r_elbow: 0.3139, l_hip_yaw: 0.1245,
-    l_hip_roll: -0.0312, l_hip_pitch: 0.1747, l_knee: 0.6858, l_ankle_pitch: 0.4793, l_ankle_roll: 0.0337, r_hip_yaw: 0.1223, r_hip_roll: 0.0403, r_hip_pitch: 0.3422, r_knee: 0.7376, r_ankle_pitch: 0.3636,
-    r_ankle_roll: -0.0378}
+  pose: {head_pan: -0.0148, head_tilt: -0.1768, l_shoulder_pitch: -0.0197, l_shoulder_roll: 0.1637, l_elbow: 0.3358, r_shoulder_pitch: -0.066, r_shoulder_roll: -0.185, r_elbow: 0.3137, l_hip_yaw: 0.1244,
+    l_hip_roll: -0.03, l_hip_pitch: 0.1749, l_knee: 0.6866, l_ankle_pitch: 0.4798, l_ankle_roll: 0.0333, r_hip_yaw: 0.1221, r_hip_roll: 0.0416, r_hip_pitch: 0.3416, r_knee: 0.7368, r_ankle_pitch: 0.3633,
+    r_ankle_roll: -0.0383}
 - beat: 5.875
-  pose: {head_pan: -0.0147, head_tilt: -0.1767, l_shoulder_pitch: -0.0189, l_shoulder_roll: 0.1636, l_elbow: 0.3346, r_shoulder_pitch: -0.0663, r_shoulder_roll: -0.1846, r_elbow: 0.3134, l_hip_yaw: 0.1244,
-    l_hip_roll: -0.0295, l_hip_pitch: 0.1749, l_knee: 0.6869, l_ankle_pitch: 0.48, l_ankle_roll: 0.0332, r_hip_yaw: 0.1221, r_hip_roll: 0.042, r_hip_pitch: 0.3413, r_knee: 0.7365, r_ankle_pitch: 0.3632,
-    r_ankle_roll: -0.0384}
+  pose: {head_pan: -0.0145, head_tilt: -0.1767, l_shoulder_pitch: -0.0176, l_shoulder_roll: 0.1632, l_elbow: 0.3315, r_shoulder_pitch: -0.0664, r_shoulder_roll: -0.1838, r_elbow: 0.3131, l_hip_yaw: 0.1246,
+    l_hip_roll: -0.0287, l_hip_pitch: 0.1748, l_knee: 0.6874, l_ankle_pitch: 0.4804, l_ankle_roll: 0.0329, r_hip_yaw: 0.1223, r_hip_roll: 0.0429, r_hip_pitch: 0.3408, r_knee: 0.7361, r_ankle_pitch: 0.363,
+    r_ankle_roll: -0.0387}
 - beat: 6
   pose: {head_pan: -0.0143, head_tilt: -0.1768, l_shoulder_pitch: -0.0168, l_shoulder_roll: 0.1626, l_elbow: 0.3287, r_shoulder_pitch: -0.066, r_shoulder_roll: -0.1832, r_elbow: 0.3131, l_hip_yaw: 0.1247,
     l_hip_roll: -0.028, l_hip_pitch: 0.1747, l_knee: 0.6879, l_ankle_pitch: 0.4807, l_ankle_roll: 0.0326, r_hip_yaw: 0.1224, r_hip_roll: 0.0435, r_hip_pitch: 0.3403, r_knee: 0.7357, r_ankle_pitch: 0.3629,
     r_ankle_roll: -0.0389}
 - beat: 6.125
-  pose: {head_pan: -0.0139, head_tilt: -0.177, l_shoulder_pitch: -0.0157, l_shoulder_roll: 0.1608, l_elbow: 0.3226, r_shoulder_pitch: -0.064, r_shoulder_roll: -0.1827, r_elbow: 0.3139, l_hip_yaw: 0.1243,
-    l_hip_roll: -0.0266, l_hip_pitch: 0.1746, l_knee: 0.6889, l_ankle_pitch: 0.4814, l_ankle_roll: 0.0322, r_hip_yaw: 0.1219, r_hip_roll: 0.0449, r_hip_pitch: 0.3392, r_knee: 0.7349, r_ankle_pitch: 0.3628,
-    r_ankle_roll: -0.0394}
+  pose: {head_pan: -0.0141, head_tilt: -0.1769, l_shoulder_pitch: -0.0163, l_shoulder_roll: 0.1618, l_elbow: 0.3259, r_shoulder_pitch: -0.0652, r_shoulder_roll: -0.1829, r_elbow: 0.3135, l_hip_yaw: 0.1246,
+    l_hip_roll: -0.0274, l_hip_pitch: 0.1746, l_knee: 0.6884, l_ankle_pitch: 0.481, l_ankle_roll: 0.0325, r_hip_yaw: 0.1223, r_hip_roll: 0.0442, r_hip_pitch: 0.3398, r_knee: 0.7353, r_ankle_pitch: 0.3629,
+    r_ankle_roll: -0.0391}
 - beat: 6.25
-  pose: {head_pan: -0.0141, head_tilt: -0.1768, l_shoulder_pitch: -0.0148, l_shoulder_roll: 0.159, l_elbow: 0.3172, r_shoulder_pitch: -0.0615, r_shoulder_roll: -0.183, r_elbow: 0.3141, l_hip_yaw: 0.1228,
-    l_hip_roll: -0.025, l_hip_pitch: 0.175, l_knee: 0.6903, l_ankle_pitch: 0.4819, l_ankle_roll: 0.0318, r_hip_yaw: 0.1204, r_hip_roll: 0.0466, r_hip_pitch: 0.3378, r_knee: 0.7336, r_ankle_pitch: 0.3625,
-    r_ankle_roll: -0.0399}
+  pose: {head_pan: -0.0139, head_tilt: -0.177, l_shoulder_pitch: -0.0155, l_shoulder_roll: 0.1603, l_elbow: 0.3213, r_shoulder_pitch: -0.0634, r_shoulder_roll: -0.1827, r_elbow: 0.3139, l_hip_yaw: 0.1239,
+    l_hip_roll: -0.0263, l_hip_pitch: 0.1747, l_knee: 0.6892, l_ankle_pitch: 0.4815, l_ankle_roll: 0.0322, r_hip_yaw: 0.1216, r_hip_roll: 0.0453, r_hip_pitch: 0.3388, r_knee: 0.7346, r_ankle_pitch: 0.3627,
+    r_ankle_roll: -0.0395}
 - beat: 6.375
-  pose: {head_pan: -0.0148, head_tilt: -0.1758, l_shoulder_pitch: -0.0139, l_shoulder_roll: 0.1584, l_elbow: 0.3138, r_shoulder_pitch: -0.0603, r_shoulder_roll: -0.1837, r_elbow: 0.3172, l_hip_yaw: 0.1209,
-    l_hip_roll: -0.0231, l_hip_pitch: 0.1758, l_knee: 0.6918, l_ankle_pitch: 0.4825, l_ankle_roll: 0.0313, r_hip_yaw: 0.1185, r_hip_roll: 0.0486, r_hip_pitch: 0.3364, r_knee: 0.7321, r_ankle_pitch: 0.3621,
-    r_ankle_roll: -0.0405}
+  pose: {head_pan: -0.0143, head_tilt: -0.1765, l_shoulder_pitch: -0.0143, l_shoulder_roll: 0.1584, l_elbow: 0.3151, r_shoulder_pitch: -0.0605, r_shoulder_roll: -0.1833, r_elbow: 0.3144, l_hip_yaw: 0.1219,
+    l_hip_roll: -0.0241, l_hip_pitch: 0.1753, l_knee: 0.691, l_ankle_pitch: 0.4822, l_ankle_roll: 0.0316, r_hip_yaw: 0.1195, r_hip_roll: 0.0475, r_hip_pitch: 0.3371, r_knee: 0.7329, r_ankle_pitch: 0.3624,
+    r_ankle_roll: -0.0401}
 - beat: 6.5
   pose: {head_pan: -0.0157, head_tilt: -0.1741, l_shoulder_pitch: -0.0141, l_shoulder_roll: 0.1589, l_elbow: 0.3135, r_shoulder_pitch: -0.0612, r_shoulder_roll: -0.1841, r_elbow: 0.326, l_hip_yaw: 0.1189,
     l_hip_roll: -0.0215, l_hip_pitch: 0.1767, l_knee: 0.6931, l_ankle_pitch: 0.4828, l_ankle_roll: 0.0308, r_hip_yaw: 0.1164, r_hip_roll: 0.0503, r_hip_pitch: 0.3353, r_knee: 0.7307, r_ankle_pitch: 0.3618,
     r_ankle_roll: -0.041}
 - beat: 6.625
-  pose: {head_pan: -0.0164, head_tilt: -0.1717, l_shoulder_pitch: -0.0146, l_shoulder_roll: 0.1595, l_elbow: 0.3144, r_shoulder_pitch: -0.0619, r_shoulder_roll: -0.1838, r_elbow: 0.3367, l_hip_yaw: 0.1163,
-    l_hip_roll: -0.0207, l_hip_pitch: 0.1775, l_knee: 0.6939, l_ankle_pitch: 0.4828, l_ankle_roll: 0.0306, r_hip_yaw: 0.1138, r_hip_roll: 0.0512, r_hip_pitch: 0.3343, r_knee: 0.7298, r_ankle_pitch: 0.3618,
-    r_ankle_roll: -0.0413}
+  pose: {head_pan: -0.0166, head_tilt: -0.1705, l_shoulder_pitch: -0.0145, l_shoulder_roll: 0.1592, l_elbow: 0.3138, r_shoulder_pitch: -0.0614, r_shoulder_roll: -0.1834, r_elbow: 0.3408, l_hip_yaw: 0.1146,
+    l_hip_roll: -0.0204, l_hip_pitch: 0.1778, l_knee: 0.6943, l_ankle_pitch: 0.4827, l_ankle_roll: 0.0306, r_hip_yaw: 0.1122, r_hip_roll: 0.0515, r_hip_pitch: 0.3337, r_knee: 0.7295, r_ankle_pitch: 0.362,
+    r_ankle_roll: -0.0414}
 - beat: 6.75
-  pose: {head_pan: -0.0168, head_tilt: -0.1697, l_shoulder_pitch: -0.0143, l_shoulder_roll: 0.1585, l_elbow: 0.3129, r_shoulder_pitch: -0.0606, r_shoulder_roll: -0.1831, r_elbow: 0.3427, l_hip_yaw: 0.113,
-    l_hip_roll: -0.0201, l_hip_pitch: 0.1778, l_knee: 0.6948, l_ankle_pitch: 0.4828, l_ankle_roll: 0.0305, r_hip_yaw: 0.1105, r_hip_roll: 0.0519, r_hip_pitch: 0.3329, r_knee: 0.7293, r_ankle_pitch: 0.3623,
-    r_ankle_roll: -0.0415}
+  pose: {head_pan: -0.0173, head_tilt: -0.1689, l_shoulder_pitch: -0.0144, l_shoulder_roll: 0.157, l_elbow: 0.3119, r_shoulder_pitch: -0.059, r_shoulder_roll: -0.1828, r_elbow: 0.3443, l_hip_yaw: 0.1101,
+    l_hip_roll: -0.0194, l_hip_pitch: 0.1777, l_knee: 0.6957, l_ankle_pitch: 0.4831, l_ankle_roll: 0.0304, r_hip_yaw: 0.1076, r_hip_roll: 0.0527, r_hip_pitch: 0.331, r_knee: 0.7288, r_ankle_pitch: 0.3629,
+    r_ankle_roll: -0.0418}
 - beat: 6.875
-  pose: {head_pan: -0.0174, head_tilt: -0.1689, l_shoulder_pitch: -0.0147, l_shoulder_roll: 0.1564, l_elbow: 0.3121, r_shoulder_pitch: -0.0584, r_shoulder_roll: -0.1827, r_elbow: 0.3445, l_hip_yaw: 0.1092,
-    l_hip_roll: -0.019, l_hip_pitch: 0.1776, l_knee: 0.6961, l_ankle_pitch: 0.4832, l_ankle_roll: 0.0303, r_hip_yaw: 0.1066, r_hip_roll: 0.0531, r_hip_pitch: 0.3303, r_knee: 0.7286, r_ankle_pitch: 0.3631,
-    r_ankle_roll: -0.0419}
+  pose: {head_pan: -0.0179, head_tilt: -0.1688, l_shoulder_pitch: -0.0167, l_shoulder_roll: 0.1553, l_elbow: 0.3145, r_shoulder_pitch: -0.0573, r_shoulder_roll: -0.1828, r_elbow: 0.345, l_hip_yaw: 0.1069,
+    l_hip_roll: -0.0181, l_hip_pitch: 0.1773, l_knee: 0.6971, l_ankle_pitch: 0.4837, l_ankle_roll: 0.0301, r_hip_yaw: 0.1043, r_hip_roll: 0.0541, r_hip_pitch: 0.3285, r_knee: 0.7282, r_ankle_pitch: 0.3636,
+    r_ankle_roll: -0.0422}
 - beat: 7
   pose: {head_pan: -0.0184, head_tilt: -0.1689, l_shoulder_pitch: -0.0194, l_shoulder_roll: 0.1545, l_elbow: 0.3182, r_shoulder_pitch: -0.0565, r_shoulder_roll: -0.1831, r_elbow: 0.3456, l_hip_yaw: 0.1049,
     l_hip_roll: -0.0172, l_hip_pitch: 0.1771, l_knee: 0.698, l_ankle_pitch: 0.4842, l_ankle_roll: 0.0299, r_hip_yaw: 0.1022, r_hip_roll: 0.0551, r_hip_pitch: 0.3268, r_knee: 0.7277, r_ankle_pitch: 0.3641,
     r_ankle_roll: -0.0425}
 - beat: 7.125
-  pose: {head_pan: -0.019, head_tilt: -0.1694, l_shoulder_pitch: -0.028, l_shoulder_roll: 0.1542, l_elbow: 0.33, r_shoulder_pitch: -0.0539, r_shoulder_roll: -0.1839, r_elbow: 0.3473, l_hip_yaw: 0.1012,
-    l_hip_roll: -0.0153, l_hip_pitch: 0.1766, l_knee: 0.6999, l_ankle_pitch: 0.4852, l_ankle_roll: 0.0293, r_hip_yaw: 0.0984, r_hip_roll: 0.0572, r_hip_pitch: 0.3237, r_knee: 0.7266, r_ankle_pitch: 0.3649,
-    r_ankle_roll: -0.0431}
+  pose: {head_pan: -0.0187, head_tilt: -0.1691, l_shoulder_pitch: -0.0233, l_shoulder_roll: 0.1543, l_elbow: 0.3237, r_shoulder_pitch: -0.0554, r_shoulder_roll: -0.1835, r_elbow: 0.3464, l_hip_yaw: 0.1031,
+    l_hip_roll: -0.0163, l_hip_pitch: 0.1769, l_knee: 0.6989, l_ankle_pitch: 0.4847, l_ankle_roll: 0.0296, r_hip_yaw: 0.1004, r_hip_roll: 0.056, r_hip_pitch: 0.3253, r_knee: 0.7272, r_ankle_pitch: 0.3645,
+    r_ankle_roll: -0.0428}
 - beat: 7.25
-  pose: {head_pan: -0.0189, head_tilt: -0.1704, l_shoulder_pitch: -0.0346, l_shoulder_roll: 0.155, l_elbow: 0.336, r_shoulder_pitch: -0.0496, r_shoulder_roll: -0.1841, r_elbow: 0.3481, l_hip_yaw: 0.0993,
-    l_hip_roll: -0.0138, l_hip_pitch: 0.1763, l_knee: 0.7012, l_ankle_pitch: 0.486, l_ankle_roll: 0.0289, r_hip_yaw: 0.0965, r_hip_roll: 0.0587, r_hip_pitch: 0.3216, r_knee: 0.7258, r_ankle_pitch: 0.3652,
-    r_ankle_roll: -0.0437}
+  pose: {head_pan: -0.0191, head_tilt: -0.1696, l_shoulder_pitch: -0.0298, l_shoulder_roll: 0.1544, l_elbow: 0.3322, r_shoulder_pitch: -0.053, r_shoulder_roll: -0.1841, r_elbow: 0.3477, l_hip_yaw: 0.1006,
+    l_hip_roll: -0.0149, l_hip_pitch: 0.1766, l_knee: 0.7002, l_ankle_pitch: 0.4854, l_ankle_roll: 0.0292, r_hip_yaw: 0.0978, r_hip_roll: 0.0576, r_hip_pitch: 0.3231, r_knee: 0.7264, r_ankle_pitch: 0.365,
+    r_ankle_roll: -0.0433}
 - beat: 7.375
-  pose: {head_pan: -0.0182, head_tilt: -0.1722, l_shoulder_pitch: -0.0372, l_shoulder_roll: 0.1559, l_elbow: 0.3321, r_shoulder_pitch: -0.0437, r_shoulder_roll: -0.1825, r_elbow: 0.3458, l_hip_yaw: 0.0988,
-    l_hip_roll: -0.0128, l_hip_pitch: 0.1758, l_knee: 0.7019, l_ankle_pitch: 0.4865, l_ankle_roll: 0.0285, r_hip_yaw: 0.0959, r_hip_roll: 0.0597, r_hip_pitch: 0.3204, r_knee: 0.7255, r_ankle_pitch: 0.3654,
-    r_ankle_roll: -0.044}
+  pose: {head_pan: -0.0187, head_tilt: -0.1711, l_shoulder_pitch: -0.0365, l_shoulder_roll: 0.1555, l_elbow: 0.3359, r_shoulder_pitch: -0.0472, r_shoulder_roll: -0.1838, r_elbow: 0.3478, l_hip_yaw: 0.099,
+    l_hip_roll: -0.0132, l_hip_pitch: 0.176, l_knee: 0.7016, l_ankle_pitch: 0.4863, l_ankle_roll: 0.0287, r_hip_yaw: 0.0961, r_hip_roll: 0.0593, r_hip_pitch: 0.321, r_knee: 0.7256, r_ankle_pitch: 0.3653,
+    r_ankle_roll: -0.0439}
 - beat: 7.5
   pose: {head_pan: -0.0178, head_tilt: -0.174, l_shoulder_pitch: -0.0384, l_shoulder_roll: 0.1565, l_elbow: 0.3252, r_shoulder_pitch: -0.0366, r_shoulder_roll: -0.1793, r_elbow: 0.3391, l_hip_yaw: 0.097,
     l_hip_roll: -0.0122, l_hip_pitch: 0.1756, l_knee: 0.7026, l_ankle_pitch: 0.4868, l_ankle_roll: 0.0283, r_hip_yaw: 0.0941, r_hip_roll: 0.0604, r_hip_pitch: 0.3192, r_knee: 0.7252, r_ankle_pitch: 0.3657,
     r_ankle_roll: -0.0443}
 - beat: 7.625
-  pose: {head_pan: -0.0184, head_tilt: -0.1745, l_shoulder_pitch: -0.0409, l_shoulder_roll: 0.157, l_elbow: 0.3231, r_shoulder_pitch: -0.0303, r_shoulder_roll: -0.1761, r_elbow: 0.33, l_hip_yaw: 0.0908,
-    l_hip_roll: -0.0117, l_hip_pitch: 0.1766, l_knee: 0.7037, l_ankle_pitch: 0.4864, l_ankle_roll: 0.0282, r_hip_yaw: 0.0878, r_hip_roll: 0.061, r_hip_pitch: 0.317, r_knee: 0.7244, r_ankle_pitch: 0.3666,
-    r_ankle_roll: -0.0446}
+  pose: {head_pan: -0.0193, head_tilt: -0.1742, l_shoulder_pitch: -0.0426, l_shoulder_roll: 0.1573, l_elbow: 0.3233, r_shoulder_pitch: -0.0284, r_shoulder_roll: -0.1749, r_elbow: 0.3264, l_hip_yaw: 0.0856,
+    l_hip_roll: -0.0116, l_hip_pitch: 0.1776, l_knee: 0.7044, l_ankle_pitch: 0.486, l_ankle_roll: 0.0282, r_hip_yaw: 0.0827, r_hip_roll: 0.0613, r_hip_pitch: 0.3155, r_knee: 0.7238, r_ankle_pitch: 0.3674,
+    r_ankle_roll: -0.0447}
 - beat: 7.75
-  pose: {head_pan: -0.0201, head_tilt: -0.1737, l_shoulder_pitch: -0.0439, l_shoulder_roll: 0.1576, l_elbow: 0.3227, r_shoulder_pitch: -0.0283, r_shoulder_roll: -0.1746, r_elbow: 0.3257, l_hip_yaw: 0.0809,
-    l_hip_roll: -0.0116, l_hip_pitch: 0.1784, l_knee: 0.705, l_ankle_pitch: 0.4856, l_ankle_roll: 0.0283, r_hip_yaw: 0.0779, r_hip_roll: 0.0614, r_hip_pitch: 0.3141, r_knee: 0.7234, r_ankle_pitch: 0.3682,
+  pose: {head_pan: -0.0215, head_tilt: -0.1726, l_shoulder_pitch: -0.0461, l_shoulder_roll: 0.1581, l_elbow: 0.3199, r_shoulder_pitch: -0.0303, r_shoulder_roll: -0.1749, r_elbow: 0.3284, l_hip_yaw: 0.073,
+    l_hip_roll: -0.0118, l_hip_pitch: 0.1798, l_knee: 0.7058, l_ankle_pitch: 0.4848, l_ankle_roll: 0.0285, r_hip_yaw: 0.0699, r_hip_roll: 0.0615, r_hip_pitch: 0.3119, r_knee: 0.7227, r_ankle_pitch: 0.3695,
     r_ankle_roll: -0.0448}
 - beat: 7.875
-  pose: {head_pan: -0.0219, head_tilt: -0.1722, l_shoulder_pitch: -0.0467, l_shoulder_roll: 0.1582, l_elbow: 0.3184, r_shoulder_pitch: -0.0315, r_shoulder_roll: -0.1752, r_elbow: 0.3303, l_hip_yaw: 0.0707,
-    l_hip_roll: -0.0119, l_hip_pitch: 0.1802, l_knee: 0.706, l_ankle_pitch: 0.4846, l_ankle_roll: 0.0286, r_hip_yaw: 0.0677, r_hip_roll: 0.0614, r_hip_pitch: 0.3113, r_knee: 0.7225, r_ankle_pitch: 0.3699,
-    r_ankle_roll: -0.0448}
+  pose: {head_pan: -0.0227, head_tilt: -0.1713, l_shoulder_pitch: -0.0485, l_shoulder_roll: 0.1585, l_elbow: 0.3142, r_shoulder_pitch: -0.0341, r_shoulder_roll: -0.1762, r_elbow: 0.3359, l_hip_yaw: 0.0661,
+    l_hip_roll: -0.0122, l_hip_pitch: 0.181, l_knee: 0.7064, l_ankle_pitch: 0.4841, l_ankle_roll: 0.0288, r_hip_yaw: 0.0631, r_hip_roll: 0.0612, r_hip_pitch: 0.3102, r_knee: 0.7223, r_ankle_pitch: 0.3707,
+    r_ankle_roll: -0.0447}
 - beat: 8
   pose: {head_pan: -0.0233, head_tilt: -0.1705, l_shoulder_pitch: -0.0502, l_shoulder_roll: 0.1588, l_elbow: 0.3102, r_shoulder_pitch: -0.0365, r_shoulder_roll: -0.1773, r_elbow: 0.3416, l_hip_yaw: 0.0628,
     l_hip_roll: -0.0125, l_hip_pitch: 0.1816, l_knee: 0.7065, l_ankle_pitch: 0.4837, l_ankle_roll: 0.0289, r_hip_yaw: 0.0597, r_hip_roll: 0.061, r_hip_pitch: 0.3095, r_knee: 0.7221, r_ankle_pitch: 0.3713,
     r_ankle_roll: -0.0446}
 - beat: 8.125
-  pose: {head_pan: -0.0239, head_tilt: -0.1684, l_shoulder_pitch: -0.0552, l_shoulder_roll: 0.1593, l_elbow: 0.3022, r_shoulder_pitch: -0.0396, r_shoulder_roll: -0.1797, r_elbow: 0.3542, l_hip_yaw: 0.0574,
-    l_hip_roll: -0.0135, l_hip_pitch: 0.183, l_knee: 0.7064, l_ankle_pitch: 0.4827, l_ankle_roll: 0.0293, r_hip_yaw: 0.0544, r_hip_roll: 0.0602, r_hip_pitch: 0.3088, r_knee: 0.7219, r_ankle_pitch: 0.3723,
-    r_ankle_roll: -0.0443}
+  pose: {head_pan: -0.0236, head_tilt: -0.1696, l_shoulder_pitch: -0.0524, l_shoulder_roll: 0.159, l_elbow: 0.3064, r_shoulder_pitch: -0.0381, r_shoulder_roll: -0.1784, r_elbow: 0.3475, l_hip_yaw: 0.0602,
+    l_hip_roll: -0.0129, l_hip_pitch: 0.1823, l_knee: 0.7065, l_ankle_pitch: 0.4832, l_ankle_roll: 0.0291, r_hip_yaw: 0.0571, r_hip_roll: 0.0606, r_hip_pitch: 0.3091, r_knee: 0.722, r_ankle_pitch: 0.3718,
+    r_ankle_roll: -0.0445}
 - beat: 8.25
-  pose: {head_pan: -0.024, head_tilt: -0.1663, l_shoulder_pitch: -0.0606, l_shoulder_roll: 0.1599, l_elbow: 0.2953, r_shoulder_pitch: -0.041, r_shoulder_roll: -0.1812, r_elbow: 0.3653, l_hip_yaw: 0.0529,
-    l_hip_roll: -0.0145, l_hip_pitch: 0.1844, l_knee: 0.7061, l_ankle_pitch: 0.4816, l_ankle_roll: 0.0298, r_hip_yaw: 0.05, r_hip_roll: 0.0592, r_hip_pitch: 0.3088, r_knee: 0.7219, r_ankle_pitch: 0.3729,
-    r_ankle_roll: -0.044}
+  pose: {head_pan: -0.0239, head_tilt: -0.1679, l_shoulder_pitch: -0.0565, l_shoulder_roll: 0.1595, l_elbow: 0.3006, r_shoulder_pitch: -0.04, r_shoulder_roll: -0.1802, r_elbow: 0.357, l_hip_yaw: 0.0563,
+    l_hip_roll: -0.0137, l_hip_pitch: 0.1833, l_knee: 0.7063, l_ankle_pitch: 0.4824, l_ankle_roll: 0.0294, r_hip_yaw: 0.0533, r_hip_roll: 0.0599, r_hip_pitch: 0.3088, r_knee: 0.7219, r_ankle_pitch: 0.3724,
+    r_ankle_roll: -0.0442}
 - beat: 8.375
-  pose: {head_pan: -0.0241, head_tilt: -0.1647, l_shoulder_pitch: -0.0647, l_shoulder_roll: 0.1599, l_elbow: 0.2874, r_shoulder_pitch: -0.0424, r_shoulder_roll: -0.1805, r_elbow: 0.3739, l_hip_yaw: 0.0488,
-    l_hip_roll: -0.0154, l_hip_pitch: 0.1855, l_knee: 0.7058, l_ankle_pitch: 0.4806, l_ankle_roll: 0.0301, r_hip_yaw: 0.0458, r_hip_roll: 0.0583, r_hip_pitch: 0.3085, r_knee: 0.7219, r_ankle_pitch: 0.3737,
-    r_ankle_roll: -0.0437}
+  pose: {head_pan: -0.0241, head_tilt: -0.1653, l_shoulder_pitch: -0.0628, l_shoulder_roll: 0.16, l_elbow: 0.2921, r_shoulder_pitch: -0.0416, r_shoulder_roll: -0.1814, r_elbow: 0.3699, l_hip_yaw: 0.051,
+    l_hip_roll: -0.015, l_hip_pitch: 0.185, l_knee: 0.7059, l_ankle_pitch: 0.4811, l_ankle_roll: 0.03, r_hip_yaw: 0.048, r_hip_roll: 0.0587, r_hip_pitch: 0.3088, r_knee: 0.7219, r_ankle_pitch: 0.3733, r_ankle_roll: -0.0438}
 - beat: 8.5
   pose: {head_pan: -0.0243, head_tilt: -0.1647, l_shoulder_pitch: -0.0671, l_shoulder_roll: 0.1595, l_elbow: 0.2783, r_shoulder_pitch: -0.0434, r_shoulder_roll: -0.177, r_elbow: 0.3776, l_hip_yaw: 0.0451,
     l_hip_roll: -0.0159, l_hip_pitch: 0.186, l_knee: 0.7058, l_ankle_pitch: 0.4802, l_ankle_roll: 0.0302, r_hip_yaw: 0.0422, r_hip_roll: 0.0579, r_hip_pitch: 0.3077, r_knee: 0.7219, r_ankle_pitch: 0.3745,
     r_ankle_roll: -0.0437}
 - beat: 8.625
-  pose: {head_pan: -0.0245, head_tilt: -0.167, l_shoulder_pitch: -0.0679, l_shoulder_roll: 0.1595, l_elbow: 0.2707, r_shoulder_pitch: -0.0418, r_shoulder_roll: -0.1711, r_elbow: 0.373, l_hip_yaw: 0.0425,
-    l_hip_roll: -0.0161, l_hip_pitch: 0.1855, l_knee: 0.706, l_ankle_pitch: 0.4802, l_ankle_roll: 0.0302, r_hip_yaw: 0.0395, r_hip_roll: 0.0578, r_hip_pitch: 0.3063, r_knee: 0.7222, r_ankle_pitch: 0.3755,
+  pose: {head_pan: -0.0246, head_tilt: -0.1688, l_shoulder_pitch: -0.0679, l_shoulder_roll: 0.1599, l_elbow: 0.2676, r_shoulder_pitch: -0.0398, r_shoulder_roll: -0.1675, r_elbow: 0.3678, l_hip_yaw: 0.0414,
+    l_hip_roll: -0.0162, l_hip_pitch: 0.185, l_knee: 0.7061, l_ankle_pitch: 0.4803, l_ankle_roll: 0.0302, r_hip_yaw: 0.0384, r_hip_roll: 0.0577, r_hip_pitch: 0.3055, r_knee: 0.7225, r_ankle_pitch: 0.3761,
     r_ankle_roll: -0.0438}
 - beat: 8.75
-  pose: {head_pan: -0.0246, head_tilt: -0.1701, l_shoulder_pitch: -0.0674, l_shoulder_roll: 0.1603, l_elbow: 0.2655, r_shoulder_pitch: -0.0381, r_shoulder_roll: -0.1648, r_elbow: 0.3633, l_hip_yaw: 0.0404,
-    l_hip_roll: -0.0165, l_hip_pitch: 0.1846, l_knee: 0.706, l_ankle_pitch: 0.4802, l_ankle_roll: 0.0302, r_hip_yaw: 0.0373, r_hip_roll: 0.0574, r_hip_pitch: 0.305, r_knee: 0.7228, r_ankle_pitch: 0.3766,
-    r_ankle_roll: -0.0438}
+  pose: {head_pan: -0.0247, head_tilt: -0.1715, l_shoulder_pitch: -0.0659, l_shoulder_roll: 0.1613, l_elbow: 0.2627, r_shoulder_pitch: -0.0357, r_shoulder_roll: -0.1611, r_elbow: 0.3568, l_hip_yaw: 0.0382,
+    l_hip_roll: -0.0174, l_hip_pitch: 0.1845, l_knee: 0.7057, l_ankle_pitch: 0.4797, l_ankle_roll: 0.0304, r_hip_yaw: 0.0352, r_hip_roll: 0.0566, r_hip_pitch: 0.3045, r_knee: 0.7234, r_ankle_pitch: 0.3774,
+    r_ankle_roll: -0.0436}
 - beat: 8.875
-  pose: {head_pan: -0.0247, head_tilt: -0.1716, l_shoulder_pitch: -0.0651, l_shoulder_roll: 0.1616, l_elbow: 0.262, r_shoulder_pitch: -0.0352, r_shoulder_roll: -0.1603, r_elbow: 0.3554, l_hip_yaw: 0.0374,
-    l_hip_roll: -0.0177, l_hip_pitch: 0.1846, l_knee: 0.7056, l_ankle_pitch: 0.4795, l_ankle_roll: 0.0305, r_hip_yaw: 0.0343, r_hip_roll: 0.0563, r_hip_pitch: 0.3044, r_knee: 0.7236, r_ankle_pitch: 0.3776,
-    r_ankle_roll: -0.0435}
+  pose: {head_pan: -0.025, head_tilt: -0.1713, l_shoulder_pitch: -0.0629, l_shoulder_roll: 0.1622, l_elbow: 0.261, r_shoulder_pitch: -0.0351, r_shoulder_roll: -0.1593, r_elbow: 0.3535, l_hip_yaw: 0.0351,
+    l_hip_roll: -0.0186, l_hip_pitch: 0.1852, l_knee: 0.7051, l_ankle_pitch: 0.4787, l_ankle_roll: 0.0308, r_hip_yaw: 0.0321, r_hip_roll: 0.0554, r_hip_pitch: 0.3046, r_knee: 0.7239, r_ankle_pitch: 0.378,
+    r_ankle_roll: -0.0433}
 - beat: 9
   pose: {head_pan: -0.0252, head_tilt: -0.1705, l_shoulder_pitch: -0.0606, l_shoulder_roll: 0.1626, l_elbow: 0.2604, r_shoulder_pitch: -0.0358, r_shoulder_roll: -0.1591, r_elbow: 0.3531, l_hip_yaw: 0.0329,
     l_hip_roll: -0.0195, l_hip_pitch: 0.1861, l_knee: 0.7047, l_ankle_pitch: 0.4778, l_ankle_roll: 0.0311, r_hip_yaw: 0.0298, r_hip_roll: 0.0545, r_hip_pitch: 0.3049, r_knee: 0.724, r_ankle_pitch: 0.3782,
     r_ankle_roll: -0.043}
 - beat: 9.125
-  pose: {head_pan: -0.0255, head_tilt: -0.168, l_shoulder_pitch: -0.0558, l_shoulder_roll: 0.1632, l_elbow: 0.2617, r_shoulder_pitch: -0.0395, r_shoulder_roll: -0.1617, r_elbow: 0.3558, l_hip_yaw: 0.0281,
-    l_hip_roll: -0.0221, l_hip_pitch: 0.1881, l_knee: 0.7034, l_ankle_pitch: 0.4756, l_ankle_roll: 0.032, r_hip_yaw: 0.0251, r_hip_roll: 0.052, r_hip_pitch: 0.3061, r_knee: 0.7247, r_ankle_pitch: 0.3788,
-    r_ankle_roll: -0.0421}
+  pose: {head_pan: -0.0254, head_tilt: -0.1694, l_shoulder_pitch: -0.0583, l_shoulder_roll: 0.1629, l_elbow: 0.2607, r_shoulder_pitch: -0.0374, r_shoulder_roll: -0.16, r_elbow: 0.3541, l_hip_yaw: 0.0306,
+    l_hip_roll: -0.0207, l_hip_pitch: 0.1871, l_knee: 0.7041, l_ankle_pitch: 0.4768, l_ankle_roll: 0.0315, r_hip_yaw: 0.0276, r_hip_roll: 0.0534, r_hip_pitch: 0.3055, r_knee: 0.7243, r_ankle_pitch: 0.3785,
+    r_ankle_roll: -0.0426}
 - beat: 9.25
-  pose: {head_pan: -0.0251, head_tilt: -0.1669, l_shoulder_pitch: -0.0538, l_shoulder_roll: 0.1633, l_elbow: 0.2666, r_shoulder_pitch: -0.0431, r_shoulder_roll: -0.1671, r_elbow: 0.3598, l_hip_yaw: 0.0256,
-    l_hip_roll: -0.0251, l_hip_pitch: 0.1884, l_knee: 0.7016, l_ankle_pitch: 0.474, l_ankle_roll: 0.0332, r_hip_yaw: 0.0227, r_hip_roll: 0.049, r_hip_pitch: 0.3071, r_knee: 0.7263, r_ankle_pitch: 0.3799,
-    r_ankle_roll: -0.041}
+  pose: {head_pan: -0.0255, head_tilt: -0.1676, l_shoulder_pitch: -0.0551, l_shoulder_roll: 0.1633, l_elbow: 0.2626, r_shoulder_pitch: -0.0405, r_shoulder_roll: -0.1629, r_elbow: 0.3567, l_hip_yaw: 0.0273,
+    l_hip_roll: -0.0228, l_hip_pitch: 0.1883, l_knee: 0.703, l_ankle_pitch: 0.4752, l_ankle_roll: 0.0323, r_hip_yaw: 0.0243, r_hip_roll: 0.0513, r_hip_pitch: 0.3064, r_knee: 0.725, r_ankle_pitch: 0.3791,
+    r_ankle_roll: -0.0419}
 - beat: 9.375
-  pose: {head_pan: -0.0236, head_tilt: -0.1678, l_shoulder_pitch: -0.0542, l_shoulder_roll: 0.1626, l_elbow: 0.2744, r_shoulder_pitch: -0.0449, r_shoulder_roll: -0.1734, r_elbow: 0.3632, l_hip_yaw: 0.0263,
-    l_hip_roll: -0.0284, l_hip_pitch: 0.1865, l_knee: 0.6996, l_ankle_pitch: 0.4732, l_ankle_roll: 0.0344, r_hip_yaw: 0.0234, r_hip_roll: 0.0457, r_hip_pitch: 0.3078, r_knee: 0.7289, r_ankle_pitch: 0.3813,
-    r_ankle_roll: -0.0398}
+  pose: {head_pan: -0.0246, head_tilt: -0.1669, l_shoulder_pitch: -0.0537, l_shoulder_roll: 0.1631, l_elbow: 0.2698, r_shoulder_pitch: -0.0444, r_shoulder_roll: -0.17, r_elbow: 0.3616, l_hip_yaw: 0.0254,
+    l_hip_roll: -0.0266, l_hip_pitch: 0.1879, l_knee: 0.7007, l_ankle_pitch: 0.4735, l_ankle_roll: 0.0337, r_hip_yaw: 0.0225, r_hip_roll: 0.0475, r_hip_pitch: 0.3075, r_knee: 0.7274, r_ankle_pitch: 0.3805,
+    r_ankle_roll: -0.0405}
 - beat: 9.5
   pose: {head_pan: -0.0218, head_tilt: -0.17, l_shoulder_pitch: -0.054, l_shoulder_roll: 0.1611, l_elbow: 0.2824, r_shoulder_pitch: -0.0446, r_shoulder_roll: -0.1789, r_elbow: 0.3643, l_hip_yaw: 0.0286,
     l_hip_roll: -0.0315, l_hip_pitch: 0.1839, l_knee: 0.6975, l_ankle_pitch: 0.4729, l_ankle_roll: 0.0355, r_hip_yaw: 0.0256, r_hip_roll: 0.0426, r_hip_pitch: 0.3084, r_knee: 0.7318, r_ankle_pitch: 0.3827,
     r_ankle_roll: -0.0387}
 - beat: 9.625
-  pose: {head_pan: -0.02, head_tilt: -0.1717, l_shoulder_pitch: -0.0501, l_shoulder_roll: 0.1593, l_elbow: 0.2883, r_shoulder_pitch: -0.043, r_shoulder_roll: -0.1822, r_elbow: 0.3618, l_hip_yaw: 0.0305,
-    l_hip_roll: -0.0342, l_hip_pitch: 0.1824, l_knee: 0.6957, l_ankle_pitch: 0.4722, l_ankle_roll: 0.0365, r_hip_yaw: 0.0275, r_hip_roll: 0.0399, r_hip_pitch: 0.3095, r_knee: 0.7341, r_ankle_pitch: 0.3835,
-    r_ankle_roll: -0.0377}
+  pose: {head_pan: -0.0192, head_tilt: -0.1721, l_shoulder_pitch: -0.0466, l_shoulder_roll: 0.1584, l_elbow: 0.291, r_shoulder_pitch: -0.042, r_shoulder_roll: -0.1831, r_elbow: 0.3592, l_hip_yaw: 0.031,
+    l_hip_roll: -0.0356, l_hip_pitch: 0.1822, l_knee: 0.6948, l_ankle_pitch: 0.4716, l_ankle_roll: 0.0369, r_hip_yaw: 0.028, r_hip_roll: 0.0385, r_hip_pitch: 0.3103, r_knee: 0.7351, r_ankle_pitch: 0.3837,
+    r_ankle_roll: -0.0372}
 - beat: 9.75
-  pose: {head_pan: -0.0185, head_tilt: -0.1721, l_shoulder_pitch: -0.0432, l_shoulder_roll: 0.1577, l_elbow: 0.2937, r_shoulder_pitch: -0.0411, r_shoulder_roll: -0.1835, r_elbow: 0.3568, l_hip_yaw: 0.0312,
-    l_hip_roll: -0.0368, l_hip_pitch: 0.1823, l_knee: 0.694, l_ankle_pitch: 0.4709, l_ankle_roll: 0.0373, r_hip_yaw: 0.0282, r_hip_roll: 0.0373, r_hip_pitch: 0.3113, r_knee: 0.7357, r_ankle_pitch: 0.3837,
-    r_ankle_roll: -0.0368}
+  pose: {head_pan: -0.0175, head_tilt: -0.1716, l_shoulder_pitch: -0.0377, l_shoulder_roll: 0.1568, l_elbow: 0.2993, r_shoulder_pitch: -0.0398, r_shoulder_roll: -0.1837, r_elbow: 0.3525, l_hip_yaw: 0.0314,
+    l_hip_roll: -0.0387, l_hip_pitch: 0.1829, l_knee: 0.6927, l_ankle_pitch: 0.4697, l_ankle_roll: 0.038, r_hip_yaw: 0.0284, r_hip_roll: 0.0354, r_hip_pitch: 0.313, r_knee: 0.7368, r_ankle_pitch: 0.3837,
+    r_ankle_roll: -0.0362}
 - beat: 9.875
-  pose: {head_pan: -0.0173, head_tilt: -0.1713, l_shoulder_pitch: -0.0361, l_shoulder_roll: 0.1565, l_elbow: 0.3015, r_shoulder_pitch: -0.0394, r_shoulder_roll: -0.1837, r_elbow: 0.3512, l_hip_yaw: 0.0314,
-    l_hip_roll: -0.0392, l_hip_pitch: 0.1831, l_knee: 0.6923, l_ankle_pitch: 0.4693, l_ankle_roll: 0.0382, r_hip_yaw: 0.0284, r_hip_roll: 0.0348, r_hip_pitch: 0.3136, r_knee: 0.737, r_ankle_pitch: 0.3836,
-    r_ankle_roll: -0.036}
+  pose: {head_pan: -0.0166, head_tilt: -0.1706, l_shoulder_pitch: -0.0331, l_shoulder_roll: 0.156, l_elbow: 0.3068, r_shoulder_pitch: -0.0383, r_shoulder_roll: -0.1835, r_elbow: 0.3478, l_hip_yaw: 0.0315,
+    l_hip_roll: -0.0406, l_hip_pitch: 0.1835, l_knee: 0.6913, l_ankle_pitch: 0.4685, l_ankle_roll: 0.0386, r_hip_yaw: 0.0286, r_hip_roll: 0.0335, r_hip_pitch: 0.3148, r_knee: 0.7377, r_ankle_pitch: 0.3836,
+    r_ankle_roll: -0.0356}
 - beat: 10
   pose: {head_pan: -0.0161, head_tilt: -0.1699, l_shoulder_pitch: -0.031, l_shoulder_roll: 0.1555, l_elbow: 0.3117, r_shoulder_pitch: -0.0372, r_shoulder_roll: -0.1832, r_elbow: 0.3446, l_hip_yaw: 0.0317,
     l_hip_roll: -0.0416, l_hip_pitch: 0.1839, l_knee: 0.6906, l_ankle_pitch: 0.4678, l_ankle_roll: 0.0389, r_hip_yaw: 0.0288, r_hip_roll: 0.0324, r_hip_pitch: 0.3159, r_knee: 0.7383, r_ankle_pitch: 0.3835,
     r_ankle_roll: -0.0352}
 - beat: 10.125
-  pose: {head_pan: -0.0152, head_tilt: -0.1687, l_shoulder_pitch: -0.0286, l_shoulder_roll: 0.1541, l_elbow: 0.3214, r_shoulder_pitch: -0.0326, r_shoulder_roll: -0.182, r_elbow: 0.3347, l_hip_yaw: 0.0322,
-    l_hip_roll: -0.0439, l_hip_pitch: 0.184, l_knee: 0.689, l_ankle_pitch: 0.4666, l_ankle_roll: 0.0397, r_hip_yaw: 0.0293, r_hip_roll: 0.0302, r_hip_pitch: 0.3177, r_knee: 0.7397, r_ankle_pitch: 0.3837,
-    r_ankle_roll: -0.0345}
+  pose: {head_pan: -0.0157, head_tilt: -0.1693, l_shoulder_pitch: -0.0298, l_shoulder_roll: 0.1549, l_elbow: 0.3164, r_shoulder_pitch: -0.0353, r_shoulder_roll: -0.1826, r_elbow: 0.3403, l_hip_yaw: 0.0319,
+    l_hip_roll: -0.0427, l_hip_pitch: 0.184, l_knee: 0.6898, l_ankle_pitch: 0.4672, l_ankle_roll: 0.0393, r_hip_yaw: 0.029, r_hip_roll: 0.0314, r_hip_pitch: 0.3167, r_knee: 0.739, r_ankle_pitch: 0.3836,
+    r_ankle_roll: -0.0349}
 - beat: 10.25
-  pose: {head_pan: -0.0145, head_tilt: -0.1675, l_shoulder_pitch: -0.0271, l_shoulder_roll: 0.152, l_elbow: 0.3269, r_shoulder_pitch: -0.0246, r_shoulder_roll: -0.1811, r_elbow: 0.3221, l_hip_yaw: 0.0325,
-    l_hip_roll: -0.046, l_hip_pitch: 0.1839, l_knee: 0.6876, l_ankle_pitch: 0.4655, l_ankle_roll: 0.0404, r_hip_yaw: 0.0297, r_hip_roll: 0.028, r_hip_pitch: 0.319, r_knee: 0.7412, r_ankle_pitch: 0.384,
-    r_ankle_roll: -0.0338}
+  pose: {head_pan: -0.015, head_tilt: -0.1684, l_shoulder_pitch: -0.0283, l_shoulder_roll: 0.1536, l_elbow: 0.323, r_shoulder_pitch: -0.0309, r_shoulder_roll: -0.1817, r_elbow: 0.3317, l_hip_yaw: 0.0323,
+    l_hip_roll: -0.0444, l_hip_pitch: 0.184, l_knee: 0.6887, l_ankle_pitch: 0.4663, l_ankle_roll: 0.0398, r_hip_yaw: 0.0295, r_hip_roll: 0.0297, r_hip_pitch: 0.318, r_knee: 0.7401, r_ankle_pitch: 0.3838,
+    r_ankle_roll: -0.0343}
 - beat: 10.375
-  pose: {head_pan: -0.014, head_tilt: -0.1662, l_shoulder_pitch: -0.0247, l_shoulder_roll: 0.1497, l_elbow: 0.3273, r_shoulder_pitch: -0.015, r_shoulder_roll: -0.1818, r_elbow: 0.3109, l_hip_yaw: 0.0321,
-    l_hip_roll: -0.0482, l_hip_pitch: 0.184, l_knee: 0.6863, l_ankle_pitch: 0.4643, l_ankle_roll: 0.0412, r_hip_yaw: 0.0293, r_hip_roll: 0.0258, r_hip_pitch: 0.3203, r_knee: 0.7425, r_ankle_pitch: 0.3844,
-    r_ankle_roll: -0.033}
+  pose: {head_pan: -0.0142, head_tilt: -0.167, l_shoulder_pitch: -0.0263, l_shoulder_roll: 0.151, l_elbow: 0.3282, r_shoulder_pitch: -0.0202, r_shoulder_roll: -0.1811, r_elbow: 0.3161, l_hip_yaw: 0.0326,
+    l_hip_roll: -0.047, l_hip_pitch: 0.1839, l_knee: 0.687, l_ankle_pitch: 0.465, l_ankle_roll: 0.0407, r_hip_yaw: 0.0297, r_hip_roll: 0.0271, r_hip_pitch: 0.3196, r_knee: 0.7418, r_ankle_pitch: 0.3842,
+    r_ankle_roll: -0.0334}
 - beat: 10.5
   pose: {head_pan: -0.0137, head_tilt: -0.1646, l_shoulder_pitch: -0.0211, l_shoulder_roll: 0.1475, l_elbow: 0.3233, r_shoulder_pitch: -0.007, r_shoulder_roll: -0.1837, r_elbow: 0.305, l_hip_yaw: 0.0305,
     l_hip_roll: -0.0507, l_hip_pitch: 0.1843, l_knee: 0.6849, l_ankle_pitch: 0.4629, l_ankle_roll: 0.0421, r_hip_yaw: 0.0277, r_hip_roll: 0.0233, r_hip_pitch: 0.3213, r_knee: 0.744, r_ankle_pitch: 0.385,
     r_ankle_roll: -0.0321}
 - beat: 10.625
-  pose: {head_pan: -0.0132, head_tilt: -0.1635, l_shoulder_pitch: -0.018, l_shoulder_roll: 0.1459, l_elbow: 0.3175, r_shoulder_pitch: -0.0036, r_shoulder_roll: -0.1856, r_elbow: 0.3044, l_hip_yaw: 0.0279,
-    l_hip_roll: -0.0535, l_hip_pitch: 0.1838, l_knee: 0.6835, l_ankle_pitch: 0.4617, l_ankle_roll: 0.0431, r_hip_yaw: 0.0251, r_hip_roll: 0.0205, r_hip_pitch: 0.3215, r_knee: 0.7459, r_ankle_pitch: 0.3864,
-    r_ankle_roll: -0.0311}
+  pose: {head_pan: -0.0129, head_tilt: -0.1632, l_shoulder_pitch: -0.017, l_shoulder_roll: 0.1454, l_elbow: 0.3147, r_shoulder_pitch: -0.0032, r_shoulder_roll: -0.1861, r_elbow: 0.3045, l_hip_yaw: 0.0262,
+    l_hip_roll: -0.0551, l_hip_pitch: 0.1832, l_knee: 0.6828, l_ankle_pitch: 0.4612, l_ankle_roll: 0.0436, r_hip_yaw: 0.0233, r_hip_roll: 0.019, r_hip_pitch: 0.3211, r_knee: 0.747, r_ankle_pitch: 0.3875,
+    r_ankle_roll: -0.0305}
 - beat: 10.75
-  pose: {head_pan: -0.0125, head_tilt: -0.1631, l_shoulder_pitch: -0.0166, l_shoulder_roll: 0.1453, l_elbow: 0.313, r_shoulder_pitch: -0.0032, r_shoulder_roll: -0.1862, r_elbow: 0.3041, l_hip_yaw: 0.0246,
-    l_hip_roll: -0.0563, l_hip_pitch: 0.1825, l_knee: 0.6823, l_ankle_pitch: 0.4609, l_ankle_roll: 0.044, r_hip_yaw: 0.0217, r_hip_roll: 0.0178, r_hip_pitch: 0.3206, r_knee: 0.7481, r_ankle_pitch: 0.3886,
-    r_ankle_roll: -0.0301}
+  pose: {head_pan: -0.0121, head_tilt: -0.1632, l_shoulder_pitch: -0.0164, l_shoulder_roll: 0.1452, l_elbow: 0.3107, r_shoulder_pitch: -0.0034, r_shoulder_roll: -0.1862, r_elbow: 0.3026, l_hip_yaw: 0.0218,
+    l_hip_roll: -0.0583, l_hip_pitch: 0.1813, l_knee: 0.6816, l_ankle_pitch: 0.4604, l_ankle_roll: 0.0447, r_hip_yaw: 0.0188, r_hip_roll: 0.0159, r_hip_pitch: 0.3194, r_knee: 0.7497, r_ankle_pitch: 0.3904,
+    r_ankle_roll: -0.0295}
 - beat: 10.875
-  pose: {head_pan: -0.012, head_tilt: -0.1633, l_shoulder_pitch: -0.0164, l_shoulder_roll: 0.1453, l_elbow: 0.3101, r_shoulder_pitch: -0.0034, r_shoulder_roll: -0.1861, r_elbow: 0.3019, l_hip_yaw: 0.0208,
-    l_hip_roll: -0.0588, l_hip_pitch: 0.1809, l_knee: 0.6814, l_ankle_pitch: 0.4603, l_ankle_roll: 0.0448, r_hip_yaw: 0.0179, r_hip_roll: 0.0153, r_hip_pitch: 0.3191, r_knee: 0.7501, r_ankle_pitch: 0.3909,
-    r_ankle_roll: -0.0293}
+  pose: {head_pan: -0.0118, head_tilt: -0.1634, l_shoulder_pitch: -0.0163, l_shoulder_roll: 0.1454, l_elbow: 0.3087, r_shoulder_pitch: -0.0034, r_shoulder_roll: -0.1861, r_elbow: 0.3005, l_hip_yaw: 0.0188,
+    l_hip_roll: -0.0599, l_hip_pitch: 0.1802, l_knee: 0.681, l_ankle_pitch: 0.46, l_ankle_roll: 0.0452, r_hip_yaw: 0.0157, r_hip_roll: 0.0142, r_hip_pitch: 0.3182, r_knee: 0.751, r_ankle_pitch: 0.3921,
+    r_ankle_roll: -0.029}
 - beat: 11
   pose: {head_pan: -0.0118, head_tilt: -0.1636, l_shoulder_pitch: -0.0161, l_shoulder_roll: 0.1456, l_elbow: 0.3073, r_shoulder_pitch: -0.0035, r_shoulder_roll: -0.1862, r_elbow: 0.2993, l_hip_yaw: 0.017,
     l_hip_roll: -0.0608, l_hip_pitch: 0.1797, l_knee: 0.6807, l_ankle_pitch: 0.4598, l_ankle_roll: 0.0455, r_hip_yaw: 0.0139, r_hip_roll: 0.0134, r_hip_pitch: 0.3175, r_knee: 0.7517, r_ankle_pitch: 0.393,
     r_ankle_roll: -0.0287}
 - beat: 11.125
-  pose: {head_pan: -0.0116, head_tilt: -0.164, l_shoulder_pitch: -0.0155, l_shoulder_roll: 0.1455, l_elbow: 0.3032, r_shoulder_pitch: -0.0044, r_shoulder_roll: -0.187, r_elbow: 0.299, l_hip_yaw: 0.0138,
-    l_hip_roll: -0.0625, l_hip_pitch: 0.1789, l_knee: 0.6801, l_ankle_pitch: 0.4593, l_ankle_roll: 0.0461, r_hip_yaw: 0.0106, r_hip_roll: 0.0116, r_hip_pitch: 0.3164, r_knee: 0.753, r_ankle_pitch: 0.3947,
-    r_ankle_roll: -0.0281}
+  pose: {head_pan: -0.0117, head_tilt: -0.1638, l_shoulder_pitch: -0.0158, l_shoulder_roll: 0.1456, l_elbow: 0.3055, r_shoulder_pitch: -0.0038, r_shoulder_roll: -0.1865, r_elbow: 0.299, l_hip_yaw: 0.0154,
+    l_hip_roll: -0.0616, l_hip_pitch: 0.1793, l_knee: 0.6805, l_ankle_pitch: 0.4595, l_ankle_roll: 0.0458, r_hip_yaw: 0.0123, r_hip_roll: 0.0126, r_hip_pitch: 0.317, r_knee: 0.7523, r_ankle_pitch: 0.3938,
+    r_ankle_roll: -0.0284}
 - beat: 11.25
-  pose: {head_pan: -0.0115, head_tilt: -0.1645, l_shoulder_pitch: -0.0153, l_shoulder_roll: 0.145, l_elbow: 0.2987, r_shoulder_pitch: -0.0057, r_shoulder_roll: -0.1882, r_elbow: 0.3005, l_hip_yaw: 0.0116,
-    l_hip_roll: -0.0641, l_hip_pitch: 0.178, l_knee: 0.6795, l_ankle_pitch: 0.4588, l_ankle_roll: 0.0467, r_hip_yaw: 0.0084, r_hip_roll: 0.01, r_hip_pitch: 0.3157, r_knee: 0.7543, r_ankle_pitch: 0.396,
-    r_ankle_roll: -0.0275}
+  pose: {head_pan: -0.0116, head_tilt: -0.1641, l_shoulder_pitch: -0.0154, l_shoulder_roll: 0.1454, l_elbow: 0.3021, r_shoulder_pitch: -0.0047, r_shoulder_roll: -0.1872, r_elbow: 0.2993, l_hip_yaw: 0.0132,
+    l_hip_roll: -0.0629, l_hip_pitch: 0.1787, l_knee: 0.68, l_ankle_pitch: 0.4591, l_ankle_roll: 0.0463, r_hip_yaw: 0.0101, r_hip_roll: 0.0112, r_hip_pitch: 0.3163, r_knee: 0.7533, r_ankle_pitch: 0.395,
+    r_ankle_roll: -0.0279}
 - beat: 11.375
-  pose: {head_pan: -0.0114, head_tilt: -0.1651, l_shoulder_pitch: -0.0168, l_shoulder_roll: 0.1446, l_elbow: 0.2954, r_shoulder_pitch: -0.0064, r_shoulder_roll: -0.1898, r_elbow: 0.3021, l_hip_yaw: 0.0102,
-    l_hip_roll: -0.0655, l_hip_pitch: 0.1771, l_knee: 0.6789, l_ankle_pitch: 0.4586, l_ankle_roll: 0.0472, r_hip_yaw: 0.007, r_hip_roll: 0.0086, r_hip_pitch: 0.3151, r_knee: 0.7554, r_ankle_pitch: 0.3972,
-    r_ankle_roll: -0.027}
+  pose: {head_pan: -0.0115, head_tilt: -0.1648, l_shoulder_pitch: -0.0156, l_shoulder_roll: 0.1448, l_elbow: 0.2968, r_shoulder_pitch: -0.0062, r_shoulder_roll: -0.1889, r_elbow: 0.3013, l_hip_yaw: 0.0108,
+    l_hip_roll: -0.0648, l_hip_pitch: 0.1776, l_knee: 0.6792, l_ankle_pitch: 0.4587, l_ankle_roll: 0.0469, r_hip_yaw: 0.0077, r_hip_roll: 0.0093, r_hip_pitch: 0.3154, r_knee: 0.7548, r_ankle_pitch: 0.3966,
+    r_ankle_roll: -0.0273}
 - beat: 11.5
   pose: {head_pan: -0.0115, head_tilt: -0.1656, l_shoulder_pitch: -0.0199, l_shoulder_roll: 0.1444, l_elbow: 0.2937, r_shoulder_pitch: -0.0063, r_shoulder_roll: -0.1916, r_elbow: 0.303, l_hip_yaw: 0.0094,
     l_hip_roll: -0.0666, l_hip_pitch: 0.1764, l_knee: 0.6784, l_ankle_pitch: 0.4585, l_ankle_roll: 0.0476, r_hip_yaw: 0.0061, r_hip_roll: 0.0076, r_hip_pitch: 0.3147, r_knee: 0.7563, r_ankle_pitch: 0.3981,
     r_ankle_roll: -0.0266}
 - beat: 11.625
-  pose: {head_pan: -0.0115, head_tilt: -0.1658, l_shoulder_pitch: -0.0236, l_shoulder_roll: 0.1443, l_elbow: 0.2927, r_shoulder_pitch: -0.0061, r_shoulder_roll: -0.193, r_elbow: 0.3037, l_hip_yaw: 0.0088,
-    l_hip_roll: -0.0674, l_hip_pitch: 0.1758, l_knee: 0.678, l_ankle_pitch: 0.4584, l_ankle_roll: 0.0479, r_hip_yaw: 0.0055, r_hip_roll: 0.0067, r_hip_pitch: 0.3144, r_knee: 0.757, r_ankle_pitch: 0.3988,
-    r_ankle_roll: -0.0263}
+  pose: {head_pan: -0.0115, head_tilt: -0.1659, l_shoulder_pitch: -0.0253, l_shoulder_roll: 0.1442, l_elbow: 0.2923, r_shoulder_pitch: -0.0062, r_shoulder_roll: -0.1935, r_elbow: 0.3041, l_hip_yaw: 0.0085,
+    l_hip_roll: -0.0678, l_hip_pitch: 0.1755, l_knee: 0.6778, l_ankle_pitch: 0.4583, l_ankle_roll: 0.048, r_hip_yaw: 0.0053, r_hip_roll: 0.0063, r_hip_pitch: 0.3144, r_knee: 0.7574, r_ankle_pitch: 0.3992,
+    r_ankle_roll: -0.0262}
 - beat: 11.75
-  pose: {head_pan: -0.0114, head_tilt: -0.166, l_shoulder_pitch: -0.0265, l_shoulder_roll: 0.1441, l_elbow: 0.2918, r_shoulder_pitch: -0.0064, r_shoulder_roll: -0.1937, r_elbow: 0.3046, l_hip_yaw: 0.0084,
-    l_hip_roll: -0.0682, l_hip_pitch: 0.1753, l_knee: 0.6776, l_ankle_pitch: 0.4583, l_ankle_roll: 0.0482, r_hip_yaw: 0.0051, r_hip_roll: 0.0059, r_hip_pitch: 0.3144, r_knee: 0.7577, r_ankle_pitch: 0.3994,
-    r_ankle_roll: -0.026}
-- beat: 11.875
-  pose: {head_pan: -0.0114, head_tilt: -0.1665, l_shoulder_pitch: -0.0285, l_shoulder_roll: 0.1441, l_elbow: 0.2908, r_shoulder_pitch: -0.0063, r_shoulder_roll: -0.1941, r_elbow: 0.3054, l_hip_yaw: 0.0082,
-    l_hip_roll: -0.069, l_hip_pitch: 0.1749, l_knee: 0.6771, l_ankle_pitch: 0.4581, l_ankle_roll: 0.0484, r_hip_yaw: 0.0049, r_hip_roll: 0.0051, r_hip_pitch: 0.3144, r_knee: 0.7583, r_ankle_pitch: 0.3999,
+  pose: {head_pan: -0.0114, head_tilt: -0.1663, l_shoulder_pitch: -0.0281, l_shoulder_roll: 0.1441, l_elbow: 0.2911, r_shoulder_pitch: -0.0064, r_shoulder_roll: -0.194, r_elbow: 0.3053, l_hip_yaw: 0.0082,
+    l_hip_roll: -0.0688, l_hip_pitch: 0.175, l_knee: 0.6773, l_ankle_pitch: 0.4581, l_ankle_roll: 0.0484, r_hip_yaw: 0.005, r_hip_roll: 0.0053, r_hip_pitch: 0.3144, r_knee: 0.7582, r_ankle_pitch: 0.3998,
     r_ankle_roll: -0.0258}
+- beat: 11.875
+  pose: {head_pan: -0.0113, head_tilt: -0.1667, l_shoulder_pitch: -0.0291, l_shoulder_roll: 0.1442, l_elbow: 0.2899, r_shoulder_pitch: -0.0059, r_shoulder_roll: -0.1943, r_elbow: 0.3058, l_hip_yaw: 0.0083,
+    l_hip_roll: -0.0694, l_hip_pitch: 0.1747, l_knee: 0.6769, l_ankle_pitch: 0.458, l_ankle_roll: 0.0485, r_hip_yaw: 0.005, r_hip_roll: 0.0047, r_hip_pitch: 0.3144, r_knee: 0.7587, r_ankle_pitch: 0.4001,
+    r_ankle_roll: -0.0256}
 - beat: 12
   pose: {head_pan: -0.0112, head_tilt: -0.167, l_shoulder_pitch: -0.0295, l_shoulder_roll: 0.1443, l_elbow: 0.289, r_shoulder_pitch: -0.0055, r_shoulder_roll: -0.1944, r_elbow: 0.306, l_hip_yaw: 0.0084,
     l_hip_roll: -0.0697, l_hip_pitch: 0.1745, l_knee: 0.6767, l_ankle_pitch: 0.458, l_ankle_roll: 0.0486, r_hip_yaw: 0.0051, r_hip_roll: 0.0044, r_hip_pitch: 0.3145, r_knee: 0.7589, r_ankle_pitch: 0.4003,
     r_ankle_roll: -0.0256}
 - beat: 12.125
-  pose: {head_pan: -0.0109, head_tilt: -0.1672, l_shoulder_pitch: -0.0299, l_shoulder_roll: 0.1445, l_elbow: 0.2862, r_shoulder_pitch: -0.0045, r_shoulder_roll: -0.1946, r_elbow: 0.3068, l_hip_yaw: 0.0091,
-    l_hip_roll: -0.0702, l_hip_pitch: 0.1741, l_knee: 0.6763, l_ankle_pitch: 0.4579, l_ankle_roll: 0.0488, r_hip_yaw: 0.0058, r_hip_roll: 0.0039, r_hip_pitch: 0.3149, r_knee: 0.7595, r_ankle_pitch: 0.4004,
-    r_ankle_roll: -0.0254}
+  pose: {head_pan: -0.0111, head_tilt: -0.1671, l_shoulder_pitch: -0.0297, l_shoulder_roll: 0.1444, l_elbow: 0.2878, r_shoulder_pitch: -0.005, r_shoulder_roll: -0.1945, r_elbow: 0.3063, l_hip_yaw: 0.0087,
+    l_hip_roll: -0.0699, l_hip_pitch: 0.1743, l_knee: 0.6765, l_ankle_pitch: 0.4579, l_ankle_roll: 0.0487, r_hip_yaw: 0.0054, r_hip_roll: 0.0042, r_hip_pitch: 0.3147, r_knee: 0.7592, r_ankle_pitch: 0.4004,
+    r_ankle_roll: -0.0255}
 - beat: 12.25
-  pose: {head_pan: -0.0106, head_tilt: -0.167, l_shoulder_pitch: -0.0303, l_shoulder_roll: 0.1446, l_elbow: 0.2836, r_shoulder_pitch: -0.0039, r_shoulder_roll: -0.1947, r_elbow: 0.3084, l_hip_yaw: 0.0103,
-    l_hip_roll: -0.0707, l_hip_pitch: 0.1739, l_knee: 0.6758, l_ankle_pitch: 0.4578, l_ankle_roll: 0.0489, r_hip_yaw: 0.0071, r_hip_roll: 0.0034, r_hip_pitch: 0.3156, r_knee: 0.7599, r_ankle_pitch: 0.4003,
-    r_ankle_roll: -0.0252}
+  pose: {head_pan: -0.0109, head_tilt: -0.1672, l_shoulder_pitch: -0.03, l_shoulder_roll: 0.1446, l_elbow: 0.2855, r_shoulder_pitch: -0.0043, r_shoulder_roll: -0.1946, r_elbow: 0.3071, l_hip_yaw: 0.0093,
+    l_hip_roll: -0.0704, l_hip_pitch: 0.1741, l_knee: 0.6762, l_ankle_pitch: 0.4579, l_ankle_roll: 0.0488, r_hip_yaw: 0.0061, r_hip_roll: 0.0037, r_hip_pitch: 0.315, r_knee: 0.7596, r_ankle_pitch: 0.4004,
+    r_ankle_roll: -0.0253}
 - beat: 12.375
-  pose: {head_pan: -0.0102, head_tilt: -0.1664, l_shoulder_pitch: -0.0309, l_shoulder_roll: 0.1444, l_elbow: 0.2825, r_shoulder_pitch: -0.0037, r_shoulder_roll: -0.1948, r_elbow: 0.3109, l_hip_yaw: 0.012,
-    l_hip_roll: -0.0712, l_hip_pitch: 0.174, l_knee: 0.6752, l_ankle_pitch: 0.4576, l_ankle_roll: 0.0491, r_hip_yaw: 0.0087, r_hip_roll: 0.0028, r_hip_pitch: 0.3168, r_knee: 0.7603, r_ankle_pitch: 0.4,
+  pose: {head_pan: -0.0104, head_tilt: -0.1668, l_shoulder_pitch: -0.0306, l_shoulder_roll: 0.1445, l_elbow: 0.2827, r_shoulder_pitch: -0.0038, r_shoulder_roll: -0.1947, r_elbow: 0.3094, l_hip_yaw: 0.011,
+    l_hip_roll: -0.071, l_hip_pitch: 0.1739, l_knee: 0.6755, l_ankle_pitch: 0.4577, l_ankle_roll: 0.049, r_hip_yaw: 0.0078, r_hip_roll: 0.0031, r_hip_pitch: 0.3161, r_knee: 0.7601, r_ankle_pitch: 0.4003,
     r_ankle_roll: -0.0251}
 - beat: 12.5
   pose: {head_pan: -0.0099, head_tilt: -0.1655, l_shoulder_pitch: -0.0312, l_shoulder_roll: 0.1442, l_elbow: 0.2829, r_shoulder_pitch: -0.0038, r_shoulder_roll: -0.1949, r_elbow: 0.314, l_hip_yaw: 0.0137,
     l_hip_roll: -0.0717, l_hip_pitch: 0.1744, l_knee: 0.6746, l_ankle_pitch: 0.4572, l_ankle_roll: 0.0492, r_hip_yaw: 0.0105, r_hip_roll: 0.0023, r_hip_pitch: 0.3182, r_knee: 0.7606, r_ankle_pitch: 0.3995,
     r_ankle_roll: -0.0249}
 - beat: 12.625
-  pose: {head_pan: -0.0098, head_tilt: -0.1648, l_shoulder_pitch: -0.0306, l_shoulder_roll: 0.1439, l_elbow: 0.2843, r_shoulder_pitch: -0.0046, r_shoulder_roll: -0.1954, r_elbow: 0.3179, l_hip_yaw: 0.015,
-    l_hip_roll: -0.0722, l_hip_pitch: 0.175, l_knee: 0.674, l_ankle_pitch: 0.4568, l_ankle_roll: 0.0494, r_hip_yaw: 0.0119, r_hip_roll: 0.0019, r_hip_pitch: 0.3196, r_knee: 0.7608, r_ankle_pitch: 0.399,
-    r_ankle_roll: -0.0247}
-- beat: 12.75
-  pose: {head_pan: -0.0097, head_tilt: -0.1646, l_shoulder_pitch: -0.0295, l_shoulder_roll: 0.1434, l_elbow: 0.2863, r_shoulder_pitch: -0.006, r_shoulder_roll: -0.1961, r_elbow: 0.3223, l_hip_yaw: 0.0159,
-    l_hip_roll: -0.0727, l_hip_pitch: 0.1755, l_knee: 0.6735, l_ankle_pitch: 0.4563, l_ankle_roll: 0.0495, r_hip_yaw: 0.0128, r_hip_roll: 0.0014, r_hip_pitch: 0.3208, r_knee: 0.761, r_ankle_pitch: 0.3986,
+  pose: {head_pan: -0.0098, head_tilt: -0.1646, l_shoulder_pitch: -0.03, l_shoulder_roll: 0.1436, l_elbow: 0.2853, r_shoulder_pitch: -0.0053, r_shoulder_roll: -0.1958, r_elbow: 0.3202, l_hip_yaw: 0.0155,
+    l_hip_roll: -0.0725, l_hip_pitch: 0.1753, l_knee: 0.6737, l_ankle_pitch: 0.4565, l_ankle_roll: 0.0495, r_hip_yaw: 0.0124, r_hip_roll: 0.0016, r_hip_pitch: 0.3203, r_knee: 0.7609, r_ankle_pitch: 0.3988,
     r_ankle_roll: -0.0246}
+- beat: 12.75
+  pose: {head_pan: -0.0096, head_tilt: -0.1648, l_shoulder_pitch: -0.0288, l_shoulder_roll: 0.1429, l_elbow: 0.288, r_shoulder_pitch: -0.0074, r_shoulder_roll: -0.1967, r_elbow: 0.3256, l_hip_yaw: 0.0165,
+    l_hip_roll: -0.0731, l_hip_pitch: 0.1757, l_knee: 0.6731, l_ankle_pitch: 0.4561, l_ankle_roll: 0.0497, r_hip_yaw: 0.0134, r_hip_roll: 0.0009, r_hip_pitch: 0.3216, r_knee: 0.7612, r_ankle_pitch: 0.3984,
+    r_ankle_roll: -0.0244}
 - beat: 12.875
-  pose: {head_pan: -0.0096, head_tilt: -0.1649, l_shoulder_pitch: -0.0287, l_shoulder_roll: 0.1427, l_elbow: 0.2885, r_shoulder_pitch: -0.0078, r_shoulder_roll: -0.1969, r_elbow: 0.3266, l_hip_yaw: 0.0167,
-    l_hip_roll: -0.0732, l_hip_pitch: 0.1757, l_knee: 0.673, l_ankle_pitch: 0.456, l_ankle_roll: 0.0497, r_hip_yaw: 0.0136, r_hip_roll: 0.0008, r_hip_pitch: 0.3218, r_knee: 0.7613, r_ankle_pitch: 0.3984,
-    r_ankle_roll: -0.0243}
+  pose: {head_pan: -0.0094, head_tilt: -0.1653, l_shoulder_pitch: -0.0285, l_shoulder_roll: 0.1423, l_elbow: 0.2897, r_shoulder_pitch: -0.0088, r_shoulder_roll: -0.1973, r_elbow: 0.3288, l_hip_yaw: 0.0171,
+    l_hip_roll: -0.0736, l_hip_pitch: 0.1757, l_knee: 0.6727, l_ankle_pitch: 0.4558, l_ankle_roll: 0.0499, r_hip_yaw: 0.014, r_hip_roll: 0.0004, r_hip_pitch: 0.3222, r_knee: 0.7615, r_ankle_pitch: 0.3984,
+    r_ankle_roll: -0.0242}
 - beat: 13
   pose: {head_pan: -0.0091, head_tilt: -0.1657, l_shoulder_pitch: -0.0285, l_shoulder_roll: 0.1419, l_elbow: 0.2907, r_shoulder_pitch: -0.0096, r_shoulder_roll: -0.1977, r_elbow: 0.3306, l_hip_yaw: 0.0174,
     l_hip_roll: -0.074, l_hip_pitch: 0.1757, l_knee: 0.6724, l_ankle_pitch: 0.4557, l_ankle_roll: 0.05, r_hip_yaw: 0.0144, r_hip_roll: 0.0001, r_hip_pitch: 0.3225, r_knee: 0.7618, r_ankle_pitch: 0.3984,
     r_ankle_roll: -0.0241}
 - beat: 13.125
-  pose: {head_pan: -0.0084, head_tilt: -0.1667, l_shoulder_pitch: -0.0286, l_shoulder_roll: 0.1416, l_elbow: 0.2929, r_shoulder_pitch: -0.0115, r_shoulder_roll: -0.1986, r_elbow: 0.3343, l_hip_yaw: 0.018,
-    l_hip_roll: -0.0749, l_hip_pitch: 0.1753, l_knee: 0.6718, l_ankle_pitch: 0.4555, l_ankle_roll: 0.0503, r_hip_yaw: 0.0149, r_hip_roll: -0.0009, r_hip_pitch: 0.3229, r_knee: 0.7626, r_ankle_pitch: 0.3987,
-    r_ankle_roll: -0.0238}
+  pose: {head_pan: -0.0088, head_tilt: -0.1661, l_shoulder_pitch: -0.0285, l_shoulder_roll: 0.1417, l_elbow: 0.2917, r_shoulder_pitch: -0.0105, r_shoulder_roll: -0.1981, r_elbow: 0.3323, l_hip_yaw: 0.0177,
+    l_hip_roll: -0.0744, l_hip_pitch: 0.1755, l_knee: 0.6721, l_ankle_pitch: 0.4556, l_ankle_roll: 0.0501, r_hip_yaw: 0.0146, r_hip_roll: -0.0004, r_hip_pitch: 0.3227, r_knee: 0.7621, r_ankle_pitch: 0.3985,
+    r_ankle_roll: -0.0239}
 - beat: 13.25
-  pose: {head_pan: -0.0075, head_tilt: -0.1682, l_shoulder_pitch: -0.0285, l_shoulder_roll: 0.142, l_elbow: 0.2951, r_shoulder_pitch: -0.0135, r_shoulder_roll: -0.1997, r_elbow: 0.3378, l_hip_yaw: 0.0183,
-    l_hip_roll: -0.076, l_hip_pitch: 0.1746, l_knee: 0.6711, l_ankle_pitch: 0.4553, l_ankle_roll: 0.0507, r_hip_yaw: 0.0152, r_hip_roll: -0.002, r_hip_pitch: 0.3232, r_knee: 0.7636, r_ankle_pitch: 0.3993,
-    r_ankle_roll: -0.0234}
+  pose: {head_pan: -0.0082, head_tilt: -0.1671, l_shoulder_pitch: -0.0286, l_shoulder_roll: 0.1416, l_elbow: 0.2934, r_shoulder_pitch: -0.012, r_shoulder_roll: -0.1989, r_elbow: 0.3351, l_hip_yaw: 0.018,
+    l_hip_roll: -0.0751, l_hip_pitch: 0.1751, l_knee: 0.6716, l_ankle_pitch: 0.4554, l_ankle_roll: 0.0504, r_hip_yaw: 0.015, r_hip_roll: -0.0011, r_hip_pitch: 0.323, r_knee: 0.7628, r_ankle_pitch: 0.3988,
+    r_ankle_roll: -0.0237}
 - beat: 13.375
-  pose: {head_pan: -0.0064, head_tilt: -0.1701, l_shoulder_pitch: -0.0282, l_shoulder_roll: 0.1431, l_elbow: 0.2973, r_shoulder_pitch: -0.0153, r_shoulder_roll: -0.2008, r_elbow: 0.3409, l_hip_yaw: 0.0185,
-    l_hip_roll: -0.0773, l_hip_pitch: 0.1735, l_knee: 0.6704, l_ankle_pitch: 0.4551, l_ankle_roll: 0.0511, r_hip_yaw: 0.0154, r_hip_roll: -0.0034, r_hip_pitch: 0.3231, r_knee: 0.7649, r_ankle_pitch: 0.4001,
-    r_ankle_roll: -0.023}
+  pose: {head_pan: -0.007, head_tilt: -0.169, l_shoulder_pitch: -0.0284, l_shoulder_roll: 0.1425, l_elbow: 0.2961, r_shoulder_pitch: -0.0144, r_shoulder_roll: -0.2002, r_elbow: 0.3393, l_hip_yaw: 0.0184,
+    l_hip_roll: -0.0766, l_hip_pitch: 0.1742, l_knee: 0.6708, l_ankle_pitch: 0.4552, l_ankle_roll: 0.0509, r_hip_yaw: 0.0153, r_hip_roll: -0.0026, r_hip_pitch: 0.3232, r_knee: 0.7641, r_ankle_pitch: 0.3996,
+    r_ankle_roll: -0.0232}
 - beat: 13.5
   pose: {head_pan: -0.0052, head_tilt: -0.1725, l_shoulder_pitch: -0.0279, l_shoulder_roll: 0.1444, l_elbow: 0.2994, r_shoulder_pitch: -0.0168, r_shoulder_roll: -0.2018, r_elbow: 0.3433, l_hip_yaw: 0.0186,
     l_hip_roll: -0.0788, l_hip_pitch: 0.1721, l_knee: 0.6697, l_ankle_pitch: 0.4551, l_ankle_roll: 0.0515, r_hip_yaw: 0.0154, r_hip_roll: -0.0048, r_hip_pitch: 0.3228, r_knee: 0.7664, r_ankle_pitch: 0.4012,
     r_ankle_roll: -0.0225}
 - beat: 13.625
-  pose: {head_pan: -0.0042, head_tilt: -0.1748, l_shoulder_pitch: -0.0281, l_shoulder_roll: 0.1453, l_elbow: 0.3013, r_shoulder_pitch: -0.0185, r_shoulder_roll: -0.2027, r_elbow: 0.345, l_hip_yaw: 0.0183,
-    l_hip_roll: -0.0801, l_hip_pitch: 0.1708, l_knee: 0.6691, l_ankle_pitch: 0.455, l_ankle_roll: 0.052, r_hip_yaw: 0.0151, r_hip_roll: -0.0062, r_hip_pitch: 0.3223, r_knee: 0.7677, r_ankle_pitch: 0.4023,
-    r_ankle_roll: -0.0221}
+  pose: {head_pan: -0.0038, head_tilt: -0.1758, l_shoulder_pitch: -0.0283, l_shoulder_roll: 0.1457, l_elbow: 0.3024, r_shoulder_pitch: -0.0196, r_shoulder_roll: -0.2032, r_elbow: 0.3458, l_hip_yaw: 0.0179,
+    l_hip_roll: -0.0807, l_hip_pitch: 0.1703, l_knee: 0.6688, l_ankle_pitch: 0.455, l_ankle_roll: 0.0522, r_hip_yaw: 0.0146, r_hip_roll: -0.0068, r_hip_pitch: 0.322, r_knee: 0.7683, r_ankle_pitch: 0.4028,
+    r_ankle_roll: -0.0219}
 - beat: 13.75
-  pose: {head_pan: -0.0037, head_tilt: -0.1763, l_shoulder_pitch: -0.0284, l_shoulder_roll: 0.1461, l_elbow: 0.3031, r_shoulder_pitch: -0.0207, r_shoulder_roll: -0.2036, r_elbow: 0.3464, l_hip_yaw: 0.0173,
-    l_hip_roll: -0.0811, l_hip_pitch: 0.1701, l_knee: 0.6687, l_ankle_pitch: 0.4549, l_ankle_roll: 0.0523, r_hip_yaw: 0.0141, r_hip_roll: -0.0071, r_hip_pitch: 0.3218, r_knee: 0.7686, r_ankle_pitch: 0.4032,
-    r_ankle_roll: -0.0217}
+  pose: {head_pan: -0.0036, head_tilt: -0.1769, l_shoulder_pitch: -0.0288, l_shoulder_roll: 0.1466, l_elbow: 0.3042, r_shoulder_pitch: -0.0225, r_shoulder_roll: -0.204, r_elbow: 0.3472, l_hip_yaw: 0.0162,
+    l_hip_roll: -0.0814, l_hip_pitch: 0.17, l_knee: 0.6687, l_ankle_pitch: 0.4548, l_ankle_roll: 0.0524, r_hip_yaw: 0.0129, r_hip_roll: -0.0074, r_hip_pitch: 0.3215, r_knee: 0.7688, r_ankle_pitch: 0.4036,
+    r_ankle_roll: -0.0216}
 - beat: 13.875
-  pose: {head_pan: -0.0036, head_tilt: -0.1769, l_shoulder_pitch: -0.029, l_shoulder_roll: 0.1468, l_elbow: 0.3045, r_shoulder_pitch: -0.023, r_shoulder_roll: -0.204, r_elbow: 0.3474, l_hip_yaw: 0.0158,
-    l_hip_roll: -0.0814, l_hip_pitch: 0.1701, l_knee: 0.6687, l_ankle_pitch: 0.4547, l_ankle_roll: 0.0524, r_hip_yaw: 0.0125, r_hip_roll: -0.0075, r_hip_pitch: 0.3214, r_knee: 0.7688, r_ankle_pitch: 0.4037,
+  pose: {head_pan: -0.0037, head_tilt: -0.1769, l_shoulder_pitch: -0.0296, l_shoulder_roll: 0.1471, l_elbow: 0.3051, r_shoulder_pitch: -0.0239, r_shoulder_roll: -0.204, r_elbow: 0.3478, l_hip_yaw: 0.015,
+    l_hip_roll: -0.0815, l_hip_pitch: 0.1704, l_knee: 0.6687, l_ankle_pitch: 0.4546, l_ankle_roll: 0.0524, r_hip_yaw: 0.0117, r_hip_roll: -0.0075, r_hip_pitch: 0.3214, r_knee: 0.7686, r_ankle_pitch: 0.4037,
     r_ankle_roll: -0.0216}
 - beat: 14
   pose: {head_pan: -0.0037, head_tilt: -0.1768, l_shoulder_pitch: -0.0303, l_shoulder_roll: 0.1472, l_elbow: 0.3056, r_shoulder_pitch: -0.0246, r_shoulder_roll: -0.2038, r_elbow: 0.348, l_hip_yaw: 0.0143,
     l_hip_roll: -0.0815, l_hip_pitch: 0.1708, l_knee: 0.6687, l_ankle_pitch: 0.4544, l_ankle_roll: 0.0524, r_hip_yaw: 0.0111, r_hip_roll: -0.0075, r_hip_pitch: 0.3214, r_knee: 0.7685, r_ankle_pitch: 0.4037,
     r_ankle_roll: -0.0216}
 - beat: 14.125
-  pose: {head_pan: -0.0037, head_tilt: -0.1763, l_shoulder_pitch: -0.0324, l_shoulder_roll: 0.147, l_elbow: 0.3065, r_shoulder_pitch: -0.0251, r_shoulder_roll: -0.203, r_elbow: 0.3479, l_hip_yaw: 0.0132,
-    l_hip_roll: -0.0815, l_hip_pitch: 0.1717, l_knee: 0.6686, l_ankle_pitch: 0.454, l_ankle_roll: 0.0524, r_hip_yaw: 0.01, r_hip_roll: -0.0075, r_hip_pitch: 0.3218, r_knee: 0.7682, r_ankle_pitch: 0.4035,
+  pose: {head_pan: -0.0037, head_tilt: -0.1766, l_shoulder_pitch: -0.0312, l_shoulder_roll: 0.1472, l_elbow: 0.306, r_shoulder_pitch: -0.0249, r_shoulder_roll: -0.2035, r_elbow: 0.348, l_hip_yaw: 0.0138,
+    l_hip_roll: -0.0815, l_hip_pitch: 0.1712, l_knee: 0.6687, l_ankle_pitch: 0.4542, l_ankle_roll: 0.0524, r_hip_yaw: 0.0106, r_hip_roll: -0.0075, r_hip_pitch: 0.3216, r_knee: 0.7683, r_ankle_pitch: 0.4036,
     r_ankle_roll: -0.0216}
 - beat: 14.25
-  pose: {head_pan: -0.0036, head_tilt: -0.1753, l_shoulder_pitch: -0.0347, l_shoulder_roll: 0.1462, l_elbow: 0.3072, r_shoulder_pitch: -0.025, r_shoulder_roll: -0.2019, r_elbow: 0.3473, l_hip_yaw: 0.0122,
-    l_hip_roll: -0.0818, l_hip_pitch: 0.1728, l_knee: 0.6683, l_ankle_pitch: 0.4534, l_ankle_roll: 0.0525, r_hip_yaw: 0.0091, r_hip_roll: -0.0079, r_hip_pitch: 0.3226, r_knee: 0.768, r_ankle_pitch: 0.4033,
-    r_ankle_roll: -0.0215}
+  pose: {head_pan: -0.0037, head_tilt: -0.176, l_shoulder_pitch: -0.033, l_shoulder_roll: 0.1468, l_elbow: 0.3067, r_shoulder_pitch: -0.0251, r_shoulder_roll: -0.2028, r_elbow: 0.3478, l_hip_yaw: 0.013,
+    l_hip_roll: -0.0816, l_hip_pitch: 0.172, l_knee: 0.6685, l_ankle_pitch: 0.4538, l_ankle_roll: 0.0524, r_hip_yaw: 0.0098, r_hip_roll: -0.0076, r_hip_pitch: 0.322, r_knee: 0.7681, r_ankle_pitch: 0.4035,
+    r_ankle_roll: -0.0216}
 - beat: 14.375
-  pose: {head_pan: -0.0033, head_tilt: -0.1738, l_shoulder_pitch: -0.0361, l_shoulder_roll: 0.1454, l_elbow: 0.3073, r_shoulder_pitch: -0.0246, r_shoulder_roll: -0.2007, r_elbow: 0.3461, l_hip_yaw: 0.0113,
-    l_hip_roll: -0.0822, l_hip_pitch: 0.1738, l_knee: 0.6679, l_ankle_pitch: 0.4527, l_ankle_roll: 0.0526, r_hip_yaw: 0.0083, r_hip_roll: -0.0083, r_hip_pitch: 0.3235, r_knee: 0.7679, r_ankle_pitch: 0.4031,
+  pose: {head_pan: -0.0034, head_tilt: -0.1747, l_shoulder_pitch: -0.0355, l_shoulder_roll: 0.1458, l_elbow: 0.3074, r_shoulder_pitch: -0.0249, r_shoulder_roll: -0.2014, r_elbow: 0.3469, l_hip_yaw: 0.0118,
+    l_hip_roll: -0.082, l_hip_pitch: 0.1732, l_knee: 0.6681, l_ankle_pitch: 0.4531, l_ankle_roll: 0.0526, r_hip_yaw: 0.0087, r_hip_roll: -0.0081, r_hip_pitch: 0.323, r_knee: 0.7679, r_ankle_pitch: 0.4032,
     r_ankle_roll: -0.0214}
 - beat: 14.5
   pose: {head_pan: -0.003, head_tilt: -0.1722, l_shoulder_pitch: -0.0366, l_shoulder_roll: 0.1446, l_elbow: 0.3069, r_shoulder_pitch: -0.024, r_shoulder_roll: -0.1995, r_elbow: 0.3444, l_hip_yaw: 0.0105,
     l_hip_roll: -0.0827, l_hip_pitch: 0.1748, l_knee: 0.6675, l_ankle_pitch: 0.4521, l_ankle_roll: 0.0528, r_hip_yaw: 0.0075, r_hip_roll: -0.0087, r_hip_pitch: 0.3244, r_knee: 0.7678, r_ankle_pitch: 0.4029,
     r_ankle_roll: -0.0212}
 - beat: 14.625
-  pose: {head_pan: -0.0028, head_tilt: -0.1706, l_shoulder_pitch: -0.0367, l_shoulder_roll: 0.1437, l_elbow: 0.3062, r_shoulder_pitch: -0.0241, r_shoulder_roll: -0.1983, r_elbow: 0.3434, l_hip_yaw: 0.0098,
-    l_hip_roll: -0.083, l_hip_pitch: 0.1756, l_knee: 0.6673, l_ankle_pitch: 0.4516, l_ankle_roll: 0.0529, r_hip_yaw: 0.0068, r_hip_roll: -0.0091, r_hip_pitch: 0.325, r_knee: 0.7677, r_ankle_pitch: 0.4028,
+  pose: {head_pan: -0.0027, head_tilt: -0.1698, l_shoulder_pitch: -0.0367, l_shoulder_roll: 0.1431, l_elbow: 0.3059, r_shoulder_pitch: -0.0246, r_shoulder_roll: -0.1976, r_elbow: 0.3434, l_hip_yaw: 0.0095,
+    l_hip_roll: -0.0832, l_hip_pitch: 0.1759, l_knee: 0.6671, l_ankle_pitch: 0.4514, l_ankle_roll: 0.0529, r_hip_yaw: 0.0065, r_hip_roll: -0.0092, r_hip_pitch: 0.3253, r_knee: 0.7677, r_ankle_pitch: 0.4028,
     r_ankle_roll: -0.0211}
 - beat: 14.75
-  pose: {head_pan: -0.0026, head_tilt: -0.1692, l_shoulder_pitch: -0.0367, l_shoulder_roll: 0.1427, l_elbow: 0.3057, r_shoulder_pitch: -0.0254, r_shoulder_roll: -0.1972, r_elbow: 0.344, l_hip_yaw: 0.0093,
-    l_hip_roll: -0.0833, l_hip_pitch: 0.1761, l_knee: 0.667, l_ankle_pitch: 0.4512, l_ankle_roll: 0.053, r_hip_yaw: 0.0064, r_hip_roll: -0.0094, r_hip_pitch: 0.3255, r_knee: 0.7678, r_ankle_pitch: 0.4027,
-    r_ankle_roll: -0.021}
-- beat: 14.875
-  pose: {head_pan: -0.0023, head_tilt: -0.1682, l_shoulder_pitch: -0.0365, l_shoulder_roll: 0.1419, l_elbow: 0.3053, r_shoulder_pitch: -0.0277, r_shoulder_roll: -0.197, r_elbow: 0.347, l_hip_yaw: 0.0092,
-    l_hip_roll: -0.0836, l_hip_pitch: 0.1763, l_knee: 0.6667, l_ankle_pitch: 0.451, l_ankle_roll: 0.0531, r_hip_yaw: 0.0063, r_hip_roll: -0.0097, r_hip_pitch: 0.3258, r_knee: 0.7679, r_ankle_pitch: 0.4028,
+  pose: {head_pan: -0.0024, head_tilt: -0.1684, l_shoulder_pitch: -0.0366, l_shoulder_roll: 0.142, l_elbow: 0.3054, r_shoulder_pitch: -0.0271, r_shoulder_roll: -0.197, r_elbow: 0.3461, l_hip_yaw: 0.0092,
+    l_hip_roll: -0.0836, l_hip_pitch: 0.1763, l_knee: 0.6668, l_ankle_pitch: 0.451, l_ankle_roll: 0.0531, r_hip_yaw: 0.0063, r_hip_roll: -0.0096, r_hip_pitch: 0.3258, r_knee: 0.7679, r_ankle_pitch: 0.4028,
     r_ankle_roll: -0.0209}
+- beat: 14.875
+  pose: {head_pan: -0.0021, head_tilt: -0.1677, l_shoulder_pitch: -0.0363, l_shoulder_roll: 0.1416, l_elbow: 0.3049, r_shoulder_pitch: -0.0293, r_shoulder_roll: -0.1974, r_elbow: 0.3496, l_hip_yaw: 0.0093,
+    l_hip_roll: -0.0838, l_hip_pitch: 0.1763, l_knee: 0.6666, l_ankle_pitch: 0.4509, l_ankle_roll: 0.0532, r_hip_yaw: 0.0064, r_hip_roll: -0.0099, r_hip_pitch: 0.326, r_knee: 0.768, r_ankle_pitch: 0.4028,
+    r_ankle_roll: -0.0208}
 - beat: 15
   pose: {head_pan: -0.002, head_tilt: -0.1674, l_shoulder_pitch: -0.036, l_shoulder_roll: 0.1414, l_elbow: 0.3044, r_shoulder_pitch: -0.0307, r_shoulder_roll: -0.1979, r_elbow: 0.3522, l_hip_yaw: 0.0094,
     l_hip_roll: -0.084, l_hip_pitch: 0.1763, l_knee: 0.6665, l_ankle_pitch: 0.4509, l_ankle_roll: 0.0532, r_hip_yaw: 0.0065, r_hip_roll: -0.0101, r_hip_pitch: 0.3262, r_knee: 0.7681, r_ankle_pitch: 0.4028,
     r_ankle_roll: -0.0208}
 - beat: 15.125
-  pose: {head_pan: -0.0016, head_tilt: -0.1667, l_shoulder_pitch: -0.0351, l_shoulder_roll: 0.1414, l_elbow: 0.3027, r_shoulder_pitch: -0.0337, r_shoulder_roll: -0.1994, r_elbow: 0.3584, l_hip_yaw: 0.0097,
-    l_hip_roll: -0.0843, l_hip_pitch: 0.1762, l_knee: 0.6662, l_ankle_pitch: 0.4508, l_ankle_roll: 0.0534, r_hip_yaw: 0.0068, r_hip_roll: -0.0104, r_hip_pitch: 0.3264, r_knee: 0.7684, r_ankle_pitch: 0.4029,
-    r_ankle_roll: -0.0206}
+  pose: {head_pan: -0.0018, head_tilt: -0.1671, l_shoulder_pitch: -0.0356, l_shoulder_roll: 0.1414, l_elbow: 0.3037, r_shoulder_pitch: -0.0321, r_shoulder_roll: -0.1986, r_elbow: 0.3551, l_hip_yaw: 0.0095,
+    l_hip_roll: -0.0842, l_hip_pitch: 0.1763, l_knee: 0.6664, l_ankle_pitch: 0.4508, l_ankle_roll: 0.0533, r_hip_yaw: 0.0066, r_hip_roll: -0.0102, r_hip_pitch: 0.3263, r_knee: 0.7682, r_ankle_pitch: 0.4029,
+    r_ankle_roll: -0.0207}
 - beat: 15.25
-  pose: {head_pan: -0.0011, head_tilt: -0.1662, l_shoulder_pitch: -0.0341, l_shoulder_roll: 0.1417, l_elbow: 0.3004, r_shoulder_pitch: -0.0359, r_shoulder_roll: -0.2009, r_elbow: 0.3638, l_hip_yaw: 0.0101,
-    l_hip_roll: -0.0847, l_hip_pitch: 0.1761, l_knee: 0.666, l_ankle_pitch: 0.4507, l_ankle_roll: 0.0535, r_hip_yaw: 0.0072, r_hip_roll: -0.0107, r_hip_pitch: 0.3267, r_knee: 0.7687, r_ankle_pitch: 0.403,
-    r_ankle_roll: -0.0205}
+  pose: {head_pan: -0.0015, head_tilt: -0.1666, l_shoulder_pitch: -0.0348, l_shoulder_roll: 0.1414, l_elbow: 0.3021, r_shoulder_pitch: -0.0343, r_shoulder_roll: -0.1998, r_elbow: 0.3598, l_hip_yaw: 0.0098,
+    l_hip_roll: -0.0844, l_hip_pitch: 0.1762, l_knee: 0.6662, l_ankle_pitch: 0.4508, l_ankle_roll: 0.0534, r_hip_yaw: 0.0069, r_hip_roll: -0.0105, r_hip_pitch: 0.3265, r_knee: 0.7685, r_ankle_pitch: 0.4029,
+    r_ankle_roll: -0.0206}
 - beat: 15.375
-  pose: {head_pan: -0.0007, head_tilt: -0.1656, l_shoulder_pitch: -0.033, l_shoulder_roll: 0.142, l_elbow: 0.2981, r_shoulder_pitch: -0.0372, r_shoulder_roll: -0.2018, r_elbow: 0.3679, l_hip_yaw: 0.0105,
-    l_hip_roll: -0.0849, l_hip_pitch: 0.1761, l_knee: 0.6658, l_ankle_pitch: 0.4507, l_ankle_roll: 0.0536, r_hip_yaw: 0.0076, r_hip_roll: -0.011, r_hip_pitch: 0.327, r_knee: 0.7688, r_ankle_pitch: 0.4029,
+  pose: {head_pan: -0.0009, head_tilt: -0.166, l_shoulder_pitch: -0.0336, l_shoulder_roll: 0.1419, l_elbow: 0.2993, r_shoulder_pitch: -0.0367, r_shoulder_roll: -0.2015, r_elbow: 0.366, l_hip_yaw: 0.0103,
+    l_hip_roll: -0.0848, l_hip_pitch: 0.176, l_knee: 0.6659, l_ankle_pitch: 0.4507, l_ankle_roll: 0.0535, r_hip_yaw: 0.0074, r_hip_roll: -0.0109, r_hip_pitch: 0.3268, r_knee: 0.7688, r_ankle_pitch: 0.403,
     r_ankle_roll: -0.0204}
 - beat: 15.5
   pose: {head_pan: -0.0004, head_tilt: -0.1647, l_shoulder_pitch: -0.0315, l_shoulder_roll: 0.1422, l_elbow: 0.2962, r_shoulder_pitch: -0.0376, r_shoulder_roll: -0.202, r_elbow: 0.3703, l_hip_yaw: 0.0106,
     l_hip_roll: -0.0849, l_hip_pitch: 0.1766, l_knee: 0.6657, l_ankle_pitch: 0.4504, l_ankle_roll: 0.0536, r_hip_yaw: 0.0077, r_hip_roll: -0.011, r_hip_pitch: 0.3275, r_knee: 0.7687, r_ankle_pitch: 0.4026,
     r_ankle_roll: -0.0204}
 - beat: 15.625
-  pose: {head_pan: -0.0002, head_tilt: -0.1632, l_shoulder_pitch: -0.0292, l_shoulder_roll: 0.1424, l_elbow: 0.2944, r_shoulder_pitch: -0.0369, r_shoulder_roll: -0.2015, r_elbow: 0.3711, l_hip_yaw: 0.0102,
-    l_hip_roll: -0.0847, l_hip_pitch: 0.1778, l_knee: 0.6657, l_ankle_pitch: 0.4499, l_ankle_roll: 0.0535, r_hip_yaw: 0.0074, r_hip_roll: -0.0108, r_hip_pitch: 0.3284, r_knee: 0.7681, r_ankle_pitch: 0.4019,
-    r_ankle_roll: -0.0205}
+  pose: {head_pan: -0.0003, head_tilt: -0.1623, l_shoulder_pitch: -0.0275, l_shoulder_roll: 0.1426, l_elbow: 0.2933, r_shoulder_pitch: -0.0364, r_shoulder_roll: -0.2012, r_elbow: 0.3712, l_hip_yaw: 0.0098,
+    l_hip_roll: -0.0845, l_hip_pitch: 0.1787, l_knee: 0.6657, l_ankle_pitch: 0.4496, l_ankle_roll: 0.0534, r_hip_yaw: 0.007, r_hip_roll: -0.0106, r_hip_pitch: 0.3289, r_knee: 0.7677, r_ankle_pitch: 0.4015,
+    r_ankle_roll: -0.0206}
 - beat: 15.75
-  pose: {head_pan: -0.0003, head_tilt: -0.1616, l_shoulder_pitch: -0.0257, l_shoulder_roll: 0.1429, l_elbow: 0.2921, r_shoulder_pitch: -0.0361, r_shoulder_roll: -0.2012, r_elbow: 0.3714, l_hip_yaw: 0.0093,
-    l_hip_roll: -0.0844, l_hip_pitch: 0.1794, l_knee: 0.6657, l_ankle_pitch: 0.4493, l_ankle_roll: 0.0534, r_hip_yaw: 0.0066, r_hip_roll: -0.0104, r_hip_pitch: 0.3293, r_knee: 0.7673, r_ankle_pitch: 0.4011,
+  pose: {head_pan: -0.0005, head_tilt: -0.1607, l_shoulder_pitch: -0.0225, l_shoulder_roll: 0.1431, l_elbow: 0.2894, r_shoulder_pitch: -0.0359, r_shoulder_roll: -0.2014, r_elbow: 0.3721, l_hip_yaw: 0.0083,
+    l_hip_roll: -0.0842, l_hip_pitch: 0.1806, l_knee: 0.6658, l_ankle_pitch: 0.4488, l_ankle_roll: 0.0533, r_hip_yaw: 0.0057, r_hip_roll: -0.0103, r_hip_pitch: 0.3298, r_knee: 0.7668, r_ankle_pitch: 0.4007,
     r_ankle_roll: -0.0206}
 - beat: 15.875
-  pose: {head_pan: -0.0006, head_tilt: -0.1605, l_shoulder_pitch: -0.0215, l_shoulder_roll: 0.1431, l_elbow: 0.2884, r_shoulder_pitch: -0.036, r_shoulder_roll: -0.2015, r_elbow: 0.3725, l_hip_yaw: 0.008,
-    l_hip_roll: -0.0842, l_hip_pitch: 0.1808, l_knee: 0.6658, l_ankle_pitch: 0.4487, l_ankle_roll: 0.0533, r_hip_yaw: 0.0053, r_hip_roll: -0.0103, r_hip_pitch: 0.3299, r_knee: 0.7667, r_ankle_pitch: 0.4006,
+  pose: {head_pan: -0.0008, head_tilt: -0.1603, l_shoulder_pitch: -0.0194, l_shoulder_roll: 0.1427, l_elbow: 0.2856, r_shoulder_pitch: -0.0363, r_shoulder_roll: -0.2019, r_elbow: 0.3735, l_hip_yaw: 0.0071,
+    l_hip_roll: -0.0842, l_hip_pitch: 0.1814, l_knee: 0.6659, l_ankle_pitch: 0.4484, l_ankle_roll: 0.0533, r_hip_yaw: 0.0044, r_hip_roll: -0.0103, r_hip_pitch: 0.33, r_knee: 0.7665, r_ankle_pitch: 0.4005,
     r_ankle_roll: -0.0206}
 - beat: 16
   pose: {head_pan: -0.001, head_tilt: -0.1602, l_shoulder_pitch: -0.0177, l_shoulder_roll: 0.1421, l_elbow: 0.2829, r_shoulder_pitch: -0.0367, r_shoulder_roll: -0.2023, r_elbow: 0.3746, l_hip_yaw: 0.0062,

@@ -6,7 +6,10 @@
 3. the whole take is retargeted once (retarget.py), so clips join where the take did;
 4. it is cut at beats into clips of ``bars_per_clip`` bars of four, each named after the file
    and its bar range, with keyframes at ``KEYS_PER_BEAT`` a beat (the dancer's texture between
-   beats stays);
+   beats stays), read through a time warp within each beat that slows the motion at every count
+   to ``1 - dwell`` of the dancer's speed and hurries it between (``count_time``): a dancer's
+   speed minima fall on the counts less often than every count, and the Beat Alignment Score
+   (and the planner's prediction of it) asks for a stop at each;
 5. each clip, and its mirror, is played in MuJoCo at its tempo and 10 % either side; one that
    falls, slides or exceeds the servos' speed is retargeted again with more balance weight and
    less amplitude (and at last with both feet planted), and only a clip that passes is kept.
@@ -40,6 +43,9 @@ TEMPO_PREFERENCE = 110.0
 CHECK_TEMPI = (1.0, 0.9, 1.1)
 ATTEMPTS = ((1.0, 1.0, False), (1.0, 1.0, True), (0.8, 3.0, True), (0.6, 10.0, True))  # amplitude, balance, feet planted
 LEAD_IN = 1.0  # s retargeted before a clip that is retried alone, so it starts from where the take was
+# the motion's speed at a count, as a share of the dancer's, is 1 - DWELL, and 1 + DWELL halfway
+# between two counts (motion_library/README.md: the predicted alignment and physics at each value)
+DWELL = 0.6
 
 
 @dataclass
@@ -54,6 +60,8 @@ class ClipResult:
     first_direction_error_deg: float  # the same at the first attempt
     rest_direction_error_deg: float  # the same for the robot standing still (the chance level)
     problems: list[str] = field(default_factory=list)
+    predicted_alignment: float = 0.0  # the Beat Alignment Score predicted at its tempo (features.predicted_alignment)
+    dwell: float = 0.0  # the count_time warp it was written with
 
 
 @dataclass
@@ -66,6 +74,7 @@ class ImportReport:
     tempo_bpm: float
     tempo_from: str  # "motion" or "user"
     bars: int  # whole bars in the take
+    dwell: float = DWELL  # the time warp at the counts (0: the take's own timing)
     clips: list[ClipResult] = field(default_factory=list)
 
     @property
@@ -124,13 +133,23 @@ def _clip_name(stem: str, first_bar: int, last_bar: int) -> str:
     return f"{re.sub(r'[^A-Za-z0-9_]+', '_', stem).strip('_').lower()}_bars_{first_bar:03d}_{last_bar:03d}"
 
 
-def _keyframes(positions: np.ndarray, rate: float, start: float, period: float, beats: int) -> np.ndarray:
-    """Keyframes every 1/KEYS_PER_BEAT beat from ``start``. The motion is first smoothed over one
-    keyframe spacing: the IK's speed limits leave corners that the clip's monotone cubic would
-    otherwise turn into speed peaks above the limits."""
+def count_time(beat: np.ndarray, dwell: float) -> np.ndarray:
+    """The take's time (in beats from the clip's start) that clip beat ``beat`` shows: within each
+    beat x -> x - dwell sin(2 pi x) / (2 pi), so the motion runs at 1 - dwell of the dancer's speed on
+    a count and 1 + dwell halfway between, every count stays where the take has it, and the warp is
+    smooth (its rate is 1 - dwell cos(2 pi x))."""
+    whole = np.floor(beat)
+    x = beat - whole
+    return whole + x - dwell * np.sin(2.0 * np.pi * x) / (2.0 * np.pi)
+
+
+def _keyframes(positions: np.ndarray, rate: float, start: float, period: float, beats: int, dwell: float) -> np.ndarray:
+    """Keyframes every 1/KEYS_PER_BEAT beat from ``start``, through ``count_time``. The motion is
+    first smoothed over one keyframe spacing: the IK's speed limits leave corners that the clip's
+    monotone cubic would otherwise turn into speed peaks above the limits."""
     positions = scipy.ndimage.gaussian_filter1d(positions, rate * period / KEYS_PER_BEAT, axis=0, mode="nearest")
     times = np.arange(positions.shape[0]) / rate
-    at = start + np.arange(beats * KEYS_PER_BEAT + 1) / KEYS_PER_BEAT * period
+    at = start + count_time(np.arange(beats * KEYS_PER_BEAT + 1) / KEYS_PER_BEAT, dwell) * period
     return np.column_stack([np.interp(at, times, positions[:, j]) for j in range(positions.shape[1])])
 
 
@@ -160,6 +179,12 @@ class Importer:
                 problems += [f"{'mirror ' if variant is not clip else ''}at {factor:.0%} tempo: {p}" for p in result.problems]
         return problems
 
+    def _predicted_alignment(self, clip: Clip) -> float:
+        from motion_library.features import predicted_alignment
+        from motion_library.library import speed_profile_of
+
+        return round(predicted_alignment(speed_profile_of(clip, self.retargeter_kinematics), 60.0 / clip.tempo_bpm), 4)
+
     @property
     def retargeter_kinematics(self) -> Any:
         from motion_library.kinematics import Kinematics
@@ -169,7 +194,8 @@ class Importer:
         return self._kinematics
 
     def run(self, path: str | Path, out: Path | None = None, bpm: float | None = None, mapping: str | Path | None = None,
-            bars_per_clip: int = 4, name: str | None = None, progress: Callable[[str], None] | None = None) -> tuple[list[Clip], ImportReport]:
+            bars_per_clip: int = 4, name: str | None = None, progress: Callable[[str], None] | None = None,
+            dwell: float = DWELL) -> tuple[list[Clip], ImportReport]:
         """The clips of the take at ``path`` and the import report.
 
         Parameters
@@ -188,6 +214,9 @@ class Importer:
             The clips' name stem (default: the file's stem).
         progress : callable, optional
             Called with a line per stage and per clip.
+        dwell : float
+            0 <= dwell < 1: how much the motion slows at each count (``count_time``); 0 keeps the
+            take's own timing.
 
         Returns
         -------
@@ -199,10 +228,12 @@ class Importer:
         Raises
         ------
         BvhError
-            See ``read_bvh`` and ``find_skeleton``; a tempo outside 20..300 BPM; a take shorter than
-            one clip.
+            See ``read_bvh`` and ``find_skeleton``; a tempo outside 20..300 BPM; a dwell outside
+            [0, 1); a take shorter than one clip.
         """
         say = progress or (lambda _: None)
+        if isinstance(dwell, bool) or not isinstance(dwell, (int, float)) or not 0.0 <= dwell < 1.0:
+            raise BvhError(f"--dwell {dwell!r}: expected a number from 0 (the take's own timing) to below 1")
         path = Path(path)
         bvh = read_bvh(path)
         skeleton = find_skeleton(bvh, str(path), mapping)
@@ -218,7 +249,7 @@ class Importer:
         whole_bars = max(0, (beats.size - 1) // BEATS_PER_BAR)
         report = ImportReport(source=str(path), skeleton=skeleton.method, unit=skeleton.unit, frames=len(bvh.frames),
                               frame_rate=rate, tempo_bpm=round(tempo, 2), tempo_from="user" if bpm is not None else "motion",
-                              bars=whole_bars)
+                              bars=whole_bars, dwell=float(dwell))
         if beats.size < clip_beats + 1:
             raise BvhError(f"{path}: {len(bvh.frames) / rate:.1f} s of motion is shorter than one clip of {clip_beats} beats "
                            f"at {tempo:.0f} BPM")
@@ -230,7 +261,8 @@ class Importer:
         for first in range(0, beats.size - clip_beats, clip_beats):
             start, bar = beats[first], first // BEATS_PER_BAR + 1
             clip_name = _clip_name(stem, bar, bar + bars_per_clip - 1)
-            clip, result = self._clip(clip_name, bvh, skeleton, whole, start, period, clip_beats, path, (bar, bar + bars_per_clip - 1))
+            clip, result = self._clip(clip_name, bvh, skeleton, whole, start, period, clip_beats, path, (bar, bar + bars_per_clip - 1),
+                                      float(dwell))
             report.clips.append(result)
             say(f"  {clip_name}: {'ok' if result.passed else 'dropped'} (attempt {result.attempt + 1}, "
                 f"direction error {result.direction_error_deg:.0f} deg){'; ' + result.problems[0] if result.problems else ''}")
@@ -241,37 +273,50 @@ class Importer:
         return clips, report
 
     def _clip(self, clip_name: str, bvh: Bvh, skeleton: Skeleton, whole: Any, start: float, period: float, beats: int,
-              path: Path, bars: tuple[int, int]) -> tuple[Clip, ClipResult]:
+              path: Path, bars: tuple[int, int], dwell: float) -> tuple[Clip, ClipResult]:
         rate = bvh.frame_rate
         first_error = float(np.degrees(whole.window_error(start, start + beats * period, rate)))
         rest_error = float(np.degrees(whole.window_error(start, start + beats * period, rate, rest=True)))
         result = ClipResult(clip_name, bars, False, 0, 1.0, False, first_error, first_error, rest_error)
         clip = Clip(name=clip_name, beats=beats, tempo_bpm=round(60.0 / period, 2), keyframe_beats=np.zeros(0),
                     keyframe_poses=np.zeros((0, len(self.robot.joints.names))), joint_names=self.robot.joints.names)
-        for attempt, (amplitude, balance, planted) in enumerate(ATTEMPTS):
-            if attempt == 0:
-                positions, offset, error = whole.positions, 0.0, first_error
-            else:  # this clip alone, from a second before it, with more balance and less amplitude
-                lo = max(0, int((start - LEAD_IN) * rate))
-                hi = min(len(bvh.frames), int((start + beats * period) * rate) + 2)
-                piece = Bvh(bvh.joints, bvh.frames[lo:hi], bvh.frame_time)
-                again = self.retargeter.retarget(skeleton.positions(piece), rate, amplitude, balance, planted)
-                offset = lo / rate
-                positions = again.positions
-                error = float(np.degrees(again.window_error(start - offset, start - offset + beats * period, rate)))
-            keys = _keyframes(positions, rate, start - offset, period, beats)
-            keys = np.clip(keys, self.robot.joints.lower, self.robot.joints.upper)
-            clip = Clip(name=clip_name, beats=beats, tempo_bpm=round(60.0 / period, 2),
-                        keyframe_beats=np.arange(keys.shape[0]) / KEYS_PER_BEAT, keyframe_poses=keys,
-                        joint_names=self.robot.joints.names, tags=("mocap", "imported"), mirrorable=True,
-                        description=f"retargeted from {path.name}, bars {bars[0]}-{bars[1]}"
-                                    + (f", amplitude {amplitude:.0%}" if amplitude < 1 else "") + (", feet planted" if planted else ""))
-            problems = self._passes(clip) if self.check else []
-            result = ClipResult(clip_name, bars, not problems, attempt, amplitude, planted, error, first_error, rest_error,
-                                problems[:3])
-            if not problems:
-                break
+        retargeted: dict[int, tuple[np.ndarray, float, float]] = {}
+        # the full dwell with every attempt first; where the servos' speed cannot follow its hurry
+        # between the counts, half of it, and at last the take's own timing
+        for dwell_tried in dict.fromkeys((dwell, dwell / 2, 0.0)):
+            for attempt, (amplitude, _balance, planted) in enumerate(ATTEMPTS):
+                if attempt not in retargeted:
+                    retargeted[attempt] = self._retargeted(attempt, bvh, skeleton, whole, start, period, beats, first_error)
+                positions, offset, error = retargeted[attempt]
+                keys = _keyframes(positions, rate, start - offset, period, beats, dwell_tried)
+                keys = np.clip(keys, self.robot.joints.lower, self.robot.joints.upper)
+                clip = Clip(name=clip_name, beats=beats, tempo_bpm=round(60.0 / period, 2),
+                            keyframe_beats=np.arange(keys.shape[0]) / KEYS_PER_BEAT, keyframe_poses=keys,
+                            joint_names=self.robot.joints.names, tags=("mocap", "imported"), mirrorable=True,
+                            description=f"retargeted from {path.name}, bars {bars[0]}-{bars[1]}"
+                                        + (f", amplitude {amplitude:.0%}" if amplitude < 1 else "") + (", feet planted" if planted else "")
+                                        + (f", slowed to {1 - dwell_tried:.0%} on the counts" if dwell_tried > 0 else ""))
+                problems = self._passes(clip) if self.check else []
+                result = ClipResult(clip_name, bars, not problems, attempt, amplitude, planted, error, first_error, rest_error,
+                                    problems[:3], self._predicted_alignment(clip), dwell_tried)
+                if not problems:
+                    return clip, result
         return clip, result
+
+    def _retargeted(self, attempt: int, bvh: Bvh, skeleton: Skeleton, whole: Any, start: float, period: float, beats: int,
+                    first_error: float) -> tuple[np.ndarray, float, float]:
+        """(joint positions, their start in the take (s), direction error (deg)) of ``ATTEMPTS[attempt]``."""
+        if attempt == 0:
+            return whole.positions, 0.0, first_error
+        # this clip alone, from a second before it, with more balance and less amplitude
+        amplitude, balance, planted = ATTEMPTS[attempt]
+        rate = bvh.frame_rate
+        lo = max(0, int((start - LEAD_IN) * rate))
+        hi = min(len(bvh.frames), int((start + beats * period) * rate) + 2)
+        piece = Bvh(bvh.joints, bvh.frames[lo:hi], bvh.frame_time)
+        again = self.retargeter.retarget(skeleton.positions(piece), rate, amplitude, balance, planted)
+        offset = lo / rate
+        return again.positions, offset, float(np.degrees(again.window_error(start - offset, start - offset + beats * period, rate)))
 
 
 def write_clips(clips: list[Clip], robot: RobotDescription, folder: Path, source: str) -> list[Path]:
