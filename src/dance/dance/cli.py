@@ -344,8 +344,12 @@ def cmd_live(args: argparse.Namespace) -> int:
     truth = report["reference"]
     if truth is not None:
         motion = (truth.get("motion_offset_ms") or {}).get("median")
+        dance = truth.get("dance")
         print(f"against the reference beats: locked in at {truth['lock_in_s']} s, beat F {truth['f_measure']:.3f} after it, "
-              f"motion beat offset median {'n/a' if motion is None else f'{motion:.0f} ms'}")
+              f"motion beat offset median {'n/a' if motion is None else f'{motion:.0f} ms'}"
+              + (f"; after it bas {dance['bas']:.3f} (chance {dance['bas_chance']:.3f}), hit rate {dance['hit_rate']:.0%}, "
+                 f"of the motion beats ({dance['density']:.2f} a beat) {dance['precision']:.0%} on a beat "
+                 f"(chance {dance['precision_chance']:.0%})" if dance else ""))
     for fault in report["faults"]:
         print(f"fault: {fault}", file=sys.stderr)
     if report["input_error"]:

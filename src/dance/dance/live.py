@@ -208,22 +208,25 @@ def against_truth(predicted: np.ndarray, motion: np.ndarray, truth: np.ndarray,
     """Lock-in (the first predicted beat within LOCK_WINDOW of a true beat), beat F-measure of
     the predictions after it, and after it the measured motion beats' offsets from the true beats
     the dance accents (as the offline report measures sync: the true beats with a commanded
-    motion beat within 100 ms; all true beats when ``commanded`` motion beats are not given)."""
+    motion beat within 100 ms; all true beats when ``commanded`` motion beats are not given), and
+    ``dance``: the offline report's measures against the true beats (``report.against_reference``:
+    bas and its chance level, hit rate, precision and density) from lock-in to the last motion beat."""
     import mir_eval
 
-    from dance.report import sync_offsets
+    from dance.report import against_reference, sync_offsets
 
     near = [t for t in predicted if truth.size and np.min(np.abs(truth - t)) <= LOCK_WINDOW]
     lock = float(near[0]) if near else None
     out: dict[str, Any] = {"lock_in_s": lock}
     if lock is None:
-        return {**out, "f_measure": 0.0, "motion_offset_ms": None}
+        return {**out, "f_measure": 0.0, "motion_offset_ms": None, "dance": None}
     after_truth = truth[truth >= lock]
     after_predicted = predicted[predicted >= lock]
     out["f_measure"] = float(mir_eval.beat.f_measure(after_truth, after_predicted)) if after_truth.size else 0.0
     moving = motion[motion >= lock - 0.1]
     if not moving.size or not after_truth.size:
-        return {**out, "motion_offset_ms": None}
+        return {**out, "motion_offset_ms": None, "dance": None}
+    out["dance"] = against_reference(truth, lock, float(moving[-1]) + LOCK_WINDOW, moving)
     accents = commanded[commanded >= lock - 0.1] if commanded is not None else after_truth
     offsets, _ = sync_offsets(after_truth, accents, moving)
     offsets_ms = np.abs(offsets) * 1000

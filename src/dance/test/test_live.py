@@ -78,6 +78,9 @@ def test_it_dances_on_the_beat_and_rests_in_the_stop(stopped_song: tuple[Path, n
     assert before["f_measure"] >= 0.8, before
     # at the true beats the dance accents (a commanded motion beat within 100 ms), as the offline report measures
     assert before["motion_offset_ms"]["median"] <= 50.0 and before["motion_offset_ms"]["accented_beats"] >= 0.15, before
+    # and as the offline report scores a dance against the truth: its stops on the true beats, well above chance
+    dance = before["dance"]
+    assert dance["bas"] >= dance["bas_chance"] + 0.2 and dance["precision"] >= dance["precision_chance"] + 0.2, dance
 
     rest = library.robot.joints.rest
     away = np.abs(run.measured - rest[None, :]).max(axis=1)
