@@ -227,8 +227,22 @@ class OnlineChoreographer:
         values[problem.level[-1] != 1.0] = -np.inf  # a bar's beats are a piece's beats
         if np.isfinite(values).any():
             return int(np.argmax(values))
-        # no piece within the warp at this tempo: the one that moves least at it
-        return int(np.argmin(candidates.peak_speed * tempo_bpm / candidates.tempo_bpm))
+        return self._out_of_warp(pieces, candidates, tempo_bpm, [self.bar_piece[h.bar] for h in history] + list(planned))
+
+    def _out_of_warp(self, pieces: list[Piece], candidates: Candidates, tempo_bpm: float, danced: list[int]) -> int:
+        """The next bar's piece where none is within the warp at ``tempo_bpm``: the clip being danced
+        goes on to its next bar (from its first at its end), so its moves keep their stops on the
+        counts, if the servos can follow it at this tempo; else the piece that moves least at it.
+        (One bar repeated would cross-fade into itself at every bar line.)"""
+        speed = candidates.peak_speed * tempo_bpm / candidates.tempo_bpm
+        least = int(np.argmin(speed))
+        if not danced:
+            return least
+        last = pieces[danced[-1]]
+        same = [j for j, q in enumerate(pieces) if q.entry is last.entry]
+        following = [j for j in same if pieces[j].first_beat == last.first_beat + last.beats]
+        going_on = following[0] if following else min(same, key=lambda j: pieces[j].first_beat)
+        return going_on if speed[going_on] <= float(self.joints.velocity_limit.min()) else least
 
     def gentlest(self, meter: int) -> int:
         pieces, candidates = self.pieces(meter)

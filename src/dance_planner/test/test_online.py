@@ -60,6 +60,21 @@ def test_the_dance_is_laid_on_the_predicted_beats_and_passes_the_executor(librar
     assert choreographer.dancing
 
 
+def test_out_of_every_pieces_warp_a_clip_is_danced_through_not_one_bar_repeated(library: MotionLibrary) -> None:
+    robot = library.robot
+    choreographer = OnlineChoreographer(library.entries, robot)
+    pieces, candidates = choreographer.pieces(4)
+    tempo = 1.5 * float(candidates.tempo_bpm.max())  # no piece within 10 %, at any level the live mode dances
+    executor = TrajectoryExecutor(robot.joints, 100.0, initial=robot.joints.rest)
+    _dance(choreographer, executor, tempo, 24)
+    bars = sorted(choreographer.bar_piece)
+    chosen = [pieces[choreographer.bar_piece[b]] for b in bars]
+    assert len(chosen) >= 6
+    for a, b in zip(chosen, chosen[1:]):
+        assert b.entry is a.entry, "the clip goes on"
+        assert b.first_beat == (a.first_beat + a.beats) % a.clip.beats, "to its next bar, from its first at its end"
+
+
 def test_a_tempo_change_retimes_the_rest_of_the_bar(library: MotionLibrary) -> None:
     robot = library.robot
     choreographer = OnlineChoreographer(library.entries, robot)
