@@ -5,7 +5,7 @@ unit is the bar: the candidates are pieces, one bar of a clip each (a clip of 16
 four pieces of a 4/4 bar), and each bar the next bar's piece is chosen by the same objective
 (objective.py) over a short problem: the last BAR_WINDOW bars heard, with the pieces danced in
 them fixed, and the next bar, with every piece tried. So the criteria are the offline ones:
-beat (within 10 % of the piece's tempo), intensity (the bar's loudness and onset activity
+beat (within MAX_WARP_LIVE of the piece's tempo, a bar's beats its beats), intensity (the bar's loudness and onset activity
 against the bars heard so far), repetition (a bar that belongs to an earlier section, as
 LiveSections finds, is expected to go on as that section did, and the piece danced then is
 favoured), transition and connectivity (from the piece danced now: the next piece of the
@@ -46,6 +46,10 @@ LOSE_BARS = 1.25  # bars from a lost beat to rest
 LEAD_IN = 0.06  # s from now a new trajectory starts: the running one is danced until then
 RATE_HZ = 50.0
 LEG_RANGE = 0.15  # rad: live, only pieces whose leg joints move less than this (see OnlineChoreographer)
+# live, a bar's beats are a piece's beats (level 1), and the calm pieces' tempi (84-108 BPM in the
+# bundled library) fit songs of 76-119 BPM within the offline 10 %; this warp lets them follow
+# songs of about 50-150 BPM, the servos' speed limit checked as offline
+MAX_WARP_LIVE = 0.4
 
 
 @dataclass(frozen=True)
@@ -220,11 +224,11 @@ class OnlineChoreographer:
         segments = Segments(tempo_bpm=np.array([h.tempo_bpm for h in history] + [tempo_bpm] * ahead),
                             labels="".join(chr(ord("A") + int(c) % 26) for c in clusters), clusters=clusters,
                             intensity=intensity, centroids=centroids)
-        problem = Problem(segments, candidates, self.weights, float(self.joints.velocity_limit.min()))
+        problem = Problem(segments, candidates, self.weights, float(self.joints.velocity_limit.min()),
+                          max_warp=MAX_WARP_LIVE, levels=(1.0,))  # a bar's beats are a piece's beats
         xs = np.tile(np.array([self.bar_piece[h.bar] for h in history] + list(planned) + [0]), (len(pieces), 1))
         xs[:, -1] = np.arange(len(pieces))
         values = Objective.of(problem).values(xs)
-        values[problem.level[-1] != 1.0] = -np.inf  # a bar's beats are a piece's beats
         if np.isfinite(values).any():
             return int(np.argmax(values))
         return self._out_of_warp(pieces, candidates, tempo_bpm, [self.bar_piece[h.bar] for h in history] + list(planned))

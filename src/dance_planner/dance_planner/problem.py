@@ -118,6 +118,8 @@ class Problem:
     candidates: Candidates
     weights: dict[str, float]
     velocity_limit: float
+    max_warp: float = MAX_WARP  # the time warp a candidate may need at most (C1 falls to 0 there)
+    levels: tuple[float, ...] = LEVELS  # clip beats a music beat the candidates may be danced at
     # derived
     warp: np.ndarray = field(init=False)
     level: np.ndarray = field(init=False)
@@ -140,13 +142,13 @@ class Problem:
             raise PlanningError("the motion library has no clips")
         self.weights = check_weights(self.weights)
         ratio = seg.tempo_bpm[:, None] / cand.tempo_bpm[None, :]
-        warps = np.stack([np.abs(ratio * m - 1.0) for m in LEVELS])
+        warps = np.stack([np.abs(ratio * m - 1.0) for m in self.levels])
         best = np.argmin(warps, axis=0)
         self.warp = np.take_along_axis(warps, best[None], axis=0)[0]
-        self.level = np.asarray(LEVELS)[best]
+        self.level = np.asarray(self.levels)[best]
         speed = cand.peak_speed[None, :] * ratio * self.level
-        self.possible = (speed <= self.velocity_limit * (1 + 1e-9)) & (self.warp <= MAX_WARP)
-        beat = np.where(self.warp <= MAX_WARP, 1.0 - self.warp / MAX_WARP, 0.0)
+        self.possible = (speed <= self.velocity_limit * (1 + 1e-9)) & (self.warp <= self.max_warp)
+        beat = np.where(self.warp <= self.max_warp, 1.0 - self.warp / self.max_warp, 0.0)
         self.alignment = self._alignment(beat > 0)
         self.feasible = _on_beat_where_possible(self.possible, self.alignment)
         # a clip whose moves miss the beats must lose C1, yet a penalty harsher than the root weakens
