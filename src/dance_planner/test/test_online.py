@@ -132,3 +132,21 @@ def test_live_sections_find_a_repeated_section() -> None:
 def test_an_empty_library_is_refused(library: MotionLibrary) -> None:
     with pytest.raises(ValueError, match="empty"):
         OnlineChoreographer([], library.robot)
+
+
+def test_live_pieces_follow_a_tempo_up_to_the_live_warp_at_their_own_beat(library: MotionLibrary) -> None:
+    from dance_planner.online import MAX_WARP_LIVE
+    from dance_planner.problem import MAX_WARP, Problem, Segments
+
+    choreographer = OnlineChoreographer(library.entries, library.robot)
+    _, candidates = choreographer.pieces(4)
+    tempo = 1.3 * float(candidates.tempo_bpm.min())  # 30 % faster than the slowest piece
+    segments = Segments(tempo_bpm=np.array([tempo]), labels="A", clusters=np.array([0]), intensity=np.array([0.5]),
+                        centroids=np.zeros((1, 1)))
+    limit = float(library.robot.joints.velocity_limit.min())
+    live = Problem(segments, candidates, {}, limit, max_warp=MAX_WARP_LIVE, levels=(1.0,))
+    offline = Problem(segments, candidates, {}, limit)
+    slowest = int(np.argmin(candidates.tempo_bpm))
+    assert live.level[0, slowest] == 1.0 and live.warp[0, slowest] == pytest.approx(0.3)
+    assert live.possible[0, slowest] and 0.0 < live.unary["beat"][0, slowest] <= 1.0 - 0.3 / MAX_WARP_LIVE + 1e-6
+    assert offline.warp[0, slowest] > MAX_WARP and not offline.possible[0, slowest]
