@@ -226,12 +226,13 @@ class OnlineChoreographer:
                             intensity=intensity, centroids=centroids)
         problem = Problem(segments, candidates, self.weights, float(self.joints.velocity_limit.min()),
                           max_warp=MAX_WARP_LIVE, levels=(1.0,))  # a bar's beats are a piece's beats
-        xs = np.tile(np.array([self.bar_piece[h.bar] for h in history] + list(planned) + [0]), (len(pieces), 1))
+        danced = [self.bar_piece[h.bar] for h in history] + list(planned)
+        xs = np.tile(np.array(danced + [0]), (len(pieces), 1))
         xs[:, -1] = np.arange(len(pieces))
         values = Objective.of(problem).values(xs)
         if np.isfinite(values).any():
             return int(np.argmax(values))
-        return self._out_of_warp(pieces, candidates, tempo_bpm, [self.bar_piece[h.bar] for h in history] + list(planned))
+        return self._out_of_warp(pieces, candidates, tempo_bpm, danced)
 
     def _out_of_warp(self, pieces: list[Piece], candidates: Candidates, tempo_bpm: float, danced: list[int]) -> int:
         """The next bar's piece where none is within the warp at ``tempo_bpm``: the clip being danced

@@ -32,6 +32,8 @@ import scipy.signal
 from dance_description import RobotDescription
 from motion_library.clip import Clip
 from motion_library.errors import BvhError
+from motion_library.features import predicted_alignment
+from motion_library.library import ClipEntry, analyse
 from motion_library.mocap.bvh import Bvh, read_bvh
 from motion_library.mocap.retarget import Retargeter
 from motion_library.mocap.skeleton import Skeleton, find_skeleton
@@ -162,28 +164,21 @@ class Importer:
         self.check = check
         self._sim: Any = None
 
-    def _passes(self, clip: Clip) -> list[str]:
-        """What fails when ``clip`` and its mirror are danced at its tempo and 10 % either side."""
+    def _passes(self, entry: ClipEntry) -> list[str]:
+        """What fails when ``entry``'s clip and its mirror are danced at its tempo and 10 % either side."""
         from motion_library.feasibility import check_clip
-        from motion_library.library import analyse
         from servo_driver.mujoco_backend import MujocoBackend
 
         if self._sim is None:
             self._sim = MujocoBackend(robot=self.robot)
             self._sim.connect()
         problems = []
-        for variant in (clip, clip.mirror(self.robot.joints)):
-            entry = analyse(variant, self.retargeter_kinematics)
+        clip = entry.clip
+        for name, variant in (("", entry), ("mirror ", analyse(clip.mirror(self.robot.joints), self.retargeter_kinematics))):
             for factor in CHECK_TEMPI:
-                result = check_clip(entry, self.robot, self._sim, tempo_bpm=clip.tempo_bpm * factor)
-                problems += [f"{'mirror ' if variant is not clip else ''}at {factor:.0%} tempo: {p}" for p in result.problems]
+                result = check_clip(variant, self.robot, self._sim, tempo_bpm=clip.tempo_bpm * factor)
+                problems += [f"{name}at {factor:.0%} tempo: {p}" for p in result.problems]
         return problems
-
-    def _predicted_alignment(self, clip: Clip) -> float:
-        from motion_library.features import predicted_alignment
-        from motion_library.library import speed_profile_of
-
-        return round(predicted_alignment(speed_profile_of(clip, self.retargeter_kinematics), 60.0 / clip.tempo_bpm), 4)
 
     @property
     def retargeter_kinematics(self) -> Any:
@@ -277,9 +272,6 @@ class Importer:
         rate = bvh.frame_rate
         first_error = float(np.degrees(whole.window_error(start, start + beats * period, rate)))
         rest_error = float(np.degrees(whole.window_error(start, start + beats * period, rate, rest=True)))
-        result = ClipResult(clip_name, bars, False, 0, 1.0, False, first_error, first_error, rest_error)
-        clip = Clip(name=clip_name, beats=beats, tempo_bpm=round(60.0 / period, 2), keyframe_beats=np.zeros(0),
-                    keyframe_poses=np.zeros((0, len(self.robot.joints.names))), joint_names=self.robot.joints.names)
         retargeted: dict[int, tuple[np.ndarray, float, float]] = {}
         # the full dwell with every attempt first; where the servos' speed cannot follow its hurry
         # between the counts, half of it, and at last the take's own timing
@@ -296,9 +288,13 @@ class Importer:
                             description=f"retargeted from {path.name}, bars {bars[0]}-{bars[1]}"
                                         + (f", amplitude {amplitude:.0%}" if amplitude < 1 else "") + (", feet planted" if planted else "")
                                         + (f", slowed to {1 - dwell_tried:.0%} on the counts" if dwell_tried > 0 else ""))
-                problems = self._passes(clip) if self.check else []
+                entry = analyse(clip, self.retargeter_kinematics)
+                problems = self._passes(entry) if self.check else []
+                profile = entry.speed_profile
+                assert profile is not None  # analyse computes it
+                alignment = round(predicted_alignment(profile, 60.0 / clip.tempo_bpm), 4)
                 result = ClipResult(clip_name, bars, not problems, attempt, amplitude, planted, error, first_error, rest_error,
-                                    problems[:3], self._predicted_alignment(clip), dwell_tried)
+                                    problems[:3], alignment, dwell_tried)
                 if not problems:
                     return clip, result
         return clip, result
