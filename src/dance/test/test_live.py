@@ -77,10 +77,11 @@ def test_it_dances_on_the_beat_and_rests_in_the_stop(stopped_song: tuple[Path, n
     assert before["lock_in_s"] is not None and before["lock_in_s"] <= 8.0, before  # the 5 s median is bench/eval_live.py's
     assert before["f_measure"] >= 0.8, before
     # at the true beats the dance accents (a commanded motion beat within 100 ms), as the offline report measures
-    assert before["motion_offset_ms"]["median"] <= 50.0 and before["motion_offset_ms"]["accented_beats"] >= 0.15, before
-    # and as the offline report scores a dance against the truth: its stops on the true beats, well above chance
+    assert before["motion_offset_ms"]["median"] <= 50.0 and before["motion_offset_ms"]["accented_beats"] >= 0.85, before
+    # and as the offline report scores a dance against the truth: a stop on nearly every true beat, well above chance
     dance = before["dance"]
-    assert dance["bas"] >= dance["bas_chance"] + 0.2 and dance["precision"] >= dance["precision_chance"] + 0.2, dance
+    assert dance["hit_rate"] >= 0.85 and dance["bas"] >= max(0.65, dance["bas_chance"] + 0.3), dance
+    assert dance["precision"] >= dance["precision_chance"] + 0.3, dance
 
     rest = library.robot.joints.rest
     away = np.abs(run.measured - rest[None, :]).max(axis=1)

@@ -285,15 +285,19 @@ class OnlineChoreographer:
     def _knots(self, time: float, bar: int, position: int, period: float, start: float) -> list[Knot]:
         pieces = self.pieces(self.meter)[0]
         meter = self.meter
-        out: list[Knot] = []
         old = self._u_at(start)
-        if old is not None and old.time < time:
-            out.append(old)
-        for b, first_position in ((bar, position), (bar + 1, 0)):
+        out = [old] if old is not None and old.time < time else []
+        # the beats of this bar before the predicted one are knots too while they are still ahead
+        # of where the dance is: a beat predicted more than a beat and LEAD_IN ahead leaves the
+        # previous one (the bar line, at the bar's second beat) to be danced by this trajectory
+        since = out[0] if out else Knot(start, -1, -np.inf)
+        for b in (bar, bar + 1):
             piece = pieces[self.bar_piece[b]]
             line = time + ((b - bar) * meter - position) * period  # the bar's first beat
-            for p in range(first_position, meter + 1):
-                out.append(Knot(line + p * period, b, piece.first_beat + p))
+            for p in range(meter + 1):
+                knot = Knot(line + p * period, b, piece.first_beat + p)
+                if b > bar or p >= position or (knot.time > since.time and (knot.bar, knot.u) > (since.bar, since.u)):
+                    out.append(knot)
         self.knots = [k for k in self.knots if k.time < start] + [k for k in out if k.time >= start]
         return out
 

@@ -150,3 +150,33 @@ def test_live_pieces_follow_a_tempo_up_to_the_live_warp_at_their_own_beat(librar
     assert live.level[0, slowest] == 1.0 and live.warp[0, slowest] == pytest.approx(0.3)
     assert live.possible[0, slowest] and 0.0 < live.unary["beat"][0, slowest] <= 1.0 - 0.3 / MAX_WARP_LIVE + 1e-6
     assert offline.warp[0, slowest] > MAX_WARP and not offline.possible[0, slowest]
+
+
+@pytest.mark.parametrize(("tempo", "meter"), [(120.0, 2), (120.0, 4), (90.0, 3), (140.0, 4)])
+def test_every_beat_is_danced_when_beats_are_predicted_about_a_beat_ahead(library: MotionLibrary, tempo: float,
+                                                                          meter: int) -> None:
+    """The live tracker predicts the next beat as it hears one: about a beat ahead, now a little
+    more, now a little less than a beat and LEAD_IN, so the bar line may still lie ahead of a new
+    trajectory's start when the prediction is of the bar's second beat."""
+    from motion_library.features import motion_beat_times
+
+    robot = library.robot
+    choreographer = OnlineChoreographer(library.entries, robot)
+    executor = TrajectoryExecutor(robot.joints, 100.0, initial=robot.joints.rest)
+    rng = np.random.default_rng(1)
+    period = 60.0 / tempo
+    beats = 1.0 + np.arange(12 * meter) * period
+    now, times, commands = 0.0, [], []
+    for i, beat in enumerate(beats):
+        while now < beat - (period + LEAD_IN + rng.uniform(-0.03, 0.03)):
+            executor.step(now)
+            times.append(now)
+            commands.append(executor.command.copy())
+            now += executor.dt
+        trajectory = choreographer.on_beat(float(beat), i, i % meter, meter, tempo, True, now, executor.command)
+        if trajectory is not None:
+            executor.submit(trajectory, now)
+    motion = motion_beat_times(np.array(times), np.array(commands), library.kinematics)
+    danced = beats[2 * meter: -meter]  # after the fade-in, before the predictions end
+    missed = [b for b in danced if np.min(np.abs(motion - b)) > 0.035]
+    assert not missed, f"{len(missed)} of {danced.size} beats without a motion beat within 35 ms"
