@@ -1,5 +1,5 @@
 """live:=true on real rclpy over DDS: music_listener hears a file played in real time,
-online_planner dances it on mujoco_sim; a missing sound device is one line, and the node stays up;
+online_planner dances it on mujoco_sim, its stops on the predicted beats; a missing sound device is one line, and the node stays up;
 when online_planner dies mid-dance the robot ends what it was sent and holds, standing, and the
 other nodes run on."""
 
@@ -13,7 +13,12 @@ from rclpy.time import Time
 from ros_graph import select
 from test_graph import SONG, wait_for
 
+from dance.report import against_reference
+from motion_library.features import motion_beat_times
+from motion_library.library import MotionLibrary
+
 LIVE = ["music_listener", "motion_library", "online_planner", "mujoco_sim"]
+DANCED = 20.0  # s of the dance measured against the predicted beats
 
 
 def _seconds(stamp: Any) -> float:
@@ -28,9 +33,15 @@ def test_the_listener_and_the_online_planner_dance_the_heard_song(ros_graph: Any
     predictions: list[BeatPrediction] = []
     bars: list[LiveBar] = []
     states: list[np.ndarray] = []
+    stamps: list[float] = []
+
+    def on_state(msg: JointState) -> None:
+        stamps.append(_seconds(msg.header.stamp))
+        states.append(np.array(msg.position))
+
     ros_node.create_subscription(BeatPrediction, "/music/beat_prediction", predictions.append, 50)
     ros_node.create_subscription(LiveBar, "/music/live_bar", bars.append, 10)
-    ros_node.create_subscription(JointState, "/joint_states", lambda m: states.append(np.array(m.position)), 50)
+    ros_node.create_subscription(JointState, "/joint_states", on_state, 50)
     ros_graph.start(select(LIVE, live=True), {"live": "true", "input": SONG})
     logs = lambda: {n: ros_graph.log(n)[-1500:] for n in ros_graph.processes}  # noqa: E731
     assert wait_for(ros_node, lambda: sum(p.has_beat for p in predictions) >= 8 and len(bars) >= 2, 60.0), logs()
@@ -47,6 +58,15 @@ def test_the_listener_and_the_online_planner_dance_the_heard_song(ros_graph: Any
     assert all(len(b.features) == 30 for b in bars)
     tempo = np.median([p.tempo_bpm for p in beats[-8:]])
     assert abs(tempo - 112.0) < 3.0, f"the bundled song's tempo, 112 BPM (got {tempo:.1f})"
+
+    # the robot's stops (motion beats of the measured joints) land on the beats as last predicted
+    measured_from = len(states)
+    wait_for(ros_node, lambda: False, DANCED)
+    final = {p.index: _seconds(p.header.stamp) for p in predictions if p.has_beat}
+    times, positions = np.array(stamps[measured_from:]), np.array(states[measured_from:])
+    motion = motion_beat_times(times, positions, MotionLibrary().kinematics)
+    dance = against_reference(np.array(sorted(final.values())), times[0] + 1.0, times[-1] - 1.0, motion)
+    assert dance["hit_rate"] >= 0.95 and dance["bas"] >= 0.8, dance
     assert all(ros_graph.alive().values()), logs()
 
 
