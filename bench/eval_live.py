@@ -11,7 +11,14 @@ the true one, so not scored). The part's no-beat sounds (speech, applause,
 noise) are streamed too: the beats the tracker says they have. Prints a Markdown table and one
 JSON line.
 
+``--dance`` dances every song too, as ``dance live`` would (``dance.live.rehearse``: the same
+tracker, choreographer and executor without a clock, each block handled ``--handling-ms`` after
+its last sample), and scores the motion against the true beats from lock-in on, as the report of
+``dance live --reference-beats`` does (``report.against_reference``: bas, hit rate, precision
+and their chance levels, the commanded motion beats less the calibrated latency offset).
+
     .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom,beatnet] [--limit N] [--no-look-back] [--json OUT]
+    .venv/bin/python bench/eval_live.py --corpus corpus --part heldout --dance [--every K]
 """
 
 from __future__ import annotations
@@ -38,6 +45,7 @@ from music_analyzer.live.audio_input import BLOCK  # noqa: E402
 from music_analyzer.live.tracker import BeatPrediction, OnlineBeatTracker, final_predictions  # noqa: E402
 
 LOCK_WINDOW = 0.05
+DANCE_MEASURES = ("bas", "bas_chance", "hit_rate", "precision", "precision_chance", "density")
 TARGETS = {"lock_in_s_median": 5.0, "f_after_lock": 0.80, "lead_ms_min": 100.0}
 
 
@@ -114,6 +122,25 @@ def beatnet_online_bars(path: Path) -> Tracked:
     return Tracked(beats, beats[positions == 1], longest[bar])
 
 
+def danced(y: np.ndarray, truth: Truth, library: object, latency_offset: float, handling: float) -> dict:
+    """The live dance of ``y`` (a rehearsal) against the true beats, from lock-in on; None for
+    each measure when the dance never locks in."""
+    from dance.live import against_truth, rehearse
+    from motion_library.features import motion_beat_times
+
+    rehearsal = rehearse(y, library, latency_offset=latency_offset, handling=handling)  # type: ignore[arg-type]
+    beats = np.array([p.time for p in final_predictions(rehearsal.predictions) if p.has_beat])
+    commanded = motion_beat_times(rehearsal.times, rehearsal.commanded, library.kinematics)  # type: ignore[attr-defined]
+    dance = against_truth(beats, commanded - latency_offset, truth.beats, commanded)["dance"]
+    return {m: (round(float(dance[m]), 3) if dance else None) for m in DANCE_MEASURES}
+
+
+def dance_summary(rows: list[dict]) -> dict:
+    scored_rows = [r["dance"] for r in rows if r["dance"]["bas"] is not None]
+    means = {m: round(float(np.mean([r[m] for r in scored_rows])), 3) if scored_rows else None for m in DANCE_MEASURES}
+    return {"songs": len(rows), "danced_share": round(len(scored_rows) / max(len(rows), 1), 3), **means}
+
+
 def _figure(value: float | None) -> str:
     return "-" if value is None else f"{value:.2f}"
 
@@ -131,9 +158,24 @@ def main() -> None:
     parser.add_argument("--every", type=int, default=1, metavar="K", help="every K-th song only (a sample of every source)")
     parser.add_argument("--no-look-back", dest="look_back", action="store_false",
                         help="the causal network and the forward filter alone (OnlineBeatTracker(look_back=False))")
+    parser.add_argument("--dance", action="store_true", help="dance every song as dance live would and score it against the truth")
+    parser.add_argument("--handling-ms", type=float, default=None, metavar="MS",
+                        help="with --dance: ms from a block's last sample to its events reaching the choreographer "
+                             "(default dance.live.HANDLING)")
     parser.add_argument("--json", type=Path)
     args = parser.parse_args()
     peers = parse_peers(parser, args.peers, ONLINE_PEERS)
+    if args.handling_ms is not None and not (args.dance and 0.0 <= args.handling_ms <= 1000.0):
+        parser.error(f"--handling-ms: expected 0 to 1000 ms with --dance, got {args.handling_ms}"
+                     + ("" if args.dance else " without --dance"))
+    library, latency_offset, handling = None, 0.0, 0.0
+    if args.dance:
+        from dance.calibration import read_latency_offset
+        from dance.live import HANDLING
+        from motion_library.library import MotionLibrary
+
+        library, latency_offset = MotionLibrary(), read_latency_offset()
+        handling = HANDLING if args.handling_ms is None else args.handling_ms / 1000.0
     try:
         everything = load(args.corpus, args.part)
     except FileNotFoundError as error:
@@ -155,6 +197,8 @@ def main() -> None:
                "chance": scored(chance_with_bars(truth, rng, y.size / SR), truth)}
         for p in peers:
             row[p] = scored(ONLINE_PEERS[p](path), truth)
+        if library is not None:
+            row["dance"] = danced(y, truth, library, latency_offset, handling)
         rows.append(row)
         print(f"{item.id}: " + " ".join(f"{w} lock {row[w]['lock_in_s']} F {row[w]['f_after_lock']:.2f}"
                                         for w in ["ours", *peers, "chance"]), file=sys.stderr, flush=True)
@@ -180,6 +224,10 @@ def main() -> None:
               "no_beat": {"songs": len(false), "with_any_beat": sum(1 for v in false.values() if v > 0),
                           "beats_per_second_mean": round(float(np.mean(list(false.values()))), 3) if false else None},
               "cpu_share_of_one_core": round(cpu / max(seconds, 1e-9), 3), "rows": rows}
+    if library is not None:
+        result["dance"] = {"handling_ms": round(handling * 1000, 1), "latency_offset_ms": round(latency_offset * 1000, 1),
+                           "mean": dance_summary(rows), "by_source": {s: dance_summary([r for r in rows if r["source"] == s])
+                                                                      for s in sources}}
     lines = ["| tracker | songs | lock-in median (s) | locked | beat F after lock-in | downbeat F after lock-in | meter |",
              "|---|---|---|---|---|---|---|"]
     for w in who:
@@ -188,6 +236,13 @@ def main() -> None:
             n = len(rows) if s == "all" else sum(1 for r in rows if r["source"] == s)
             lines.append(f"| {w} ({s}) | {n} | {m['lock_in_s_median']} | {m['locked_share']:.2f} | {m['f_after_lock']:.2f} | "
                          f"{_figure(m['downbeat_f_after_lock'])} | {_figure(m['meter'])} |")
+    if library is not None:
+        lines += ["", "| live dance against the true beats | songs | danced | true bas | chance | hit rate | precision | chance | motion beats a beat |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        for s in [*sources, "all"]:
+            m = result["dance"]["mean"] if s == "all" else result["dance"]["by_source"][s]
+            lines.append(f"| ours ({s}) | {m['songs']} | {m['danced_share']:.2f} | " + " | ".join(
+                _figure(m[k]) for k in DANCE_MEASURES) + " |")
     nb = result["no_beat"]
     lines.append(f"\nno-beat sound (speech, applause, noise): {nb['with_any_beat']} of {nb['songs']} get any beat "
                  f"({nb['beats_per_second_mean']} beats a second on average)")

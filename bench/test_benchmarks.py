@@ -57,6 +57,38 @@ def test_the_live_evaluation_scores_bar_lines_and_meter_after_lock_in() -> None:
     assert beats_only["downbeat_f_after_lock"] is None and beats_only["meter"] is None
 
 
+def test_the_live_dance_evaluation_scores_the_dance_against_the_true_beats() -> None:
+    """A click track at 120 BPM, danced as dance live would: a stop on most true beats, far above chance."""
+    sys.path.insert(0, str(BENCH))
+    import numpy as np
+    from eval_live import danced
+
+    from dance.calibration import read_latency_offset
+    from dance.live import HANDLING
+    from motion_library.library import MotionLibrary
+    from music_analyzer.beat_features import SR
+    from music_analyzer.corpus.truth import Truth
+
+    beats = np.arange(0.5, 30.0, 0.5)
+    y = np.zeros(int(31 * SR), dtype=np.float32)
+    noise = np.random.default_rng(0).normal(0.0, 0.3, int(0.03 * SR)).astype(np.float32)
+    click = noise * np.exp(-np.arange(noise.size) / (0.005 * SR)).astype(np.float32)
+    for i, beat in enumerate(beats):
+        start = int(beat * SR)
+        y[start: start + click.size] += (1.0 if i % 4 == 0 else 0.6) * click
+    row = danced(y, Truth(beats, beats[::4], beats_per_bar=4), MotionLibrary(), read_latency_offset(), HANDLING)
+    assert row["hit_rate"] >= 0.8 and row["bas"] >= row["bas_chance"] + 0.3, row
+    assert 0.9 <= row["density"] <= 1.3, row
+
+
+def test_the_live_evaluation_takes_a_handling_time_only_to_dance() -> None:
+    for arguments in (["--handling-ms", "5"], ["--dance", "--handling-ms", "-1"]):
+        result = subprocess.run([sys.executable, str(BENCH / "eval_live.py"), *arguments], capture_output=True, text=True,
+                                timeout=120)
+        assert result.returncode == 2 and "--handling-ms: expected 0 to 1000 ms with --dance" in result.stderr, result.stderr
+        assert "Traceback" not in result.stderr
+
+
 def _eval_bars(*arguments: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, str(BENCH / "eval_bars.py"), *arguments], capture_output=True, text=True, timeout=600)
 

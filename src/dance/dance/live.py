@@ -23,16 +23,18 @@ from dance_planner.online import OnlineChoreographer
 from motion_library.features import motion_beat_times
 from motion_library.library import MotionLibrary
 from music_analyzer.beat_features import SR
-from music_analyzer.live.audio_input import AudioInput
+from music_analyzer.live.audio_input import BLOCK, AudioInput
 from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker, StreamClock, final_predictions
 from servo_driver.backend import Backend
 from servo_driver.controller import ControlLoop, execute, slow_move
 from servo_driver.executor import TrajectoryExecutor
+from servo_driver.trajectory import Trajectory
 
 CONTROL_RATE = 100.0
 AT_REST = 0.05  # rad: further than this from rest, the robot first moves there slowly
 SETTLE = 1.0  # s danced on after the input ends (the last bar's move to rest)
 LOCK_WINDOW = 0.05  # s: a prediction within this of a true beat has locked in
+HANDLING = 0.005  # s from a block's last sample to its events reaching the choreographer, as in dance live here
 
 
 @dataclass
@@ -105,18 +107,15 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
     def _handle(event: BeatPrediction | LiveBar, stream_start: float) -> None:
         if isinstance(event, LiveBar):
             run.bars.append(_shifted(event, stream_start - run.start))
-            choreographer.hear_bar(event.start + stream_start, event.tempo_bpm, event.features, event.loudness_db,
-                                   event.onsets_per_second)
+            choreograph(choreographer, event, stream_start, latency_offset, 0.0, executor.command)
             return
         run.predictions.append(_shifted(event, stream_start - run.start))
         now = backend.now()
-        due = event.time + stream_start + latency_offset  # the beat's command, on the executor's clock
         if event.has_beat:
-            run.min_margin_s = min(run.min_margin_s, due - now)
+            run.min_margin_s = min(run.min_margin_s, event.time + stream_start + latency_offset - now)
         with lock:
             current = executor.command
-        trajectory = choreographer.on_beat(due, event.index, event.bar_position,
-                                           event.beats_per_bar, event.tempo_bpm, event.has_beat, now, current)
+        trajectory = choreograph(choreographer, event, stream_start, latency_offset, now, current)
         if trajectory is not None:
             with lock:
                 executor.submit(trajectory, backend.now())
@@ -168,6 +167,70 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
     run.input_error = audio.error
     run.heard = np.concatenate(heard) if heard else np.zeros(0, dtype=np.float32)
     return run
+
+
+def choreograph(choreographer: OnlineChoreographer, event: BeatPrediction | LiveBar, stream_start: float,
+                latency_offset: float, now: float, current: np.ndarray) -> Trajectory | None:
+    """One event of the tracker to the choreographer, its times from stream time to the executor's
+    clock (``stream_start``: that clock's time of the stream's sample 0): a bar is heard (None),
+    a beat is laid on, its command ``latency_offset`` s from the beat. The trajectory to submit."""
+    if isinstance(event, LiveBar):
+        choreographer.hear_bar(event.start + stream_start, event.tempo_bpm, event.features, event.loudness_db,
+                               event.onsets_per_second)
+        return None
+    return choreographer.on_beat(event.time + stream_start + latency_offset, event.index, event.bar_position,
+                                 event.beats_per_bar, event.tempo_bpm, event.has_beat, now, current)
+
+
+@dataclass
+class Rehearsal:
+    """What the live dance commands for a recording, in stream time (s from its first sample)."""
+
+    predictions: list[BeatPrediction]
+    times: np.ndarray  # of each control tick
+    commanded: np.ndarray  # (ticks, joints) the executor's safe goals
+
+
+def rehearse(samples: np.ndarray, library: MotionLibrary, latency_offset: float = 0.0, handling: float = HANDLING,
+             block: int = BLOCK) -> Rehearsal:
+    """``dance_live``'s tracker, choreographer and executor on ``samples`` (mono, at SR), without a
+    clock, a thread or a robot: each block is handled ``handling`` s after its last sample is heard,
+    and the executor steps at CONTROL_RATE between; after the last block the dance goes to rest.
+    The same samples give the same commands, so that benchmarks and tests can measure the live
+    dance on many songs faster than they play (``bench/eval_live.py --dance``). The robot's
+    motion is the commands' less ``latency_offset`` (the lag ``dance calibrate`` measured)."""
+    robot = library.robot
+    executor = TrajectoryExecutor(robot.joints, CONTROL_RATE, initial=robot.joints.rest)
+    tracker = OnlineBeatTracker()
+    choreographer = OnlineChoreographer(library.entries, robot)
+    predictions: list[BeatPrediction] = []
+    times: list[float] = []
+    commanded: list[np.ndarray] = []
+    tick = 0.0
+
+    def step_until(t: float) -> None:
+        nonlocal tick
+        while tick < t:
+            times.append(tick)
+            commanded.append(executor.step(tick))
+            tick += executor.dt
+
+    for first in range(0, samples.size, block):
+        now = min(first + block, samples.size) / SR + handling
+        events = tracker.push(samples[first: first + block])
+        step_until(now)
+        for event in events:
+            if isinstance(event, BeatPrediction):
+                predictions.append(event)
+            trajectory = choreograph(choreographer, event, 0.0, latency_offset, now, executor.command)
+            if trajectory is not None:
+                executor.submit(trajectory, now)
+    end = tick
+    trajectory = choreographer.on_beat(0.0, 0, 0, choreographer.meter, choreographer.last_tempo, False, end, executor.command)
+    if trajectory is not None:
+        executor.submit(trajectory, end)
+    step_until(end + SETTLE + 2 * 4 * 60.0 / choreographer.last_tempo)
+    return Rehearsal(predictions, np.array(times), np.array(commanded))
 
 
 def _shifted(event: Any, offset: float) -> Any:

@@ -1,5 +1,6 @@
 """``dance live`` in real MuJoCo physics, the song streamed at real-time speed: a development
-corpus groove with a tempo ramp, stopped in the middle and started again."""
+corpus groove with a tempo ramp, stopped in the middle and started again; and its rehearsal,
+the same tracker, choreographer and executor on the same song without a clock."""
 
 from __future__ import annotations
 
@@ -11,7 +12,7 @@ import pytest
 import soundfile as sf
 
 from dance.calibration import read_latency_offset
-from dance.live import against_truth, dance_live
+from dance.live import against_truth, dance_live, rehearse
 from motion_library.features import motion_beat_times
 from motion_library.library import MotionLibrary
 from music_analyzer.beat_features import SR
@@ -97,3 +98,25 @@ def test_it_dances_on_the_beat_and_rests_in_the_stop(stopped_song: tuple[Path, n
     assert again["f_measure"] >= 0.8, again
     moving = (run.times >= restart) & (run.times < restart + 5.0) & (away > 0.05)
     assert moving.any(), "moving again within 5 s of the restart"
+
+
+def test_a_rehearsal_commands_what_the_live_dance_would_and_the_same_every_time(
+        stopped_song: tuple[Path, np.ndarray, float, float]) -> None:
+    path, true_beats, stop, restart = stopped_song
+    library = MotionLibrary()
+    samples, _ = sf.read(path, dtype="float32")
+    lag = read_latency_offset()
+    rehearsal = rehearse(samples, library, latency_offset=lag)
+    commanded = motion_beat_times(rehearsal.times, rehearsal.commanded, library.kinematics)
+    beats = np.array([p.time for p in final_predictions(rehearsal.predictions) if p.has_beat])
+    first = true_beats[true_beats < stop]
+    before = against_truth(beats[beats < stop], commanded[commanded < stop] - lag, first, commanded[commanded < stop])
+    dance = before["dance"]
+    assert before["f_measure"] >= 0.8 and dance["hit_rate"] >= 0.9, before
+    assert dance["bas"] >= max(0.7, dance["bas_chance"] + 0.3), dance
+    away = np.abs(rehearsal.commanded - library.robot.joints.rest[None, :]).max(axis=1)
+    two_bars = 2 * 4 * 60.0 / (60.0 / np.median(np.diff(first[-8:])))
+    assert away[(rehearsal.times >= stop + two_bars) & (rehearsal.times < restart)].max() < 0.05, "at rest in the stop"
+    assert away[rehearsal.times >= rehearsal.times[-1] - 0.5].max() < 0.05, "at rest after the song"
+    again = rehearse(samples, library, latency_offset=lag)
+    assert np.array_equal(again.commanded, rehearsal.commanded)
