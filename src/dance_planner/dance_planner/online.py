@@ -50,6 +50,8 @@ LEG_RANGE = 0.15  # rad: live, only pieces whose leg joints move less than this 
 # bundled library) fit songs of 76-119 BPM within the offline 10 %; this warp lets them follow
 # songs of about 50-150 BPM, the servos' speed limit checked as offline
 MAX_WARP_LIVE = 0.4
+JOIN_POSE = 0.01  # rad: a piece that starts this near where the last one ends (and at its speed) goes on without a cross-fade
+JOIN_VELOCITY = 0.05  # rad a clip beat
 
 
 @dataclass(frozen=True)
@@ -249,6 +251,17 @@ class OnlineChoreographer:
         going_on = following[0] if following else min(same, key=lambda j: pieces[j].first_beat)
         return going_on if speed[going_on] <= float(self.joints.velocity_limit.min()) else least
 
+    def _joins(self, a: int, b: int) -> bool:
+        """Piece ``b`` goes on from piece ``a`` as it ends, with no cross-fade: the next bar of the
+        same clip, or any piece that starts in the pose and at the speed ``a`` ends (a clip that
+        loops, from its last bar to its first; a bar of a clip that repeats itself). A cross-fade
+        where none is needed would move the stops of its first beat off the counts."""
+        pieces, candidates = self.pieces(self.meter)
+        if pieces[a].entry is pieces[b].entry and pieces[b].first_beat == pieces[a].first_beat + pieces[a].beats:
+            return True
+        return bool(np.abs(candidates.end_pose[a] - candidates.start_pose[b]).max() <= JOIN_POSE
+                    and np.abs(candidates.end_velocity[a] - candidates.start_velocity[b]).max() <= JOIN_VELOCITY)
+
     def gentlest(self, meter: int) -> int:
         pieces, candidates = self.pieces(meter)
         return int(np.argmin(candidates.features[:, 0]))
@@ -332,7 +345,7 @@ class OnlineChoreographer:
             pose = piece.pose_at(u)
             previous = self.bar_piece.get(a.bar - 1)
             into = u - piece.first_beat  # beats into the bar
-            if previous is not None and not _continues(pieces[previous], piece) and into.min() < 1.0:
+            if previous is not None and not self._joins(previous, self.bar_piece[a.bar]) and into.min() < 1.0:
                 w = _smoothstep(into)[:, None]  # the new piece fades in over its first beat
                 carry = pieces[previous].pose_at(pieces[previous].first_beat + pieces[previous].beats + into)
                 pose = (1 - w) * carry + w * pose
@@ -398,9 +411,6 @@ def _leg_range(entry: ClipEntry, legs: np.ndarray, meter: int) -> float:
     bars = max(entry.clip.beats // meter, 1)
     return max(float(np.ptp(part, axis=0).max()) for part in np.array_split(q, bars))
 
-
-def _continues(a: Piece, b: Piece) -> bool:
-    return a.entry is b.entry and b.first_beat == a.first_beat + a.beats
 
 
 def _smoothstep(x: np.ndarray | float) -> np.ndarray:

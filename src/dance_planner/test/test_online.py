@@ -152,7 +152,7 @@ def test_live_pieces_follow_a_tempo_up_to_the_live_warp_at_their_own_beat(librar
     assert offline.warp[0, slowest] > MAX_WARP and not offline.possible[0, slowest]
 
 
-@pytest.mark.parametrize(("tempo", "meter"), [(120.0, 2), (120.0, 4), (90.0, 3), (140.0, 4)])
+@pytest.mark.parametrize(("tempo", "meter"), [(120.0, 2), (120.0, 4), (90.0, 3), (100.0, 3), (140.0, 4)])
 def test_every_beat_is_danced_when_beats_are_predicted_about_a_beat_ahead(library: MotionLibrary, tempo: float,
                                                                           meter: int) -> None:
     """The live tracker predicts the next beat as it hears one: about a beat ahead, now a little
