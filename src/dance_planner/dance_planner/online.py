@@ -18,7 +18,8 @@ torso and gentle knee bends), the footwork left to the planned dance of a file.
 The pieces are laid onto the predicted beats: clip beat u is a piecewise-linear function of
 time through the beats, and every new prediction re-times the rest of the current bar and the
 next from a moment just ahead (the executor replaces only the tail), so the dance keeps phase
-with the music as the tempo drifts. A new piece cross-fades in over its first beat. When the
+with the music as the tempo drifts. A new piece cross-fades in over its first beat unless it
+goes on from the last one (OnlineChoreographer._joins). When the
 beat is lost, half a bar of the gentlest piece goes on at the last tempo, then a move to the
 rest pose: at rest within two bars of the music's stop.
 """
