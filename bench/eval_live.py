@@ -15,7 +15,8 @@ JSON line.
 tracker, choreographer and executor without a clock, each block handled ``--handling-ms`` after
 its last sample), and scores the motion against the true beats from lock-in on, as the report of
 ``dance live --reference-beats`` does (``report.against_reference``: bas, hit rate, precision
-and their chance levels, the commanded motion beats less the calibrated latency offset).
+and their chance levels, the commanded motion beats less the calibrated latency offset); the
+commands are played in MuJoCo physics too (``dance.live.played``): the songs the robot falls in.
 
     .venv/bin/python bench/eval_live.py --corpus corpus --part heldout [--peers madmom,beatnet] [--limit N] [--no-look-back] [--json OUT]
     .venv/bin/python bench/eval_live.py --corpus corpus --part heldout --dance [--every K]
@@ -125,20 +126,22 @@ def beatnet_online_bars(path: Path) -> Tracked:
 def danced(y: np.ndarray, truth: Truth, library: object, latency_offset: float, handling: float) -> dict:
     """The live dance of ``y`` (a rehearsal) against the true beats, from lock-in on; None for
     each measure when the dance never locks in."""
-    from dance.live import against_truth, rehearse
+    from dance.live import against_truth, played, rehearse
     from motion_library.features import motion_beat_times
 
     rehearsal = rehearse(y, library, latency_offset=latency_offset, handling=handling)  # type: ignore[arg-type]
     beats = np.array([p.time for p in final_predictions(rehearsal.predictions) if p.has_beat])
     commanded = motion_beat_times(rehearsal.times, rehearsal.commanded, library.kinematics)  # type: ignore[attr-defined]
     dance = against_truth(beats, commanded - latency_offset, truth.beats, commanded)["dance"]
-    return {m: (round(float(dance[m]), 3) if dance else None) for m in DANCE_MEASURES}
+    balance = played(rehearsal, library)  # type: ignore[arg-type]
+    return {**{m: (round(float(dance[m]), 3) if dance else None) for m in DANCE_MEASURES}, "fell": bool(balance.fell)}
 
 
 def dance_summary(rows: list[dict]) -> dict:
     scored_rows = [r["dance"] for r in rows if r["dance"]["bas"] is not None]
     means = {m: round(float(np.mean([r[m] for r in scored_rows])), 3) if scored_rows else None for m in DANCE_MEASURES}
-    return {"songs": len(rows), "danced_share": round(len(scored_rows) / max(len(rows), 1), 3), **means}
+    return {"songs": len(rows), "danced_share": round(len(scored_rows) / max(len(rows), 1), 3), **means,
+            "fell": sum(1 for r in rows if r["dance"]["fell"])}
 
 
 def _figure(value: float | None) -> str:
@@ -237,12 +240,12 @@ def main() -> None:
             lines.append(f"| {w} ({s}) | {n} | {m['lock_in_s_median']} | {m['locked_share']:.2f} | {m['f_after_lock']:.2f} | "
                          f"{_figure(m['downbeat_f_after_lock'])} | {_figure(m['meter'])} |")
     if library is not None:
-        lines += ["", "| live dance against the true beats | songs | danced | true bas | chance | hit rate | precision | chance | motion beats a beat |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+        lines += ["", "| live dance against the true beats | songs | danced | true bas | chance | hit rate | precision | chance | "
+                      "motion beats a beat | fell (MuJoCo) |", "|---|---|---|---|---|---|---|---|---|---|"]
         for s in [*sources, "all"]:
             m = result["dance"]["mean"] if s == "all" else result["dance"]["by_source"][s]
             lines.append(f"| ours ({s}) | {m['songs']} | {m['danced_share']:.2f} | " + " | ".join(
-                _figure(m[k]) for k in DANCE_MEASURES) + " |")
+                _figure(m[k]) for k in DANCE_MEASURES) + f" | {m['fell']} |")
     nb = result["no_beat"]
     lines.append(f"\nno-beat sound (speech, applause, noise): {nb['with_any_beat']} of {nb['songs']} get any beat "
                  f"({nb['beats_per_second_mean']} beats a second on average)")

@@ -78,7 +78,7 @@ def test_the_live_dance_evaluation_scores_the_dance_against_the_true_beats() -> 
         y[start: start + click.size] += (1.0 if i % 4 == 0 else 0.6) * click
     row = danced(y, Truth(beats, beats[::4], beats_per_bar=4), MotionLibrary(), read_latency_offset(), HANDLING)
     assert row["hit_rate"] >= 0.8 and row["bas"] >= row["bas_chance"] + 0.3, row
-    assert 0.9 <= row["density"] <= 1.3, row
+    assert 0.9 <= row["density"] <= 1.3 and row["fell"] is False, row
 
 
 def test_the_live_evaluation_takes_a_handling_time_only_to_dance() -> None:

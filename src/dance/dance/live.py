@@ -25,7 +25,7 @@ from motion_library.library import MotionLibrary
 from music_analyzer.beat_features import SR
 from music_analyzer.live.audio_input import BLOCK, AudioInput
 from music_analyzer.live.tracker import BeatPrediction, LiveBar, OnlineBeatTracker, StreamClock, final_predictions
-from servo_driver.backend import Backend
+from servo_driver.backend import Backend, BalanceReport
 from servo_driver.controller import ControlLoop, execute, slow_move
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.trajectory import Trajectory
@@ -231,6 +231,25 @@ def rehearse(samples: np.ndarray, library: MotionLibrary, latency_offset: float 
         executor.submit(trajectory, end)
     step_until(end + SETTLE + 2 * 4 * 60.0 / choreographer.last_tempo)
     return Rehearsal(predictions, np.array(times), np.array(commanded))
+
+
+def played(rehearsal: Rehearsal, library: MotionLibrary) -> BalanceReport:
+    """The rehearsal's commands played on the robot in MuJoCo physics, headless and as fast as it
+    goes, from the rest pose: what its balance watch saw (a fall, the least torso height, the
+    most tilt and foot slide)."""
+    from servo_driver.mujoco_backend import MujocoBackend
+
+    backend = MujocoBackend(robot=library.robot)
+    backend.connect()
+    try:
+        backend.set_torque(True)
+        start = backend.now()
+        for t, goal in zip(rehearsal.times, rehearsal.commanded):
+            backend.write_goals(goal)
+            backend.wait_until(start + t + 1.0 / CONTROL_RATE)
+        return backend.balance()
+    finally:
+        backend.close()
 
 
 def _shifted(event: Any, offset: float) -> Any:

@@ -12,7 +12,7 @@ import pytest
 import soundfile as sf
 
 from dance.calibration import read_latency_offset
-from dance.live import against_truth, dance_live, rehearse
+from dance.live import Rehearsal, against_truth, dance_live, played, rehearse
 from motion_library.features import motion_beat_times
 from motion_library.library import MotionLibrary
 from music_analyzer.beat_features import SR
@@ -120,3 +120,18 @@ def test_a_rehearsal_commands_what_the_live_dance_would_and_the_same_every_time(
     assert away[rehearsal.times >= rehearsal.times[-1] - 0.5].max() < 0.05, "at rest after the song"
     again = rehearse(samples, library, latency_offset=lag)
     assert np.array_equal(again.commanded, rehearsal.commanded)
+    balance = played(rehearsal, library)
+    assert not balance.fell and balance.max_foot_slide < 0.02, balance
+
+
+def test_a_rehearsal_that_topples_the_robot_is_played_as_a_fall() -> None:
+    library = MotionLibrary()
+    joints = library.robot.joints
+    lean = joints.rest.copy()
+    for name, value in {"l_hip_roll": 0.7, "r_hip_roll": 0.4, "l_ankle_roll": -0.5, "r_ankle_roll": -0.5,
+                        "l_hip_pitch": -0.9, "r_hip_pitch": -0.9, "l_knee": 0.0, "r_knee": 0.0}.items():
+        lean[joints.index(name)] = value
+    times = np.arange(0.0, 3.0, 0.01)
+    share = np.clip(times, 0.0, 1.0)[:, None]
+    balance = played(Rehearsal([], times, (1 - share) * joints.rest + share * lean), library)
+    assert balance.fell and balance.fall_time is not None
