@@ -37,6 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from peers import beatnet_online, chance, load_madmom, parse_peers  # noqa: E402
 from report import emit  # noqa: E402
 
+from motion_library.library import MotionLibrary  # noqa: E402
 from music_analyzer.audio import load_audio  # noqa: E402
 from music_analyzer.beat_features import SR  # noqa: E402
 from music_analyzer.corpus.build import load  # noqa: E402
@@ -123,17 +124,17 @@ def beatnet_online_bars(path: Path) -> Tracked:
     return Tracked(beats, beats[positions == 1], longest[bar])
 
 
-def danced(y: np.ndarray, truth: Truth, library: object, latency_offset: float, handling: float) -> dict:
+def danced(y: np.ndarray, truth: Truth, library: MotionLibrary, latency_offset: float, handling: float) -> dict:
     """The live dance of ``y`` (a rehearsal) against the true beats, from lock-in on; None for
     each measure when the dance never locks in."""
     from dance.live import against_truth, played, rehearse
     from motion_library.features import motion_beat_times
 
-    rehearsal = rehearse(y, library, latency_offset=latency_offset, handling=handling)  # type: ignore[arg-type]
+    rehearsal = rehearse(y, library, latency_offset=latency_offset, handling=handling)
     beats = np.array([p.time for p in final_predictions(rehearsal.predictions) if p.has_beat])
-    commanded = motion_beat_times(rehearsal.times, rehearsal.commanded, library.kinematics)  # type: ignore[attr-defined]
+    commanded = motion_beat_times(rehearsal.times, rehearsal.commanded, library.kinematics)
     dance = against_truth(beats, commanded - latency_offset, truth.beats, commanded)["dance"]
-    balance = played(rehearsal, library)  # type: ignore[arg-type]
+    balance = played(rehearsal, library)
     return {**{m: (round(float(dance[m]), 3) if dance else None) for m in DANCE_MEASURES}, "fell": bool(balance.fell)}
 
 
@@ -175,7 +176,6 @@ def main() -> None:
     if args.dance:
         from dance.calibration import read_latency_offset
         from dance.live import HANDLING
-        from motion_library.library import MotionLibrary
 
         library, latency_offset = MotionLibrary(), read_latency_offset()
         handling = HANDLING if args.handling_ms is None else args.handling_ms / 1000.0

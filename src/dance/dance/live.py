@@ -141,10 +141,9 @@ def dance_live(audio: AudioInput, library: MotionLibrary, backend: Backend, dura
             if duration is not None and started.is_set() and tick - run.start >= duration:
                 audio.stop()
             if audio.finished.is_set() and end_at is None:
-                end_at = tick + SETTLE + 2 * 4 * 60.0 / choreographer.last_tempo
+                end_at = tick + _after_the_end(choreographer)
                 with lock:
-                    trajectory = choreographer.on_beat(0.0, 0, 0, choreographer.meter, choreographer.last_tempo, False,
-                                                       tick, executor.command)
+                    trajectory = _input_ended(choreographer, tick, executor.command)
                     if trajectory is not None:
                         executor.submit(trajectory, tick)
             if end_at is not None and tick >= end_at:
@@ -226,11 +225,21 @@ def rehearse(samples: np.ndarray, library: MotionLibrary, latency_offset: float 
             if trajectory is not None:
                 executor.submit(trajectory, now)
     end = tick
-    trajectory = choreographer.on_beat(0.0, 0, 0, choreographer.meter, choreographer.last_tempo, False, end, executor.command)
+    trajectory = _input_ended(choreographer, end, executor.command)
     if trajectory is not None:
         executor.submit(trajectory, end)
-    step_until(end + SETTLE + 2 * 4 * 60.0 / choreographer.last_tempo)
+    step_until(end + _after_the_end(choreographer))
     return Rehearsal(predictions, np.array(times), np.array(commanded))
+
+
+def _input_ended(choreographer: OnlineChoreographer, now: float, current: np.ndarray) -> Trajectory | None:
+    """The input is over: the beat is lost, and the dance goes to rest."""
+    return choreographer.on_beat(0.0, 0, 0, choreographer.meter, choreographer.last_tempo, False, now, current)
+
+
+def _after_the_end(choreographer: OnlineChoreographer) -> float:
+    """s danced on after the input ends: SETTLE and two 4-beat bars at the last tempo (the move to rest)."""
+    return SETTLE + 2 * 4 * 60.0 / choreographer.last_tempo
 
 
 def played(rehearsal: Rehearsal, library: MotionLibrary) -> BalanceReport:
