@@ -205,7 +205,7 @@ def test_a_late_tick_in_simulation_moves_the_robot_as_the_trajectory_says(ros_no
     goals: list[np.ndarray] = []
     write = backend.write_goals
     backend.write_goals = lambda positions: (goals.append(positions.copy()), write(positions))[1]  # type: ignore[method-assign]
-    interface = DriverInterface(ros_node, backend, robot, 100.0)
+    interface = DriverInterface(ros_node, backend, robot, 100.0, paced=False)
     try:
         raised = JOINTS.rest.copy()
         raised[ARM] += 0.6
@@ -268,3 +268,73 @@ def test_a_newer_goal_replaces_an_older_one_however_their_threads_are_scheduled(
         executor.shutdown()
         interface.destroy()
         node.destroy_node()
+
+
+BURSTS = """
+import sys, time
+busy, idle, end = float(sys.argv[1]), float(sys.argv[2]), time.monotonic() + float(sys.argv[3])
+while time.monotonic() < end:
+    until = time.monotonic() + busy
+    while time.monotonic() < until:
+        pass
+    time.sleep(idle)
+"""
+
+
+@contextlib.contextmanager
+def bursts_of_work(seconds: float) -> Iterator[None]:
+    """Both cores of a small machine busy in bursts of 20-30 ms out of 50, as the live tracker and
+    the choreographer keep them while a song plays."""
+    import subprocess
+    import sys
+
+    workers = [subprocess.Popen([sys.executable, "-c", BURSTS, busy, idle, str(seconds)]) for busy, idle in (("0.03", "0.02"), ("0.02", "0.03"))]
+    try:
+        yield
+    finally:
+        for worker in workers:
+            worker.kill()
+            worker.wait()
+
+
+def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_graph: Any, ros_node: Any) -> None:
+    """A trajectory replacing the running one seven times a second, as online_planner sends them,
+    on a machine busy in bursts: /joint_states keeps coming at the control rate, with no gap of
+    more than a few periods (the control loop stalling would stall the robot's motion with it)."""
+    from builtin_interfaces.msg import Duration
+    from rclpy.duration import Duration as RosDuration
+    from rclpy.time import Time
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    from dance_nodes.qos import latched
+
+    stamps: list[float] = []
+    ros_node.create_subscription(JointState, "/joint_states", lambda m: stamps.append(Time.from_msg(m.header.stamp).nanoseconds * 1e-9), 200)
+    publisher = ros_node.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", latched())
+    offsets = np.linspace(0.0, 2.0, 201)  # 2 s at 100 Hz
+
+    def send() -> None:
+        now = ros_node.get_clock().now()
+        msg = JointTrajectory(joint_names=list(JOINTS.names))
+        msg.header.stamp = (now + RosDuration(seconds=0.06)).to_msg()
+        phase = now.nanoseconds * 1e-9
+        for t in offsets:
+            q = JOINTS.rest.copy()
+            q[ARM] += 0.2 * np.sin(2 * np.pi * (phase + t) / 1.1)  # a smooth sway, whatever the start
+            msg.points.append(JointTrajectoryPoint(positions=q.tolist(), time_from_start=Duration(sec=int(t), nanosec=int(t % 1 * 1e9))))
+        publisher.publish(msg)
+
+    with bursts_of_work(60.0), driver(ros_graph, "mujoco_sim"):
+        assert wait_for(ros_node, lambda: len(stamps) > 50, 60.0), ros_graph.log("mujoco_sim")[-2000:]
+        ros_node.create_timer(0.14, send)
+        wait_for(ros_node, lambda: False, 1.0)
+        streamed_from = len(stamps)
+        wait_for(ros_node, lambda: False, 12.0)
+        during = np.array(stamps[streamed_from:])
+        gaps = np.diff(during)
+        rate = (during.size - 1) / (during[-1] - during[0])
+        # a loop that keeps its rate: 96-98 Hz here, no gap over 71 ms; one that stalls: gaps of 0.3-0.7 s
+        assert gaps.max() < 0.2 and rate > 75.0, (f"/joint_states at {rate:.0f} Hz, its largest gap {1000 * gaps.max():.0f} ms, "
+                                                   f"{int(np.sum(gaps > 0.05))} gaps over 50 ms")
+        assert all(ros_graph.alive().values())

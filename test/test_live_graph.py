@@ -66,9 +66,7 @@ def test_the_listener_and_the_online_planner_dance_the_heard_song(ros_graph: Any
     times, positions = np.array(stamps[measured_from:]), np.array(states[measured_from:])
     motion = motion_beat_times(times, positions, MotionLibrary().kinematics)
     dance = against_reference(np.array(sorted(final.values())), times[0] + 1.0, times[-1] - 1.0, motion)
-    # most runs stop on 94-100 % of them; one run in several on this machine only on two thirds
-    # (src/dance_planner/README.md), so the bar here is far above chance, not the usual run
-    assert dance["hit_rate"] >= 0.5 and dance["bas"] >= dance["bas_chance"] + 0.25, dance
+    assert dance["hit_rate"] >= 0.9 and dance["bas"] >= 0.85, dance
     assert all(ros_graph.alive().values()), logs()
 
 

@@ -6,9 +6,13 @@ executor at ``control_rate`` Hz, publishes /joint_states and /diagnostics, and s
 dance_controller/set_torque (std_srvs/SetBool: torque off only after moving to the rest pose)
 and dance_controller/stop (std_srvs/Trigger: brake and hold). The per-tick rules are the core's
 (controller.ControlLoop), the action's outcome rules too (goals.Goal); a lost bus is retried
-every ``RECOVER_PERIOD`` s. The control timer runs in the node's default (mutually exclusive)
-callback group, diagnostics and reconnection in one of their own, the services in another, goals
-in threads of their own; all take ``lock`` to touch the executor or the backend.
+every ``RECOVER_PERIOD`` s. The control loop runs in a thread of its own, paced by the monotonic
+clock, as ros2_control's controller manager runs its update loop: an rclpy timer in a
+multi-threaded executor is at times not called for 0.3 to 2.5 s while nothing else runs (on a
+small machine whose cores are busy in bursts), and the robot's motion stalls with it. The trajectory
+subscription runs in the node's default callback group, diagnostics and reconnection in one of
+their own, the services in another, goals in threads of their own; all take ``lock`` to touch the
+executor or the backend.
 """
 
 from __future__ import annotations
@@ -53,7 +57,9 @@ def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
 
 
 class DriverInterface:
-    def __init__(self, node: Node, backend: Backend, robot: RobotDescription, rate: float, publish_clock: bool = False) -> None:
+    def __init__(self, node: Node, backend: Backend, robot: RobotDescription, rate: float, publish_clock: bool = False,
+                 paced: bool = True) -> None:
+        """``paced``: the control loop ticks in a thread of its own (False: the caller calls ``tick``)."""
         self.node, self.backend, self.robot = node, backend, robot
         state = backend.read_states()
         self.executor = TrajectoryExecutor(robot.joints, rate, initial=state.position)
@@ -71,12 +77,11 @@ class DriverInterface:
         housekeeping = MutuallyExclusiveCallbackGroup()
         self.handles = [
             node.create_subscription(JointTrajectory, "dance_controller/joint_trajectory", self.on_trajectory, LATCHED),
-            # services in their own group: a control timer that overruns under load must not starve them
+            # services in their own group: a burst of trajectories in the default group must not hold them up
             node.create_service(SetBool, "dance_controller/set_torque", self.on_torque, callback_group=services),
             node.create_service(Trigger, "dance_controller/stop", self.on_stop, callback_group=services),
-            node.create_timer(1.0 / rate, self.tick),
-            # diagnostics and reconnection in a group of their own too: a control tick that takes
-            # its whole period (a slow bus) is always ready and would starve them in its group
+            # diagnostics and reconnection in a group of their own, so that a burst of trajectories
+            # in the default group does not hold them up
             node.create_timer(1.0, self.publish_diagnostics, callback_group=housekeeping),
             node.create_timer(RECOVER_PERIOD, self.try_recover, callback_group=housekeeping),
         ]
@@ -84,8 +89,16 @@ class DriverInterface:
                                           execute_callback=self.execute_goal, handle_accepted_callback=self.accept_goal,
                                           cancel_callback=lambda _: CancelResponse.ACCEPT,
                                           callback_group=ReentrantCallbackGroup())
+        self.period = 1.0 / rate
+        self.halt = threading.Event()
+        self.control = threading.Thread(target=self._control, name=f"{node.get_name()}-control", daemon=True)
+        if paced:
+            self.control.start()
 
     def destroy(self) -> None:
+        self.halt.set()
+        if self.control.is_alive():
+            self.control.join(timeout=5.0)
         self.action_server.destroy()
         destroyers: dict[str, Any] = {"Subscription": self.node.destroy_subscription, "Service": self.node.destroy_service,
                                       "Timer": self.node.destroy_timer}
@@ -188,6 +201,22 @@ class DriverInterface:
             self.executor.stop()
         response.success, response.message = True, "braking and holding the current pose"
         return response
+
+    def _control(self) -> None:
+        """``tick`` every period until ``destroy``; a tick that comes late is not followed by a burst
+        of others (a simulator's pacer makes up the periods it missed; hardware reads the time)."""
+        due = time.monotonic()
+        while not self.halt.is_set():
+            try:
+                self.tick()
+            except Exception as error:  # noqa: BLE001 - the loop goes on and says why, as a fault does
+                self.node.get_logger().error(f"control tick failed: {type(error).__name__}: {error}",
+                                             throttle_duration_sec=1.0)
+            due += self.period
+            now = time.monotonic()
+            if due < now:  # late: the next tick at once, and no burst of ticks after it
+                due = now
+            self.halt.wait(due - now)
 
     def tick(self) -> None:
         instants = self.loop.periods_due(self.now())

@@ -86,7 +86,7 @@ class DynamixelDriverNode(LifecycleNode):
         interface, backend = self.interface, self.backend
         if interface is None or backend is None:
             return
-        with interface.lock:  # the control timer must not command meanwhile
+        with interface.lock:  # the control loop must not command meanwhile
             if interface.stopped:
                 try:
                     backend.set_torque(False)
@@ -112,9 +112,18 @@ class DynamixelDriverNode(LifecycleNode):
     def on_shutdown(self, state: State) -> TransitionCallbackReturn:
         if self.interface is not None:
             self._rest_then_torque_off()
+            self.interface.destroy()
+            self.interface = None
         if self.backend is not None:
             self.backend.close()
         return TransitionCallbackReturn.SUCCESS
+
+
+    def destroy_node(self) -> None:
+        if self.interface is not None:  # its control loop stops before the publishers it uses go
+            self.interface.destroy()
+            self.interface = None
+        super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> None:

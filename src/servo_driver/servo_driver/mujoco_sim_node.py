@@ -21,7 +21,7 @@ class MujocoSimNode(Node):
         except ParameterError as error:
             raise SystemExit(str(error)) from None
         robot = load_robot(str(params["robot"]))
-        # the control timer paces the loop, so physics steps as fast as it can inside each tick
+        # the control loop paces itself, so physics steps as fast as it can inside each tick
         backend = MujocoBackend(robot=robot, realtime=False, viewer=bool(params["viewer"]))
         try:
             backend.connect()
@@ -30,6 +30,10 @@ class MujocoSimNode(Node):
         backend.set_torque(True)
         self.interface = DriverInterface(self, backend, robot, float(params["control_rate"]),
                                          publish_clock=bool(params["publish_clock"]))
+
+    def destroy_node(self) -> None:
+        self.interface.destroy()  # its control loop stops before the publishers it uses go
+        super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> None:
