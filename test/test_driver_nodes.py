@@ -226,6 +226,40 @@ def test_a_late_tick_in_simulation_moves_the_robot_as_the_trajectory_says(ros_no
         backend.close()
 
 
+def test_a_control_tick_that_raises_is_reported_and_the_loop_goes_on(ros_node: Any, capfd: Any) -> None:
+    """An unexpected error in one tick (not a backend fault, which the loop handles) is logged, and
+    the next ticks read and command the robot as before: the loop's thread does not die with it."""
+    from servo_driver.driver_node import DriverInterface
+    from servo_driver.mujoco_backend import MujocoBackend
+
+    robot = load_robot()
+    backend = MujocoBackend(robot=robot)
+    backend.connect()
+    backend.set_torque(True)
+    reads = backend.read_states
+    count = {"reads": 0, "writes": 0}
+
+    def read() -> Any:
+        count["reads"] += 1
+        if count["reads"] == 5:
+            raise RuntimeError("a bug in one tick")
+        return reads()
+
+    write = backend.write_goals
+    backend.read_states = read  # type: ignore[method-assign]
+    backend.write_goals = lambda positions: (count.__setitem__("writes", count["writes"] + 1), write(positions))[1]  # type: ignore[method-assign]
+    interface = DriverInterface(ros_node, backend, robot, 100.0)
+    try:
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and count["writes"] < 30:
+            time.sleep(0.05)
+        assert count["reads"] > 5 and count["writes"] >= 30, f"the loop stopped after the error: {count}"
+    finally:
+        interface.destroy()
+        backend.close()
+    assert "control tick failed: RuntimeError: a bug in one tick" in capfd.readouterr().err
+
+
 def test_a_newer_goal_replaces_an_older_one_however_their_threads_are_scheduled(ros_node: Any) -> None:
     """Goals replace each other in the order the driver accepted them, even when the older goal's
     execute thread starts last (as happens on a loaded machine)."""
