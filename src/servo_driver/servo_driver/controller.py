@@ -7,6 +7,8 @@ moves slowly to the rest pose; after a lost bus comes back, the robot holds the 
 
 from __future__ import annotations
 
+import threading
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -50,6 +52,25 @@ class PeriodPacer:
             periods, self.owed = most, most * self.dt
         self.owed -= periods * self.dt
         return now - self.dt * np.arange(periods - 1, -1, -1)
+
+
+def run_every(period: float, tick: Callable[[], None], halt: threading.Event,
+              on_error: Callable[[Exception], None]) -> None:
+    """Call ``tick`` every ``period`` s of the monotonic clock until ``halt`` is set (a control
+    loop's thread). A tick that comes late is followed by the next at once and no burst of others
+    (a simulator's pacer makes up the periods missed; hardware reads the time); an error in a tick
+    goes to ``on_error`` and the loop goes on."""
+    due = time.monotonic()
+    while not halt.is_set():
+        try:
+            tick()
+        except Exception as error:  # noqa: BLE001 - the loop goes on; on_error says why
+            on_error(error)
+        due += period
+        now = time.monotonic()
+        if due < now:
+            due = now
+        halt.wait(due - now)
 
 
 def slow_move(names: tuple[str, ...], start: np.ndarray, goal: np.ndarray) -> Trajectory:

@@ -37,7 +37,7 @@ from dance_description import RobotDescription
 from dance_interfaces.action import ExecuteTrajectory
 from dance_nodes.qos import latched
 from servo_driver.backend import Backend
-from servo_driver.controller import ControlLoop
+from servo_driver.controller import ControlLoop, run_every
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
@@ -89,7 +89,6 @@ class DriverInterface:
                                           execute_callback=self.execute_goal, handle_accepted_callback=self.accept_goal,
                                           cancel_callback=lambda _: CancelResponse.ACCEPT,
                                           callback_group=ReentrantCallbackGroup())
-        self.period = 1.0 / rate
         self.halt = threading.Event()
         self.control = threading.Thread(target=self._control, name=f"{node.get_name()}-control", daemon=True)
         if paced:
@@ -203,20 +202,8 @@ class DriverInterface:
         return response
 
     def _control(self) -> None:
-        """``tick`` every period until ``destroy``; a tick that comes late is not followed by a burst
-        of others (a simulator's pacer makes up the periods it missed; hardware reads the time)."""
-        due = time.monotonic()
-        while not self.halt.is_set():
-            try:
-                self.tick()
-            except Exception as error:  # noqa: BLE001 - the loop goes on and says why, as a fault does
-                self.node.get_logger().error(f"control tick failed: {type(error).__name__}: {error}",
-                                             throttle_duration_sec=1.0)
-            due += self.period
-            now = time.monotonic()
-            if due < now:  # late: the next tick at once, and no burst of ticks after it
-                due = now
-            self.halt.wait(due - now)
+        run_every(self.executor.dt, self.tick, self.halt, lambda error: self.node.get_logger().error(
+            f"control tick failed: {type(error).__name__}: {error}", throttle_duration_sec=1.0))
 
     def tick(self) -> None:
         instants = self.loop.periods_due(self.now())

@@ -96,11 +96,14 @@ class DynamixelDriverNode(LifecycleNode):
             for fault in rest_and_torque_off(interface.loop, self.robot, interface.now, time.sleep):
                 self.get_logger().error(f"moving to rest: {fault.message}")
 
-    def on_deactivate(self, state: State) -> TransitionCallbackReturn:
-        self._rest_then_torque_off()
-        if self.interface is not None:
+    def _drop_interface(self) -> None:
+        if self.interface is not None:  # its control loop stops before the publishers it uses go
             self.interface.destroy()
             self.interface = None
+
+    def on_deactivate(self, state: State) -> TransitionCallbackReturn:
+        self._rest_then_torque_off()
+        self._drop_interface()
         return super().on_deactivate(state)
 
     def on_cleanup(self, state: State) -> TransitionCallbackReturn:
@@ -112,17 +115,13 @@ class DynamixelDriverNode(LifecycleNode):
     def on_shutdown(self, state: State) -> TransitionCallbackReturn:
         if self.interface is not None:
             self._rest_then_torque_off()
-            self.interface.destroy()
-            self.interface = None
+            self._drop_interface()
         if self.backend is not None:
             self.backend.close()
         return TransitionCallbackReturn.SUCCESS
 
-
     def destroy_node(self) -> None:
-        if self.interface is not None:  # its control loop stops before the publishers it uses go
-            self.interface.destroy()
-            self.interface = None
+        self._drop_interface()
         super().destroy_node()
 
 
