@@ -369,6 +369,7 @@ def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_grap
         gaps = np.diff(during)
         rate = (during.size - 1) / (during[-1] - during[0])
         # a loop that keeps its rate: 96-98 Hz here, no gap over 71 ms; one that stalls: gaps of 0.3-0.7 s
+        print(f"/joint_states at {rate:.1f} Hz, largest gap {1000 * gaps.max():.0f} ms")  # seen with pytest -s
         assert gaps.max() < 0.2 and rate > 75.0, (f"/joint_states at {rate:.0f} Hz, its largest gap {1000 * gaps.max():.0f} ms, "
                                                    f"{int(np.sum(gaps > 0.05))} gaps over 50 ms")
         assert all(ros_graph.alive().values())

@@ -66,6 +66,7 @@ def test_the_listener_and_the_online_planner_dance_the_heard_song(ros_graph: Any
     times, positions = np.array(stamps[measured_from:]), np.array(states[measured_from:])
     motion = motion_beat_times(times, positions, MotionLibrary().kinematics)
     dance = against_reference(np.array(sorted(final.values())), times[0] + 1.0, times[-1] - 1.0, motion)
+    print(f"hit rate {dance['hit_rate']:.2f}, bas {dance['bas']:.2f} (chance {dance['bas_chance']:.2f})")  # seen with pytest -s
     assert dance["hit_rate"] >= 0.9 and dance["bas"] >= 0.85, dance
     assert all(ros_graph.alive().values()), logs()
 
