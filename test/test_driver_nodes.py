@@ -373,3 +373,68 @@ def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_grap
         assert gaps.max() < 0.2 and rate > 75.0, (f"/joint_states at {rate:.0f} Hz, its largest gap {1000 * gaps.max():.0f} ms, "
                                                    f"{int(np.sum(gaps > 0.05))} gaps over 50 ms")
         assert all(ros_graph.alive().values())
+
+
+def test_a_whole_songs_trajectory_arriving_does_not_stall_the_control_loop(ros_graph: Any, ros_node: Any) -> None:
+    """planner_node sends the whole song's dance as one trajectory (here four minutes at 100 Hz,
+    24 000 points) just before the music starts: reading it into the executor must not hold up
+    the control loop, whose /joint_states keep their rate through its arrival."""
+    from builtin_interfaces.msg import Duration
+    from rclpy.duration import Duration as RosDuration
+    from rclpy.time import Time
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    from dance_nodes.qos import latched
+
+    stamps: list[float] = []
+    ros_node.create_subscription(JointState, "/joint_states", lambda m: stamps.append(Time.from_msg(m.header.stamp).nanoseconds * 1e-9), 500)
+    publisher = ros_node.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", latched())
+    msg = JointTrajectory(joint_names=list(JOINTS.names))
+    for t in np.arange(0.0, 240.0, 0.01):
+        q = JOINTS.rest.copy()
+        q[ARM] += 0.2 * np.sin(2 * np.pi * t / 1.1)
+        msg.points.append(JointTrajectoryPoint(positions=q.tolist(), velocities=[0.0] * len(q),
+                                               time_from_start=Duration(sec=int(t), nanosec=int(t % 1 * 1e9))))
+    with driver(ros_graph, "mujoco_sim"):
+        assert wait_for(ros_node, lambda: len(stamps) > 100, 60.0), ros_graph.log("mujoco_sim")[-2000:]
+        sent_from = len(stamps)
+        msg.header.stamp = (ros_node.get_clock().now() + RosDuration(seconds=3.0)).to_msg()
+        publisher.publish(msg)
+        assert wait_for(ros_node, lambda: "trajectory of 240.0 s" in ros_graph.log("mujoco_sim"), 30.0), ros_graph.log("mujoco_sim")[-2000:]
+        wait_for(ros_node, lambda: False, 1.0)
+        gaps = np.diff(np.array(stamps[sent_from:]))
+        # read under the control loop's lock with the garbage collector running, its 24 000 points
+        # held the loop up 135-426 ms here (idle 2-core machine); read outside it, 32-44 ms
+        print(f"largest /joint_states gap while the trajectory arrived: {1000 * gaps.max():.0f} ms")  # seen with pytest -s
+        assert gaps.max() < 0.1, f"/joint_states stalled {1000 * gaps.max():.0f} ms while the trajectory arrived"
+
+
+def test_a_trajectory_whose_points_differ_in_length_is_rejected_and_the_driver_runs_on(ros_graph: Any, ros_node: Any) -> None:
+    """A malformed message (a point with fewer positions than the others) is refused with the
+    point named, the robot holds its pose, and the driver goes on taking trajectories."""
+    from builtin_interfaces.msg import Duration
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
+
+    from dance_nodes.qos import latched
+
+    states: list[Any] = []
+    ros_node.create_subscription(JointState, "/joint_states", states.append, 10)
+    publisher = ros_node.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", latched())
+    names = ["r_shoulder_pitch", "l_elbow"]
+    rest = [float(JOINTS.rest[JOINTS.index(n)]) for n in names]
+    with driver(ros_graph, "mujoco_sim"):
+        assert wait_for(ros_node, lambda: len(states) > 10, 60.0), ros_graph.log("mujoco_sim")[-2000:]
+        bad = JointTrajectory(joint_names=names, points=[
+            JointTrajectoryPoint(positions=rest, time_from_start=Duration(nanosec=100_000_000)),
+            JointTrajectoryPoint(positions=rest[:1], time_from_start=Duration(nanosec=200_000_000))])
+        publisher.publish(bad)
+        assert wait_for(ros_node, lambda: "point 1 has 1 positions" in ros_graph.log("mujoco_sim"), 10.0), ros_graph.log("mujoco_sim")[-2000:]
+        good = JointTrajectory(joint_names=names[:1], points=[
+            JointTrajectoryPoint(positions=[rest[0] + 0.3], time_from_start=Duration(sec=1))])
+        publisher.publish(good)
+        arm = list(states[-1].name).index("r_shoulder_pitch")
+        assert wait_for(ros_node, lambda: abs(states[-1].position[arm] - (rest[0] + 0.3)) < 0.02, 10.0), ros_graph.log("mujoco_sim")[-2000:]
+        assert all(ros_graph.alive().values())
+

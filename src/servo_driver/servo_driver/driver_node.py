@@ -12,13 +12,18 @@ multi-threaded executor is at times not called for 0.3 to 2.5 s while nothing el
 small machine whose cores are busy in bursts), and the robot's motion stalls with it. The trajectory
 subscription runs in the node's default callback group, diagnostics and reconnection in one of
 their own, the services in another, goals in threads of their own; all take ``lock`` to touch the
-executor or the backend.
+executor or the backend. A trajectory is read from its message before the lock is taken, with
+Python's garbage collector paused: a whole song's dance arrives as one message of tens of
+thousands of points, and the collections its objects set off would hold the control thread up.
 """
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import threading
 import time
+from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -27,6 +32,7 @@ from rclpy.action import ActionServer, CancelResponse
 from rclpy.action.server import ServerGoalHandle
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.node import Node
+from rclpy.serialization import deserialize_message
 from rclpy.time import Time
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
@@ -49,11 +55,39 @@ FEEDBACK_PERIOD = 0.1  # s between action feedback messages
 
 
 def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
-    times = np.array([p.time_from_start.sec + p.time_from_start.nanosec * 1e-9 for p in msg.points])
-    positions = np.array([list(p.positions) for p in msg.points], dtype=float).reshape(len(msg.points), -1)
-    has_velocity = bool(msg.points) and all(len(p.velocities) == len(msg.joint_names) for p in msg.points)
-    velocities = np.array([list(p.velocities) for p in msg.points], dtype=float) if has_velocity else None
+    """The message as a Trajectory; numpy reads each point's arrays whole (a whole song's dance has
+    tens of thousands of points). Raises TrajectoryRejected when the points' positions differ in number."""
+    points = msg.points
+    times = np.fromiter((p.time_from_start.sec + p.time_from_start.nanosec * 1e-9 for p in points), float, len(points))
+    widths = [len(p.positions) for p in points]
+    if len(set(widths)) > 1:
+        ragged = next(k for k, w in enumerate(widths) if w != widths[0])
+        raise TrajectoryRejected(f"point {ragged} has {widths[ragged]} positions, point 0 has {widths[0]}: expected one a joint")
+    positions = _rows([p.positions for p in points], widths[0] if widths else len(msg.joint_names))
+    has_velocity = bool(points) and all(len(p.velocities) == len(msg.joint_names) for p in points)
+    velocities = _rows([p.velocities for p in points], len(msg.joint_names)) if has_velocity else None
     return Trajectory(tuple(msg.joint_names), times, positions, velocities, Time.from_msg(msg.header.stamp).nanoseconds * 1e-9)
+
+
+@contextlib.contextmanager
+def collection_paused() -> Iterator[None]:
+    """Python's cyclic garbage collector off for the block: reading a whole song's trajectory makes
+    some hundred thousand objects, and the full collections they set off hold the interpreter
+    lock 0.1 s at a time, so long that the control loop's thread misses its ticks. The
+    messages hold no cycles: reference counting frees them."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _rows(arrays: list[Any], width: int) -> np.ndarray:
+    if not arrays:
+        return np.zeros((0, width))
+    return np.concatenate([np.asarray(a, dtype=float) for a in arrays]).reshape(len(arrays), width)
 
 
 class DriverInterface:
@@ -76,7 +110,8 @@ class DriverInterface:
         services = MutuallyExclusiveCallbackGroup()
         housekeeping = MutuallyExclusiveCallbackGroup()
         self.handles = [
-            node.create_subscription(JointTrajectory, "dance_controller/joint_trajectory", self.on_trajectory, LATCHED),
+            # raw: the message is read in on_trajectory, with the garbage collector paused
+            node.create_subscription(JointTrajectory, "dance_controller/joint_trajectory", self.on_trajectory, LATCHED, raw=True),
             # services in their own group: a burst of trajectories in the default group must not hold them up
             node.create_service(SetBool, "dance_controller/set_torque", self.on_torque, callback_group=services),
             node.create_service(Trigger, "dance_controller/stop", self.on_stop, callback_group=services),
@@ -90,6 +125,10 @@ class DriverInterface:
                                           cancel_callback=lambda _: CancelResponse.ACCEPT,
                                           callback_group=ReentrantCallbackGroup())
         self.halt = threading.Event()
+        # what start-up made (modules, the robot's model) goes to the collector's permanent
+        # generation: a full collection while the loop runs then scans only what came after
+        gc.collect()
+        gc.freeze()
         self.control = threading.Thread(target=self._control, name=f"{node.get_name()}-control", daemon=True)
         if paced:
             self.control.start()
@@ -115,28 +154,43 @@ class DriverInterface:
     def now(self) -> float:
         return self.node.get_clock().now().nanoseconds * 1e-9
 
-    def on_trajectory(self, msg: JointTrajectory) -> None:
+    def on_trajectory(self, data: bytes) -> None:
+        """A serialized JointTrajectory, read before taking the lock (the control loop waits for the
+        lock every tick, and a whole song's points take a few hundred ms to read)."""
+        try:
+            with collection_paused():
+                trajectory = trajectory_from_msg(deserialize_message(data, JointTrajectory))
+        except TrajectoryRejected as error:
+            self.node.get_logger().error(f"trajectory rejected, holding the pose: {error}")
+            return
         with self.lock:
             if self.stopped:
                 self.node.get_logger().error("trajectory refused: commanding is stopped after a fault")
                 return
             try:
-                active = self.executor.submit(trajectory_from_msg(msg), self.now())
+                active = self.executor.submit(trajectory, self.now())
             except TrajectoryRejected as error:
                 self.node.get_logger().error(f"trajectory rejected, holding the pose: {error}")
                 return
         self.node.get_logger().info(f"trajectory of {active.duration:.1f} s starts in {active.start_time - self.now():.2f} s")
 
     def accept_goal(self, handle: ServerGoalHandle) -> None:
+        submission: Goal | str
+        trajectory: Trajectory | None = None
+        try:
+            trajectory = trajectory_from_msg(handle.request.trajectory)  # read before the lock, as on_trajectory
+        except TrajectoryRejected as error:
+            submission = f"trajectory rejected, holding the pose: {error}"
         with self.lock:
-            try:
-                if self.stopped:
-                    raise TrajectoryRejected("commanding is stopped after a fault")
-                goal = Goal.submitted(self.loop, trajectory_from_msg(handle.request.trajectory), self.now())
-                self.goals.append(goal)
-                submission: Goal | str = goal
-            except TrajectoryRejected as error:
-                submission = f"trajectory rejected, holding the pose: {error}"
+            if trajectory is not None:
+                try:
+                    if self.stopped:
+                        raise TrajectoryRejected("commanding is stopped after a fault")
+                    goal = Goal.submitted(self.loop, trajectory, self.now())
+                    self.goals.append(goal)
+                    submission = goal
+                except TrajectoryRejected as error:
+                    submission = f"trajectory rejected, holding the pose: {error}"
             self.accepted[bytes(handle.goal_id.uuid)] = submission
         handle.execute()
 
