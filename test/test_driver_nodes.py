@@ -331,10 +331,12 @@ def bursts_of_work(seconds: float) -> Iterator[None]:
             worker.wait()
 
 
-def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_graph: Any, ros_node: Any) -> None:
+@pytest.mark.parametrize("name", ["mujoco_sim", "dynamixel_driver"])
+def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_graph: Any, ros_node: Any, name: str) -> None:
     """A trajectory replacing the running one seven times a second, as online_planner sends them,
     on a machine busy in bursts: /joint_states keeps coming at the control rate, with no gap of
-    more than a few periods (the control loop stalling would stall the robot's motion with it)."""
+    more than a few periods (the control loop stalling would stall the robot's motion with it),
+    from the simulator and from the hardware driver on the bus emulator."""
     from builtin_interfaces.msg import Duration
     from rclpy.duration import Duration as RosDuration
     from rclpy.time import Time
@@ -359,8 +361,8 @@ def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_grap
             msg.points.append(JointTrajectoryPoint(positions=q.tolist(), time_from_start=Duration(sec=int(t), nanosec=int(t % 1 * 1e9))))
         publisher.publish(msg)
 
-    with bursts_of_work(60.0), driver(ros_graph, "mujoco_sim"):
-        assert wait_for(ros_node, lambda: len(stamps) > 50, 60.0), ros_graph.log("mujoco_sim")[-2000:]
+    with bursts_of_work(60.0), driver(ros_graph, name):
+        assert wait_for(ros_node, lambda: len(stamps) > 50, 60.0), ros_graph.log(name)[-2000:]
         ros_node.create_timer(0.14, send)
         wait_for(ros_node, lambda: False, 1.0)
         streamed_from = len(stamps)
@@ -368,7 +370,8 @@ def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_grap
         during = np.array(stamps[streamed_from:])
         gaps = np.diff(during)
         rate = (during.size - 1) / (during[-1] - during[0])
-        # a loop that keeps its rate: 96-98 Hz here, no gap over 71 ms; one that stalls: gaps of 0.3-0.7 s
+        # a loop that keeps its rate: 94-99 Hz here (dynamixel_driver on the emulator, which runs in this
+        # process: 86-91 Hz), no gap over 71 ms; one that stalls: gaps of 0.3-0.7 s
         print(f"/joint_states at {rate:.1f} Hz, largest gap {1000 * gaps.max():.0f} ms")  # seen with pytest -s
         assert gaps.max() < 0.2 and rate > 75.0, (f"/joint_states at {rate:.0f} Hz, its largest gap {1000 * gaps.max():.0f} ms, "
                                                    f"{int(np.sum(gaps > 0.05))} gaps over 50 ms")
