@@ -175,22 +175,17 @@ class DriverInterface:
         self.node.get_logger().info(f"trajectory of {active.duration:.1f} s starts in {active.start_time - self.now():.2f} s")
 
     def accept_goal(self, handle: ServerGoalHandle) -> None:
-        submission: Goal | str
-        trajectory: Trajectory | None = None
-        try:
-            trajectory = trajectory_from_msg(handle.request.trajectory)  # read before the lock, as on_trajectory
-        except TrajectoryRejected as error:
-            submission = f"trajectory rejected, holding the pose: {error}"
+        # read under the lock, unlike on_trajectory: goals replace each other in the order they
+        # take it, and two goals read in parallel could take it in either order
         with self.lock:
-            if trajectory is not None:
-                try:
-                    if self.stopped:
-                        raise TrajectoryRejected("commanding is stopped after a fault")
-                    goal = Goal.submitted(self.loop, trajectory, self.now())
-                    self.goals.append(goal)
-                    submission = goal
-                except TrajectoryRejected as error:
-                    submission = f"trajectory rejected, holding the pose: {error}"
+            try:
+                if self.stopped:
+                    raise TrajectoryRejected("commanding is stopped after a fault")
+                goal = Goal.submitted(self.loop, trajectory_from_msg(handle.request.trajectory), self.now())
+                self.goals.append(goal)
+                submission: Goal | str = goal
+            except TrajectoryRejected as error:
+                submission = f"trajectory rejected, holding the pose: {error}"
             self.accepted[bytes(handle.goal_id.uuid)] = submission
         handle.execute()
 
