@@ -12,7 +12,7 @@ multi-threaded executor is at times not called for 0.3 to 2.5 s while nothing el
 small machine whose cores are busy in bursts), and the robot's motion stalls with it. The trajectory
 subscription runs in the node's default callback group, diagnostics and reconnection in one of
 their own, the services in another, goals in threads of their own; all take ``lock`` to touch the
-executor or the backend. A trajectory is read from its message before the lock is taken, with
+executor or the backend. A trajectory on the topic is read from its message before the lock is taken, with
 Python's garbage collector paused: a whole song's dance arrives as one message of tens of
 thousands of points, and the collections its objects set off would hold the control thread up.
 """
