@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 from collections.abc import Callable
 from typing import Any
 
@@ -15,6 +16,11 @@ def run(make_node: Callable[[], Any], args: list[str] | None = None, on_exit: Ca
 
     rclpy.init(args=args)
     node = make_node()
+    # what start-up made (modules, a robot's model) goes to the collector's permanent generation:
+    # a full collection while the node runs then scans only what came after (a driver's control
+    # loop waits out every collection)
+    gc.collect()
+    gc.freeze()
     try:
         if threads > 1:
             executor = rclpy.executors.MultiThreadedExecutor(num_threads=threads)

@@ -7,9 +7,11 @@ moves slowly to the rest pose; after a lost bus comes back, the robot holds the 
 
 from __future__ import annotations
 
+import contextlib
+import gc
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -71,6 +73,21 @@ def run_every(period: float, tick: Callable[[], None], halt: threading.Event,
         if due < now:
             due = now
         halt.wait(due - now)
+
+
+@contextlib.contextmanager
+def collection_paused() -> Iterator[None]:
+    """Python's cyclic garbage collector off for the block: reading a whole song's trajectory makes
+    some hundred thousand objects, and the full collections they set off hold the interpreter
+    lock 0.1 s at a time, so long that the control loop's thread misses its ticks. The
+    messages hold no cycles: reference counting frees them."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def slow_move(names: tuple[str, ...], start: np.ndarray, goal: np.ndarray) -> Trajectory:

@@ -19,11 +19,8 @@ thousands of points, and the collections its objects set off would hold the cont
 
 from __future__ import annotations
 
-import contextlib
-import gc
 import threading
 import time
-from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
@@ -43,7 +40,7 @@ from dance_description import RobotDescription
 from dance_interfaces.action import ExecuteTrajectory
 from dance_nodes.qos import latched
 from servo_driver.backend import Backend
-from servo_driver.controller import ControlLoop, run_every
+from servo_driver.controller import ControlLoop, collection_paused, run_every
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
@@ -62,26 +59,11 @@ def trajectory_from_msg(msg: JointTrajectory) -> Trajectory:
     widths = [len(p.positions) for p in points]
     if len(set(widths)) > 1:
         ragged = next(k for k, w in enumerate(widths) if w != widths[0])
-        raise TrajectoryRejected(f"point {ragged} has {widths[ragged]} positions, point 0 has {widths[0]}: expected one a joint")
+        raise TrajectoryRejected(f"point {ragged} has {widths[ragged]} positions, point 0 has {widths[0]}: expected one position a joint")
     positions = _rows([p.positions for p in points], widths[0] if widths else len(msg.joint_names))
     has_velocity = bool(points) and all(len(p.velocities) == len(msg.joint_names) for p in points)
     velocities = _rows([p.velocities for p in points], len(msg.joint_names)) if has_velocity else None
     return Trajectory(tuple(msg.joint_names), times, positions, velocities, Time.from_msg(msg.header.stamp).nanoseconds * 1e-9)
-
-
-@contextlib.contextmanager
-def collection_paused() -> Iterator[None]:
-    """Python's cyclic garbage collector off for the block: reading a whole song's trajectory makes
-    some hundred thousand objects, and the full collections they set off hold the interpreter
-    lock 0.1 s at a time, so long that the control loop's thread misses its ticks. The
-    messages hold no cycles: reference counting frees them."""
-    enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if enabled:
-            gc.enable()
 
 
 def _rows(arrays: list[Any], width: int) -> np.ndarray:
@@ -125,10 +107,6 @@ class DriverInterface:
                                           cancel_callback=lambda _: CancelResponse.ACCEPT,
                                           callback_group=ReentrantCallbackGroup())
         self.halt = threading.Event()
-        # what start-up made (modules, the robot's model) goes to the collector's permanent
-        # generation: a full collection while the loop runs then scans only what came after
-        gc.collect()
-        gc.freeze()
         self.control = threading.Thread(target=self._control, name=f"{node.get_name()}-control", daemon=True)
         if paced:
             self.control.start()

@@ -123,3 +123,27 @@ def test_a_late_tick_makes_up_the_periods_it_missed_and_jitter_keeps_to_the_cloc
     stalled = pacer.instants(8.371)
     assert len(stalled) == round(MAX_CATCH_UP / 0.01), "a long stall is made up only in part"
     assert len(pacer.instants(8.381)) == 1, "then simulated time goes on from there"
+
+
+def test_collection_paused_turns_the_collector_off_for_its_block_and_restores_it() -> None:
+    import gc
+
+    from servo_driver.controller import collection_paused
+
+    assert gc.isenabled()
+    with collection_paused():
+        assert not gc.isenabled()
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        with collection_paused():
+            pass
+        assert not gc.isenabled(), "a collector its caller had turned off must stay off"
+    finally:
+        gc.enable()
+    try:
+        with collection_paused():
+            raise ValueError("a reading that fails")
+    except ValueError:
+        pass
+    assert gc.isenabled(), "the collector must come back on when the block raises"
