@@ -96,8 +96,8 @@ def settable(decoder: type, fixed: tuple[str, ...] = ()) -> list[str]:
 def parse_settings(parser: argparse.ArgumentParser, option: str, text: str, decoder: Callable[..., Decoder],
                    names: list[str], **given: Any) -> Decoder:
     """``NAME=VALUE[,NAME=VALUE...]`` (each NAME one of ``names``, each VALUE a number) as
-    ``decoder(**given, **settings)``, its other fields the shipped ones, or a parser error naming
-    ``option`` and the setting that is wrong."""
+    ``decoder(**given, **settings)`` (a setting overrides what is given), its other fields the
+    shipped ones, or a parser error naming ``option`` and the setting that is wrong."""
     settings: dict[str, float] = {}
     for item in text.split(","):
         name, _, value = item.partition("=")
@@ -108,7 +108,7 @@ def parse_settings(parser: argparse.ArgumentParser, option: str, text: str, deco
         except ValueError:
             parser.error(f"{option} {item}: {value!r} is not a number")
     try:
-        return decoder(**given, **settings)
+        return decoder(**{**given, **settings})
     except ValueError as error:
         parser.error(f"{option}: {error}")
 

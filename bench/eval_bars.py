@@ -84,14 +84,37 @@ def parse_candidate(parser: argparse.ArgumentParser, text: str) -> Candidate:
 
 @dataclass(frozen=True)
 class Tracker:
-    """The beat network the songs are tracked with (None: the shipped one) and the name its
-    activations are cached under."""
+    """The beat and wide beat networks the songs are tracked with (None: the shipped ones; beat
+    members given alone also find the beats, beats.activations) and the name their activations
+    are cached under."""
     network: Ensemble | None
+    wide_network: Ensemble | None
     made_by: str
 
     @classmethod
-    def of(cls, network: Ensemble | None, paths: list[Path]) -> Tracker:
-        return cls(network, hashlib.sha1(b"".join(p.read_bytes() for p in paths)).hexdigest()[:12])
+    def of(cls, network: Ensemble | None, paths: list[Path], wide_network: Ensemble | None = None,
+           wide_paths: tuple[Path, ...] = ()) -> Tracker:
+        # the cache's format is in the name: an entry written before the evidence was kept is not read
+        text = b"evidence" + b"".join(p.read_bytes() for p in paths) + b"wide" + b"".join(p.read_bytes() for p in wide_paths)
+        return cls(network, wide_network, hashlib.sha1(text).hexdigest()[:12])
+
+
+def add_tracker_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--beat-model", metavar="FILES",
+                        help="the beat network's members, comma-separated (default: the shipped ones); without "
+                             "--wide-beat-model they also find the beats, as one network for both")
+    parser.add_argument("--wide-beat-model", metavar="FILES",
+                        help="the wide beat network's members (what finds the beats), comma-separated (default: the shipped ones)")
+
+
+def parse_tracker(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Tracker:
+    """The Tracker that ``add_tracker_arguments``' options name, or a parser error naming the one that is wrong."""
+    network = parse_members(parser, "--beat-model", args.beat_model, outputs=2) if args.beat_model else None
+    paths = [Path(f) for f in args.beat_model.split(",")] if args.beat_model else model_paths("beat")
+    if args.wide_beat_model:
+        wide = parse_members(parser, "--wide-beat-model", args.wide_beat_model, outputs=2)
+        return Tracker.of(network, paths, wide, tuple(Path(f) for f in args.wide_beat_model.split(",")))
+    return Tracker.of(network, paths, None, () if network is not None else tuple(model_paths("wide_beat")))
 
 
 def tracked(path: Path, cache: Path | None, tracker: Tracker) -> tuple[Activations, np.ndarray]:
@@ -101,13 +124,15 @@ def tracked(path: Path, cache: Path | None, tracker: Tracker) -> tuple[Activatio
         stored = cache / f"{path.stem}.{tracker.made_by}.npz"
         if stored.is_file():
             with np.load(stored) as z:
-                act = Activations(beat=z["beat"], downbeat=z["downbeat"], level_db=z["level_db"], features=z["features"])
+                act = Activations(beat=z["beat"], downbeat=z["downbeat"], level_db=z["level_db"], features=z["features"],
+                                  evidence=z["evidence"], tempo_prior_weight=float(z["tempo_prior_weight"]))
                 return act, z["frames"]
-    act = activations(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, network=tracker.network)
+    act = activations(load_audio(path, ANALYSIS_SR), ANALYSIS_SR, network=tracker.network, wide_network=tracker.wide_network)
     frames = beat_frames(act)
     if stored is not None:
         cache.mkdir(parents=True, exist_ok=True)
-        np.savez(stored, beat=act.beat, downbeat=act.downbeat, level_db=act.level_db, features=act.features, frames=frames)
+        np.savez(stored, beat=act.beat, downbeat=act.downbeat, level_db=act.level_db, features=act.features,
+                 evidence=act.evidence, tempo_prior_weight=act.tempo_prior_weight, frames=frames)
     return act, frames
 
 
@@ -165,7 +190,7 @@ def main() -> None:
     parser.add_argument("--candidate", action="append", default=[], metavar="NAME=FILES",
                         help="a bar network to compare with the shipped one: its members' .npz files, comma-separated")
     add_fold_arguments(parser, "--beat-model and --baseline trained without them")
-    parser.add_argument("--beat-model", metavar="FILES", help="the beat network's members, comma-separated (default: the shipped ones)")
+    add_tracker_arguments(parser)
     parser.add_argument("--baseline", metavar="FILES", help="the bar network the candidates are compared with (default: the shipped one)")
     parser.add_argument("--bar-decoder", metavar="SETTINGS",
                         help="the candidates' bar decoder, dbn.BarDecoder's NAME=VALUE,... (weight, prior, meter_change, restart; "
@@ -182,8 +207,7 @@ def main() -> None:
     check_fold(parser, args)
     if args.fold is not None and (args.beat_model is None or args.baseline is None):
         parser.error("--fold needs --beat-model and --baseline trained without that fold: the shipped ones learnt its songs")
-    tracker = (Tracker.of(parse_members(parser, "--beat-model", args.beat_model, outputs=2), [Path(f) for f in args.beat_model.split(",")])
-               if args.beat_model else Tracker.of(None, model_paths("beat")))
+    tracker = parse_tracker(parser, args)
     reference = (Candidate(BASELINE, parse_members(parser, "--baseline", args.baseline, outputs=1)) if args.baseline
                  else Candidate(SHIPPED, load_network("bar")))
     candidates = [reference, *(parse_candidate(parser, c) for c in args.candidate)]

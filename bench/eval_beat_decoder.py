@@ -23,16 +23,15 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from compare import add_fold_arguments, add_song_arguments, check_fold, parse_members, parse_settings, settable  # noqa: E402
-from eval_bars import Tracker, summarise, tracked  # noqa: E402
+from compare import add_fold_arguments, add_song_arguments, check_fold, parse_settings, settable  # noqa: E402
+from eval_bars import add_tracker_arguments, parse_tracker, summarise, tracked  # noqa: E402
 from eval_beats import corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
 
 from music_analyzer.beat_features import FPS  # noqa: E402
-from music_analyzer.beat_network import model_paths  # noqa: E402
-from music_analyzer.beats import beat_frames  # noqa: E402
+from music_analyzer.beats import WIDE_TEMPO_PRIOR_WEIGHT, beat_frames  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
-from music_analyzer.dbn import BeatDecoder  # noqa: E402
+from music_analyzer.dbn import TEMPO_PRIOR_WEIGHT, BeatDecoder  # noqa: E402
 
 METRICS = ("beat_f", "cmlt", "amlt")
 SHIPPED = "shipped"
@@ -50,7 +49,7 @@ def main() -> None:
                         help=f"dbn.BeatDecoder's NAME=VALUE,... ({', '.join(beat_settable())}; the rest as shipped); "
                              "one a setting compared, the setting's text its name")
     add_fold_arguments(parser, "--beat-model trained without them")
-    parser.add_argument("--beat-model", metavar="FILES", help="the beat network's members, comma-separated (default: the shipped ones)")
+    add_tracker_arguments(parser)
     parser.add_argument("--cache", type=Path, help="keep each song's beat network pass here")
     parser.add_argument("--json", type=Path, help="also write the result here")
     args = parser.parse_args()
@@ -59,11 +58,13 @@ def main() -> None:
         parser.error("--fold needs --beat-model trained without that fold: the shipped one learnt its songs")
     if len(set(args.beat_decoder)) != len(args.beat_decoder):
         parser.error(f"--beat-decoder: each setting once, got {', '.join(args.beat_decoder)}")
-    decoders = {SHIPPED: BeatDecoder(fps=FPS)}
+    tracker = parse_tracker(parser, args)
+    # the shipped decoder's tempo prior weight is the one for the network whose evidence it reads
+    alone = args.beat_model is not None and args.wide_beat_model is None
+    shipped = {"tempo_prior_weight": TEMPO_PRIOR_WEIGHT if alone else WIDE_TEMPO_PRIOR_WEIGHT}
+    decoders = {SHIPPED: BeatDecoder(fps=FPS, **shipped)}
     for text in args.beat_decoder:
-        decoders[text] = parse_settings(parser, "--beat-decoder", text, BeatDecoder, beat_settable(), fps=FPS)
-    tracker = (Tracker.of(parse_members(parser, "--beat-model", args.beat_model, outputs=2), [Path(f) for f in args.beat_model.split(",")])
-               if args.beat_model else Tracker.of(None, model_paths("beat")))
+        decoders[text] = parse_settings(parser, "--beat-decoder", text, BeatDecoder, beat_settable(), fps=FPS, **shipped)
     rows = []
     started = time.perf_counter()
     with corpus_songs(parser, args) as songs:

@@ -12,8 +12,10 @@ A second table sorts our songs by what went wrong first (``corpus.score.error_ki
 the beats' phase, the meter, the bar lines' phase) with the beat F and the segment starts each kind
 loses.
 
-``--beat-model`` and ``--bar-model`` score ours with other beat or bar network members (the
-whole tracker, where bench/eval_bars.py holds the shipped beats fixed), and ``--baseline`` a
+``--beat-model``, ``--wide-beat-model`` and ``--bar-model`` score ours with other beat, wide beat
+or bar network members (the whole tracker, where bench/eval_bars.py holds the shipped beats
+fixed; ``--beat-model`` alone finds the beats too, as one network for both, so the shipped beat
+network alone is ``--beat-model`` with its three files), and ``--baseline`` a
 result written before with ``--json`` beside this one: each metric's mean difference over the
 songs both scored, with a paired bootstrap 95 % interval (the songs resampled), so that a change
 the songs cannot tell apart is seen as one.
@@ -80,9 +82,10 @@ def _segments_of(beats: np.ndarray, downbeats: np.ndarray) -> list[tuple[float, 
     return [(b.start, b.end, "") for b in cut_segments(np.asarray(beats), index, 16)]
 
 
-def ours(path: Path, truth: Truth, beat_network: Ensemble | None = None, bar_network: Ensemble | None = None) -> dict:
+def ours(path: Path, truth: Truth, beat_network: Ensemble | None = None, bar_network: Ensemble | None = None,
+         wide_beat_network: Ensemble | None = None) -> dict:
     try:
-        a = analyze(path, beat_network=beat_network, bar_network=bar_network)
+        a = analyze(path, beat_network=beat_network, bar_network=bar_network, wide_beat_network=wide_beat_network)
     except AnalysisError as error:
         if truth.beats.size == 0:
             return {"no_beat": float("no steady beat" in str(error))}
@@ -247,7 +250,11 @@ def main() -> None:
     parser.add_argument("--tempo-drift", type=_drift_argument, metavar="A,P",
                         help="lay a tempo drift over each corpus song: up to A of the tempo, over P s")
     parser.add_argument("--beat-model", metavar="FILES",
-                        help="ours with these beat network members, comma-separated (default: the shipped ones)")
+                        help="ours with these beat network members, comma-separated (default: the shipped ones); without "
+                             "--wide-beat-model they also find the beats, as one network for both")
+    parser.add_argument("--wide-beat-model", metavar="FILES",
+                        help="ours with these wide beat network members (what finds the beats), comma-separated "
+                             "(default: the shipped ones)")
     parser.add_argument("--bar-model", metavar="FILES",
                         help="ours with these bar network members, comma-separated (default: the shipped ones)")
     parser.add_argument("--baseline", type=Path, nargs="+", metavar="JSON",
@@ -273,6 +280,7 @@ def main() -> None:
     peers = parse_peers(parser, args.peers, PEERS)
     beat_network = parse_members(parser, "--beat-model", args.beat_model, outputs=2) if args.beat_model else None
     bar_network = parse_members(parser, "--bar-model", args.bar_model, outputs=1) if args.bar_model else None
+    wide_beat_network = parse_members(parser, "--wide-beat-model", args.wide_beat_model, outputs=2) if args.wide_beat_model else None
     baseline = read_baseline(parser, args.baseline) if args.baseline else None
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with corpus_songs(parser, args) as songs:
@@ -282,7 +290,7 @@ def main() -> None:
         for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
             started = time.perf_counter()
-            row["ours"] = ours(path, truth, beat_network, bar_network)
+            row["ours"] = ours(path, truth, beat_network, bar_network, wide_beat_network)
             timing["ours"] += time.perf_counter() - started
             for p in peers:
                 started = time.perf_counter()

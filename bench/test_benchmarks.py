@@ -173,15 +173,17 @@ def test_the_beat_decoder_comparison_decodes_the_same_activations_with_each_sett
     decoder that allows no tempo above 70 BPM hears it at half tempo (beat F about 2/3, AMLt kept);
     the beat pass is cached once for every setting; a setting unknown or out of range is named."""
     arguments = ("--part", "own", "--limit", "1", "--cache", str(tmp_path / "cache"),
-                 "--beat-decoder", "tempo_prior_weight=10,transition_lambda=200", "--beat-decoder", "max_bpm=70")
+                 "--beat-decoder", "tempo_prior_weight=4,transition_lambda=200", "--beat-decoder", "max_bpm=70")
     result = subprocess.run([sys.executable, str(BENCH / "eval_beat_decoder.py"), *arguments], capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout.strip().splitlines()[-1])
     assert data["benchmark"] == "beat_decoder_evaluation" and data["songs"] == 1
-    shipped, same, slow = (data["mean"][n] for n in ("shipped", "tempo_prior_weight=10,transition_lambda=200", "max_bpm=70"))
+    shipped, same, slow = (data["mean"][n] for n in ("shipped", "tempo_prior_weight=4,transition_lambda=200", "max_bpm=70"))
     assert same == shipped and shipped["beat_f"] > 0.9
     assert slow["beat_f"] < 0.75 and slow["cmlt"] < 0.1 and slow["amlt"] > 0.8, slow
     assert data["beat_decoders"]["max_bpm=70"]["max_bpm"] == 70.0 and data["beat_decoders"]["shipped"]["max_bpm"] == 230.0
+    assert data["beat_decoders"]["shipped"]["tempo_prior_weight"] == 4.0, "the wide beat network's weight"
+    assert data["beat_decoders"]["max_bpm=70"]["tempo_prior_weight"] == 4.0, "a setting's other fields are the shipped ones"
     assert len(list((tmp_path / "cache").glob("*.npz"))) == 1
     for settings, message in (("fps=25", "--beat-decoder fps=25: expected NAME=VALUE with a NAME of min_bpm"),
                               ("min_bpm=240", "--beat-decoder: BeatDecoder min_bpm: expected less than max_bpm 230.0, got 240.0"),
@@ -197,27 +199,31 @@ def _eval_beats(*arguments: str) -> subprocess.CompletedProcess:
 
 
 def test_the_beat_evaluation_scores_other_beat_members_against_a_baseline(tmp_path: Path) -> None:
-    """On a real song (an own song, rendered and decoded): the shipped members given as files differ
-    from the shipped tracker by exactly nothing; a member that never hears a beat loses the song,
-    and the interval of that loss is below zero."""
+    """On a real song (an own song, rendered and decoded): the shipped beat and wide beat members
+    given as files differ from the shipped tracker by exactly nothing; a wide member that never
+    hears a beat loses the song, and so does a beat member that never hears one given alone (it
+    then finds the beats too); the interval of that loss is below zero."""
 
     from music_analyzer.beat_network import model_paths
 
-    members = model_paths("beat")
+    members, wide = model_paths("beat"), model_paths("wide_beat")
     _deaf(members[0], tmp_path / "deaf.npz")
+    _deaf(wide[0], tmp_path / "deaf_wide.npz")
     base = tmp_path / "base.json"
     shipped = _eval_beats("--part", "own", "--limit", "1", "--json", str(base))
     assert shipped.returncode == 0, shipped.stderr
     assert json.loads(base.read_text())["mean"]["ours"]["beat_f"] > 0.9
-    same = _eval_beats("--part", "own", "--limit", "1", "--beat-model", ",".join(map(str, members)), "--baseline", str(base))
+    same = _eval_beats("--part", "own", "--limit", "1", "--beat-model", ",".join(map(str, members)),
+                       "--wide-beat-model", ",".join(map(str, wide)), "--baseline", str(base))
     assert same.returncode == 0, same.stderr
     against = json.loads(same.stdout.strip().splitlines()[-1])["against_baseline"]
     assert against["songs"] == 1 and all(d == [0.0, 0.0, 0.0] for d in against["difference"].values()), against
-    lost = _eval_beats("--part", "own", "--limit", "1", "--beat-model", str(tmp_path / "deaf.npz"), "--baseline", str(base))
-    assert lost.returncode == 0, lost.stderr
-    against = json.loads(lost.stdout.strip().splitlines()[-1])["against_baseline"]
-    assert against["difference"]["beat_f"][0] < -0.9 and against["difference"]["beat_f"][2] < 0.0, against
-    assert against["songs_worse"]["beat_f"] == 1 and "| difference (95 % interval) | 1 |" in lost.stdout
+    for option, deaf in (("--beat-model", "deaf.npz"), ("--wide-beat-model", "deaf_wide.npz")):
+        lost = _eval_beats("--part", "own", "--limit", "1", option, str(tmp_path / deaf), "--baseline", str(base))
+        assert lost.returncode == 0, lost.stderr
+        against = json.loads(lost.stdout.strip().splitlines()[-1])["against_baseline"]
+        assert against["difference"]["beat_f"][0] < -0.9 and against["difference"]["beat_f"][2] < 0.0, (option, against)
+        assert against["songs_worse"]["beat_f"] == 1 and "| difference (95 % interval) | 1 |" in lost.stdout
 
 
 def test_the_beat_evaluation_scores_other_bar_members_with_the_beats_they_do_not_change(tmp_path: Path) -> None:
@@ -348,7 +354,8 @@ def test_the_bar_comparison_of_a_fold_takes_its_own_beat_network_and_baseline(tm
     # on a real song: the shipped networks given as --beat-model and --baseline score as the default does
     common = ("--part", "own", "--limit", "1", "--cache", str(tmp_path / "cache"))
     default = _eval_bars(*common, "--candidate", f"first={bar[0]}")
-    given = _eval_bars(*common, "--beat-model", ",".join(map(str, beat)), "--baseline", ",".join(map(str, bar)), "--candidate", f"first={bar[0]}")
+    given = _eval_bars(*common, "--beat-model", ",".join(map(str, beat)), "--wide-beat-model", ",".join(map(str, model_paths("wide_beat"))),
+                       "--baseline", ",".join(map(str, bar)), "--candidate", f"first={bar[0]}")
     one_member = _eval_bars(*common, "--beat-model", str(beat[1]), "--baseline", ",".join(map(str, bar)))
     for result in (default, given, one_member):
         assert result.returncode == 0, result.stderr

@@ -7,13 +7,17 @@ from beat-synchronous features) on the development part of the evaluation corpus
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --seed 0 --out src/music_analyzer/music_analyzer/models/beat_tcn.1.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --seed 1 --out src/music_analyzer/music_analyzer/models/beat_tcn.2.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --causal --out src/music_analyzer/music_analyzer/models/beat_tcn_causal.npz
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --channels 48 --flush-denormal --seed 0 --out src/music_analyzer/music_analyzer/models/wide_beat_tcn.npz
+    .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network beat --channels 48 --flush-denormal --seed 1 --out src/music_analyzer/music_analyzer/models/wide_beat_tcn.1.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --beat-model src/music_analyzer/music_analyzer/models/beat_tcn.npz --out src/music_analyzer/music_analyzer/models/bar_tcn.npz
     .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --causal --no-rhythm --out src/music_analyzer/music_analyzer/models/bar_tcn_causal.npz
     for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --beat-model src/music_analyzer/music_analyzer/models/beat_tcn.npz --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn.$n.npz; done
     for n in 1 2 3 4; do .venv-train/bin/python scripts/train_beat_network.py --corpus corpus --network bar --causal --no-rhythm --seed $n --out src/music_analyzer/music_analyzer/models/bar_tcn_causal.$n.npz; done
 
 The bar network is trained on the beat network's outputs: train the beat network first (the
-shipped bar members read its first member's, ``--beat-model .../beat_tcn.npz``). The shipped
+shipped bar members read its first member's, ``--beat-model .../beat_tcn.npz``). The wide beat
+network (48 channels; the tracker decodes the beats from it, and the bar features read the beat
+network's probabilities at those beats) is a beat network trained with ``--channels 48``. The shipped
 beat_tcn.npz comes from the first line on an earlier, smaller build of the corpus (930 training
 songs). The shipped weights learnt the Blupi songs' truth on the files' own grid, a tenth of a
 beat before six files' notes (corpus.blupi.played_after_grid moves it onto them); on that truth

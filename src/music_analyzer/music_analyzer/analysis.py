@@ -102,6 +102,7 @@ def analyze(
     progress: Callable[[str], None] | None = None,
     beat_network: Ensemble | None = None,
     bar_network: Ensemble | None = None,
+    wide_beat_network: Ensemble | None = None,
 ) -> MusicAnalysis:
     """Beats, segments, the 30 features, structure and intensity of the song at ``path``.
 
@@ -116,8 +117,9 @@ def analyze(
         Beats per segment (>= 4); segments start on bar lines where the bars allow.
     progress : callable, optional
         Called with the name of each stage as it starts.
-    beat_network, bar_network : Ensemble, optional
-        Beat or bar network members other than the shipped ones (an evaluation's candidates).
+    beat_network, bar_network, wide_beat_network : Ensemble, optional
+        Beat, bar or wide beat network members other than the shipped ones (an evaluation's
+        candidates; ``beats.activations`` says how a beat network alone is read).
 
     Returns
     -------
@@ -141,7 +143,7 @@ def analyze(
     sr = ANALYSIS_SR
     step("tracking beats")
     try:
-        track = track_beats(y, sr, network=beat_network, bar_network=bar_network)
+        track = track_beats(y, sr, network=beat_network, bar_network=bar_network, wide_network=wide_beat_network)
     except AnalysisError as error:
         raise AnalysisError(f"{path}: no steady beat found ({error}); is it noise, silence or speech?") from None
     if track.steadiness < MIN_STEADINESS and track.beat_strength < MIN_BEAT_STRENGTH:

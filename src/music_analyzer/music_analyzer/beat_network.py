@@ -18,7 +18,10 @@ from pathlib import Path
 import numpy as np
 
 MODELS = Path(__file__).resolve().parent / "models"
-KINDS = ("beat", "bar")  # a frame's beat and bar line; a beat's bar line (bar_features.py)
+# a frame's beat and bar line (the beat network, whose probabilities the bar features read; the
+# wide beat network, 48 channels where it has 32, whose probabilities the beat decoder reads); a
+# beat's bar line (bar_features.py)
+KINDS = ("beat", "wide_beat", "bar")
 
 
 def model_path(kind: str = "beat", causal: bool = False) -> Path:
@@ -171,7 +174,7 @@ class Ensemble:
 
 @lru_cache(maxsize=4)
 def load_network(kind: str = "beat", causal: bool = False) -> Ensemble:
-    """The shipped weights of the ``kind`` network (beat or bar), offline or causal."""
+    """The shipped weights of the ``kind`` network (one of KINDS), offline or causal."""
     path = model_path(kind, causal)
     if not path.is_file():
         raise FileNotFoundError(f"{path}: the {kind} network's weights are missing (train them with scripts/train_beat_network.py)")

@@ -1,11 +1,13 @@
 """Beats, bar lines and meter: a learned activation, decoded by two hidden Markov models.
 
 1. ``beat_features``: a log mel spectrogram and its rise at 50 frames a second;
-2. ``beat_network``: a temporal convolutional network trained on the development part of the
-   evaluation corpus (music this project did not write) gives, a frame, the probability of a
-   beat and of a bar line;
+2. ``beat_network``: temporal convolutional networks trained on the development part of the
+   evaluation corpus (music this project did not write) give, a frame, the probability of a
+   beat and of a bar line: the wide beat network's (48 channels) for the beats, the beat
+   network's (32 channels, the one the bar network learnt from) for the bar features;
 3. ``dbn.BeatDecoder``: tempo and beat phase (50-230 BPM) by Viterbi over the bar-pointer
-   model; each beat at its activation peak, between frames;
+   model from the wide beat network's probabilities; each beat at its activation peak, between
+   frames;
 4. ``bar_features`` and the bar network: a bar-line probability for each beat, from what is
    heard over each beat (chords, bass, sound, accent; beat-synchronous, so a bar is a few steps
    at any tempo) and the frame network's own bar-line activation;
@@ -26,10 +28,15 @@ import numpy as np
 from music_analyzer.bar_features import bar_features, bar_layout
 from music_analyzer.beat_features import FPS, BeatFeatures, beat_features
 from music_analyzer.beat_network import Ensemble, load_network
-from music_analyzer.dbn import BarDecoder, BeatDecoder
+from music_analyzer.dbn import TEMPO_PRIOR_WEIGHT, BarDecoder, BeatDecoder
 from music_analyzer.errors import AnalysisError
 
 AUDIBLE_DB = -50.0  # beats are kept between the first and last frame this loud against the loudest
+# the beat decoder's tempo prior weight on the wide beat network's probabilities: its beats are
+# surer than the beat network's, and at the weight for those (dbn.TEMPO_PRIOR_WEIGHT) it hears a
+# slow 6/8 song (68 dotted quarters a minute) every two eighths, as 6 does; 4, 5 and 6 score
+# alike on the validation songs, 10 a little higher
+WIDE_TEMPO_PRIOR_WEIGHT = 4.0
 
 
 @dataclass(frozen=True)
@@ -49,14 +56,17 @@ class BeatTrack:
 
 @dataclass(frozen=True)
 class Activations:
-    beat: np.ndarray  # (frames,) probability of a beat a frame
-    downbeat: np.ndarray  # (frames,) probability of a bar line a frame
+    beat: np.ndarray  # (frames,) the beat network's probability of a beat a frame (the bar features read it)
+    downbeat: np.ndarray  # (frames,) its probability of a bar line a frame
     level_db: np.ndarray  # (frames,) signal level
-    features: np.ndarray  # (N_FEATURES, frames): what the network heard (the bar features read it)
+    features: np.ndarray  # (N_FEATURES, frames): what the networks heard (the bar features read it)
+    evidence: np.ndarray  # (frames,) what the beat decoder reads: the probability of a beat or a bar line
+    tempo_prior_weight: float = TEMPO_PRIOR_WEIGHT  # the beat decoder's, for that evidence
 
 
-def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None) -> Activations:
-    """The beat and bar-line networks' probabilities for mono audio ``y``.
+def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None,
+                wide_network: Ensemble | None = None) -> Activations:
+    """The networks' beat and bar-line probabilities for mono audio ``y``.
 
     Parameters
     ----------
@@ -67,17 +77,27 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     features : BeatFeatures, optional
         Precomputed ``beat_features(y, sr)``, to share between calls.
     network : Ensemble, optional
-        Other members than the shipped beat network's.
+        Other members than the shipped beat network's. Without ``wide_network`` they also give
+        the beat decoder's evidence, as one network for both (a candidate scored alone).
+    wide_network : Ensemble, optional
+        Other members than the shipped wide beat network's.
 
     Returns
     -------
     Activations
-        Per 20 ms frame (50 frames a second): the beat and bar-line probabilities, the signal
-        level (dB) and the features the network read.
+        Per 20 ms frame (50 frames a second): the beat network's beat and bar-line probabilities,
+        the signal level (dB), the features the networks read, and the beat decoder's evidence
+        (a beat or a bar line) with its tempo prior weight.
     """
     features = beat_features(y, sr) if features is None else features
     out = (network or load_network("beat")).activations(features.values)
-    return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values)
+    if wide_network is None and network is not None:
+        evidence, weight = np.maximum(out[0], out[1]), TEMPO_PRIOR_WEIGHT
+    else:
+        found = (wide_network or load_network("wide_beat")).activations(features.values)
+        evidence, weight = np.maximum(found[0], found[1]), WIDE_TEMPO_PRIOR_WEIGHT
+    return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values,
+                       evidence=evidence, tempo_prior_weight=weight)
 
 
 def bar_line_probabilities(act: Activations, frames: np.ndarray, network: Ensemble | None = None) -> np.ndarray:
@@ -94,9 +114,9 @@ def _audible(level_db: np.ndarray) -> tuple[int, int]:
 
 
 def beat_frames(act: Activations, beat_decoder: BeatDecoder | None = None) -> np.ndarray:
-    """The (fractional) frames of the beats in the audible part of the activations."""
-    # the activation of a beat and of a bar line are both evidence of a beat
-    frames = (beat_decoder or BeatDecoder(fps=FPS)).decode(np.maximum(act.beat, act.downbeat))
+    """The (fractional) frames of the beats in the audible part of the activations (decoded with
+    ``beat_decoder``, or the shipped decoder at the activations' tempo prior weight)."""
+    frames = (beat_decoder or BeatDecoder(fps=FPS, tempo_prior_weight=act.tempo_prior_weight)).decode(act.evidence)
     first, last = _audible(act.level_db)
     return frames[(frames >= first - 0.5) & (frames <= last + 0.5)]
 
@@ -164,7 +184,7 @@ def steadiness(activation: np.ndarray, beats: np.ndarray, fps: float) -> float:
 
 
 def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None,
-                bar_network: Ensemble | None = None) -> BeatTrack:
+                bar_network: Ensemble | None = None, wide_network: Ensemble | None = None) -> BeatTrack:
     """Beats, bar lines, meter and tempo of mono audio ``y``.
 
     Parameters
@@ -175,8 +195,8 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
         Sample rate of ``y`` in Hz.
     features : BeatFeatures, optional
         Precomputed ``beat_features(y, sr)``.
-    network : Ensemble, optional
-        Other beat network members than the shipped ones.
+    network, wide_network : Ensemble, optional
+        Other beat or wide beat network members than the shipped ones (``activations``).
     bar_network : Ensemble, optional
         Other bar network members than the shipped ones.
 
@@ -190,7 +210,7 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     AnalysisError
         Fewer than two beats are found.
     """
-    return decode(activations(y, sr, features, network), bar_network=bar_network)
+    return decode(activations(y, sr, features, network, wide_network), bar_network=bar_network)
 
 
 def track_beats_librosa(y: np.ndarray, sr: int, hop_length: int = 512) -> tuple[float, np.ndarray]:

@@ -162,3 +162,17 @@ def test_activations_read_the_beat_network_they_are_given() -> None:
     alone = activations(y, ANALYSIS_SR, features, network=first)
     np.testing.assert_array_equal(alone.beat, first.activations(features.values)[0])
     assert not np.array_equal(alone.beat, shipped.beat), "one member is not the ensemble"
+    # the shipped beats are decoded from the wide beat network, at its tempo prior weight; a beat
+    # network given alone finds them too, at the beat network's
+    from music_analyzer.beat_network import load_network
+    from music_analyzer.beats import WIDE_TEMPO_PRIOR_WEIGHT
+    from music_analyzer.dbn import TEMPO_PRIOR_WEIGHT
+
+    wide = load_network("wide_beat").activations(features.values)
+    np.testing.assert_array_equal(shipped.evidence, np.maximum(wide[0], wide[1]))
+    assert shipped.tempo_prior_weight == WIDE_TEMPO_PRIOR_WEIGHT != TEMPO_PRIOR_WEIGHT
+    np.testing.assert_array_equal(alone.evidence, np.maximum(alone.beat, alone.downbeat))
+    assert alone.tempo_prior_weight == TEMPO_PRIOR_WEIGHT
+    wide_given = activations(y, ANALYSIS_SR, features, wide_network=first)
+    np.testing.assert_array_equal(wide_given.beat, shipped.beat), "the wide network given leaves the beat network's"
+    np.testing.assert_array_equal(wide_given.evidence, np.maximum(alone.beat, alone.downbeat))
