@@ -91,7 +91,7 @@ def test_the_predicted_bar_lines_and_the_bars_start_on_the_true_bar_lines(song: 
 def test_it_finds_the_beat_of_a_melody_without_drums(song_id: str, tmp_path: Path) -> None:
     """Tunes played on one instrument (development part). The hornpipe: the causal network alone
     follows it on the wrong beat after a long search (F 0.61 after a lock-in at 12.8 s); the
-    look-back through the offline network finds it. The 6/8 jig, every eighth note sounding:
+    look-back through the offline wide beat network finds it. The 6/8 jig, every eighth note sounding:
     without the beat filter's tempo prior it is followed every two eighths (F 0.43)."""
     import mir_eval
 

@@ -16,8 +16,8 @@ SILENCE_SECONDS, which also resets both filters and the beat history so the musi
 follows is tracked afresh. Before the lock, the beats found at another tempo reading (an
 interval more than TEMPO_JUMP off the period followed now) are forgotten.
 
-Look-back: at each beat passed, the offline beat network (the two-sided one of the file
-analysis) reads the last LOOKBACK_SECONDS of features, and the beat filter is run again over
+Look-back: at each beat passed, the offline wide beat network (the two-sided one that finds the
+file analysis's beats) reads the last LOOKBACK_SECONDS of features, and the beat filter is run again over
 that window, from its own state LOOKBACK_CONTEXT into it (kept every SNAPSHOT_FRAMES), on the
 mean of the offline and the causal evidence (CAUSAL_SHARE); it goes on from the state this
 gives. Hearing what follows a beat as well as what precedes it, the offline network puts a
@@ -122,7 +122,7 @@ class OnlineBeatTracker:
         self._bar_layout = bar_layout(self.bar_network.inputs)
         self.beat_filter = BeatFilter(fps=FPS)
         self.bar_filter = BarFilter()
-        self.lookback_network = load_network("beat") if look_back else None
+        self.lookback_network = load_network("wide_beat") if look_back else None
         self._lookback_filter = BeatFilter(fps=FPS)
         self._heard_from = 0  # the first frame after the last silence
         self._snapshots: deque[tuple[int, np.ndarray]] = deque(maxlen=int(LOOKBACK_SECONDS * FPS / SNAPSHOT_FRAMES) + 2)
