@@ -20,9 +20,10 @@ from music_analyzer.structure import SegmentClusterer
 
 HOP_LENGTH = WINDOW
 # a sound has no beat when the beats found are both unsteady and weakly heard: on the development
-# corpus 79 of its 80 no-beat sounds (speech, applause, noise) are under both floors or get no beats;
-# the 0.7 % of its songs under MIN_STEADINESS (melodies with a dotted or wandering pulse) all have a
-# beat strength over 0.18
+# corpus all 80 of its no-beat sounds (speech, applause, noise) get no beats or are under both
+# floors (a beat strength under 0.04); of the 7 of its 1307 songs under MIN_STEADINESS (melodies
+# with a dotted or wandering pulse) two reels are under both (0.10 and 0.14). A floor of 0.08
+# dances them, and a held-out speech sound besides
 MIN_STEADINESS = 0.1  # beats.steadiness of the beats found
 MIN_BEAT_STRENGTH = 0.15  # BeatTrack.beat_strength: the median beat probability at the beats found
 
