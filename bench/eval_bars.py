@@ -57,7 +57,7 @@ from report import emit  # noqa: E402
 from music_analyzer.audio import ANALYSIS_SR, load_audio  # noqa: E402
 from music_analyzer.beat_features import FPS  # noqa: E402
 from music_analyzer.beat_network import Ensemble, load_network, model_paths  # noqa: E402
-from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames  # noqa: E402
+from music_analyzer.beats import Activations, activations, bar_line_probabilities, beat_frames, reads_wide_network  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.dbn import BarDecoder  # noqa: E402
@@ -114,7 +114,7 @@ def parse_tracker(parser: argparse.ArgumentParser, args: argparse.Namespace) -> 
     if args.wide_beat_model:
         wide = parse_members(parser, "--wide-beat-model", args.wide_beat_model, outputs=2)
         return Tracker.of(network, paths, wide, tuple(Path(f) for f in args.wide_beat_model.split(",")))
-    return Tracker.of(network, paths, None, () if network is not None else tuple(model_paths("wide_beat")))
+    return Tracker.of(network, paths, None, tuple(model_paths("wide_beat")) if reads_wide_network(network, None) else ())
 
 
 def tracked(path: Path, cache: Path | None, tracker: Tracker) -> tuple[Activations, np.ndarray]:

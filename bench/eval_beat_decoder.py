@@ -29,7 +29,7 @@ from eval_beats import corpus_songs  # noqa: E402
 from report import emit  # noqa: E402
 
 from music_analyzer.beat_features import FPS  # noqa: E402
-from music_analyzer.beats import WIDE_TEMPO_PRIOR_WEIGHT, beat_frames  # noqa: E402
+from music_analyzer.beats import WIDE_TEMPO_PRIOR_WEIGHT, beat_frames, reads_wide_network  # noqa: E402
 from music_analyzer.corpus.score import score  # noqa: E402
 from music_analyzer.dbn import TEMPO_PRIOR_WEIGHT, BeatDecoder  # noqa: E402
 
@@ -60,8 +60,8 @@ def main() -> None:
         parser.error(f"--beat-decoder: each setting once, got {', '.join(args.beat_decoder)}")
     tracker = parse_tracker(parser, args)
     # the shipped decoder's tempo prior weight is the one for the network whose evidence it reads
-    alone = args.beat_model is not None and args.wide_beat_model is None
-    shipped = {"tempo_prior_weight": TEMPO_PRIOR_WEIGHT if alone else WIDE_TEMPO_PRIOR_WEIGHT}
+    wide = reads_wide_network(tracker.network, tracker.wide_network)
+    shipped = {"tempo_prior_weight": WIDE_TEMPO_PRIOR_WEIGHT if wide else TEMPO_PRIOR_WEIGHT}
     decoders = {SHIPPED: BeatDecoder(fps=FPS, **shipped)}
     for text in args.beat_decoder:
         decoders[text] = parse_settings(parser, "--beat-decoder", text, BeatDecoder, beat_settable(), fps=FPS, **shipped)

@@ -64,6 +64,12 @@ class Activations:
     tempo_prior_weight: float = TEMPO_PRIOR_WEIGHT  # the beat decoder's, for that evidence
 
 
+def reads_wide_network(network: Ensemble | None, wide_network: Ensemble | None) -> bool:
+    """Whether ``activations(network=network, wide_network=wide_network)`` takes the beat decoder's
+    evidence from a wide beat network: always but for a beat network given alone."""
+    return wide_network is not None or network is None
+
+
 def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None,
                 wide_network: Ensemble | None = None) -> Activations:
     """The networks' beat and bar-line probabilities for mono audio ``y``.
@@ -91,11 +97,11 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     """
     features = beat_features(y, sr) if features is None else features
     out = (network or load_network("beat")).activations(features.values)
-    if wide_network is None and network is not None:
-        evidence, weight = np.maximum(out[0], out[1]), TEMPO_PRIOR_WEIGHT
-    else:
+    if reads_wide_network(network, wide_network):
         found = (wide_network or load_network("wide_beat")).activations(features.values)
         evidence, weight = np.maximum(found[0], found[1]), WIDE_TEMPO_PRIOR_WEIGHT
+    else:
+        evidence, weight = np.maximum(out[0], out[1]), TEMPO_PRIOR_WEIGHT
     return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values,
                        evidence=evidence, tempo_prior_weight=weight)
 
