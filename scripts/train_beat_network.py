@@ -53,9 +53,10 @@ time stretch of the features by 0.75-1.33 (the targets stretched with them; --st
 the bar network's chunks: a key change, and with --frame-network-noise, noise on the frame network's
 probabilities (on the songs it was trained on it is surer of its bar lines than on new ones).
 Deterministic for a given seed and --threads on one machine (torch's CPU kernels): two runs of
-the wide beat network's seed-1 line here give the same losses epoch by epoch. They do not give
-the shipped wide_beat_tcn.1.npz's weights (best validation loss 0.3948 against its 0.3934), but
-a network that tracks the validation songs alike: in its place, beat F -0.000 [-0.001, +0.000],
+the wide beat network's seed-1 line here give the same losses (six epochs of the first twelve
+compared, to four places). They do not give the shipped wide_beat_tcn.1.npz's weights (best
+validation loss 0.3948 against its 0.3934), but a network that tracks the validation songs
+alike: in its place, beat F -0.000 [-0.001, +0.000],
 AMLt +0.001 [+0.000, +0.002], starts on bars +0.008 [-0.003, +0.024] (bench/eval_beats.py
 --part dev --validation --wide-beat-model ... --baseline, against the shipped members).
 """
