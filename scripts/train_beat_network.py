@@ -56,9 +56,9 @@ Deterministic for a given seed and --threads on one machine (torch's CPU kernels
 the wide beat network's seed-1 line here give the same losses (six epochs of the first twelve
 compared, to four places). They do not give the shipped wide_beat_tcn.1.npz's weights (best
 validation loss 0.3948 against its 0.3934), but a network that tracks the validation songs
-alike: in its place, beat F -0.000 [-0.001, +0.000],
-AMLt +0.001 [+0.000, +0.002], starts on bars +0.008 [-0.003, +0.024] (bench/eval_beats.py
---part dev --validation --wide-beat-model ... --baseline, against the shipped members).
+alike: in its place, beat F -0.000 [-0.001, +0.000], AMLt +0.001 [+0.000, +0.002], starts on
+bars +0.008 [-0.003, +0.024] (bench/eval_beats.py --part dev --validation --wide-beat-model ...
+--baseline, against the shipped members).
 """
 
 from __future__ import annotations

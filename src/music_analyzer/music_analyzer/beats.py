@@ -64,6 +64,12 @@ class Activations:
     tempo_prior_weight: float = TEMPO_PRIOR_WEIGHT  # the beat decoder's, for that evidence
 
 
+def beat_evidence(probabilities: np.ndarray) -> np.ndarray:
+    """What a beat decoder or filter observes at each frame of a beat network's (2, frames)
+    outputs: a beat, or a bar line (which is a beat too)."""
+    return probabilities.max(axis=0)
+
+
 def reads_wide_network(network: Ensemble | None, wide_network: Ensemble | None) -> bool:
     """Whether ``activations(network=network, wide_network=wide_network)`` takes the beat decoder's
     evidence from a wide beat network: always but for a beat network given alone."""
@@ -99,9 +105,9 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     out = (network or load_network("beat")).activations(features.values)
     if reads_wide_network(network, wide_network):
         found = (wide_network or load_network("wide_beat")).activations(features.values)
-        evidence, weight = np.maximum(found[0], found[1]), WIDE_TEMPO_PRIOR_WEIGHT
+        evidence, weight = beat_evidence(found), WIDE_TEMPO_PRIOR_WEIGHT
     else:
-        evidence, weight = np.maximum(out[0], out[1]), TEMPO_PRIOR_WEIGHT
+        evidence, weight = beat_evidence(out), TEMPO_PRIOR_WEIGHT
     return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values,
                        evidence=evidence, tempo_prior_weight=weight)
 

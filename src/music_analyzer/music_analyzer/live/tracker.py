@@ -35,7 +35,7 @@ import numpy as np
 from music_analyzer.bar_features import bar_features, bar_layout
 from music_analyzer.beat_features import FPS, N_FEATURES, SR
 from music_analyzer.beat_network import StreamingNetwork, load_network
-from music_analyzer.beats import regularity
+from music_analyzer.beats import beat_evidence, regularity
 from music_analyzer.features import frame_features, segment_energy, segment_features
 from music_analyzer.live.filters import BarFilter, BeatFilter
 from music_analyzer.live.stream_features import StreamingBeatFeatures
@@ -190,7 +190,7 @@ class OnlineBeatTracker:
         if drop > 0:
             self._values, self._evidence = self._values[:, drop:], self._evidence[:, drop:]
             self._first_frame += drop
-        evidence = _beat_evidence(activations)
+        evidence = beat_evidence(activations)
         events: list[BeatPrediction | LiveBar] = []
         for k in range(values.shape[1]):
             frame = first + k
@@ -298,8 +298,8 @@ class OnlineBeatTracker:
             return
         origin, alpha = snapshot
         window = slice(start - self._first_frame, frame + 1 - self._first_frame)
-        offline = _beat_evidence(self.lookback_network.activations(self._values[:, window]))
-        evidence = (1.0 - CAUSAL_SHARE) * offline + CAUSAL_SHARE * _beat_evidence(self._evidence[:, window])
+        offline = beat_evidence(self.lookback_network.activations(self._values[:, window]))
+        evidence = (1.0 - CAUSAL_SHARE) * offline + CAUSAL_SHARE * beat_evidence(self._evidence[:, window])
         self._lookback_filter.alpha = alpha.copy()
         for value in evidence[origin + 1 - start:]:
             self._lookback_filter.step(float(value))
@@ -349,14 +349,6 @@ class OnlineBeatTracker:
         beats = int(sum(1 for t in self.beats if start - 1e-6 <= t < end - 1e-6)) or 1
         return LiveBar(start=start, end=end, beats=beats, tempo_bpm=60.0 * beats / max(end - start, 1e-3),
                        features=np.nan_to_num(features), loudness_db=float(loudness[0]), onsets_per_second=float(activity[0]))
-
-
-
-
-def _beat_evidence(activations: np.ndarray) -> np.ndarray:
-    """What the beat filter observes at each frame of the beat network's (2, frames) outputs: a
-    beat, or a bar line (which is a beat too)."""
-    return activations.max(axis=0)
 
 
 def final_predictions(predictions: list[BeatPrediction], merge: float = 0.1) -> list[BeatPrediction]:
