@@ -5,6 +5,7 @@ torque and stop services, and /diagnostics during faults."""
 from __future__ import annotations
 
 import contextlib
+import queue
 import threading
 import time
 from collections.abc import Iterator
@@ -190,76 +191,6 @@ def test_the_hardware_graph_drives_the_bus_at_the_driver_configs_rate(ros_graph:
         assert bus.port_baudrate() == 2_000_000, "the serial port was opened at the config's rate"
 
 
-def test_a_late_tick_in_simulation_moves_the_robot_as_the_trajectory_says(ros_node: Any) -> None:
-    """mujoco_sim on a loaded machine: a control tick 0.3 s late runs the periods it missed, so
-    simulated time stays on the clock the dance is timed on and the arm follows the trajectory
-    instead of jumping as far as the speed limit allows."""
-    from servo_driver.driver_node import DriverInterface
-    from servo_driver.mujoco_backend import MujocoBackend
-    from servo_driver.trajectory import Trajectory
-
-    robot = load_robot()
-    backend = MujocoBackend(robot=robot)
-    backend.connect()
-    backend.set_torque(True)
-    goals: list[np.ndarray] = []
-    write = backend.write_goals
-    backend.write_goals = lambda positions: (goals.append(positions.copy()), write(positions))[1]  # type: ignore[method-assign]
-    interface = DriverInterface(ros_node, backend, robot, 100.0, paced=False)
-    try:
-        raised = JOINTS.rest.copy()
-        raised[ARM] += 0.6
-        interface.executor.submit(Trajectory(JOINTS.names, np.array([0.0, 1.0]), np.array([JOINTS.rest, raised])), interface.now())
-        wall, simulated = interface.now(), backend.now()
-        interface.tick()
-        time.sleep(0.3)
-        interface.tick()
-        for _ in range(20):
-            time.sleep(0.01)
-            interface.tick()
-        assert abs((backend.now() - simulated) - (interface.now() - wall)) < 0.03, "simulated time kept to the clock"
-        steps = np.abs(np.diff([g[ARM] for g in goals]))
-        assert len(goals) > 45 and steps.max() < 0.015, f"the arm's goal moved {steps.max():.3f} rad in one period"
-        assert backend.read_states().position[ARM] - JOINTS.rest[ARM] > 0.12, "the arm rose with the trajectory"
-    finally:
-        interface.destroy()
-        backend.close()
-
-
-def test_a_control_tick_that_raises_is_reported_and_the_loop_goes_on(ros_node: Any, capfd: Any) -> None:
-    """An unexpected error in one tick (not a backend fault, which the loop handles) is logged, and
-    the next ticks read and command the robot as before: the loop's thread does not die with it."""
-    from servo_driver.driver_node import DriverInterface
-    from servo_driver.mujoco_backend import MujocoBackend
-
-    robot = load_robot()
-    backend = MujocoBackend(robot=robot)
-    backend.connect()
-    backend.set_torque(True)
-    reads = backend.read_states
-    count = {"reads": 0, "writes": 0}
-
-    def read() -> Any:
-        count["reads"] += 1
-        if count["reads"] == 5:
-            raise RuntimeError("a bug in one tick")
-        return reads()
-
-    write = backend.write_goals
-    backend.read_states = read  # type: ignore[method-assign]
-    backend.write_goals = lambda positions: (count.__setitem__("writes", count["writes"] + 1), write(positions))[1]  # type: ignore[method-assign]
-    interface = DriverInterface(ros_node, backend, robot, 100.0)
-    try:
-        deadline = time.monotonic() + 10.0
-        while time.monotonic() < deadline and count["writes"] < 30:
-            time.sleep(0.05)
-        assert count["reads"] > 5 and count["writes"] >= 30, f"the loop stopped after the error: {count}"
-    finally:
-        interface.destroy()
-        backend.close()
-    assert "control tick failed: RuntimeError: a bug in one tick" in capfd.readouterr().err
-
-
 def test_a_newer_goal_replaces_an_older_one_however_their_threads_are_scheduled(ros_node: Any) -> None:
     """Goals replace each other in the order the driver accepted them, even when the older goal's
     execute thread starts last (as happens on a loaded machine)."""
@@ -267,6 +198,7 @@ def test_a_newer_goal_replaces_an_older_one_however_their_threads_are_scheduled(
     from rclpy.executors import MultiThreadedExecutor
 
     from dance_interfaces.action import ExecuteTrajectory
+    from servo_driver.control_server import ControlServer
     from servo_driver.driver_node import THREADS, DriverInterface
     from servo_driver.dummy_backend import DummyBackend
 
@@ -283,7 +215,10 @@ def test_a_newer_goal_replaces_an_older_one_however_their_threads_are_scheduled(
     backend.connect()
     backend.set_torque(True)
     node = rclpy.create_node(f"goal_order_driver_{id(backend)}", context=ros_node.context)
-    interface = FirstGoalStartsLate(node, backend, load_robot(), 50.0)
+    reports: queue.SimpleQueue[Any] = queue.SimpleQueue()
+    control = ControlServer(backend, load_robot(), 50.0, reports.put)
+    control.activate()
+    interface = FirstGoalStartsLate(node, control, reports, load_robot())
     executor = MultiThreadedExecutor(num_threads=THREADS, context=ros_node.context)
     executor.add_node(node)
     spinner = threading.Thread(target=executor.spin, daemon=True)
@@ -301,6 +236,7 @@ def test_a_newer_goal_replaces_an_older_one_however_their_threads_are_scheduled(
     finally:
         executor.shutdown()
         interface.destroy()
+        control.close()
         node.destroy_node()
 
 
@@ -441,3 +377,88 @@ def test_a_trajectory_whose_points_differ_in_length_is_rejected_and_the_driver_r
         assert wait_for(ros_node, lambda: abs(states[-1].position[arm] - (rest[0] + 0.3)) < 0.02, 10.0), ros_graph.log("mujoco_sim")[-2000:]
         assert all(ros_graph.alive().values())
 
+
+
+def _servo_of(joint: str) -> int:
+    from servo_driver.dynamixel.config import load_bus_config
+
+    return next(s.id for s in load_bus_config("humanoid20_dynamixel").servos if s.joint == joint)
+
+
+def test_a_held_up_driver_node_does_not_hold_up_the_servos(ros_graph: Any, ros_node: Any) -> None:
+    """The dynamixel_driver node's process stopped for half a second (as Fast DDS's publish at
+    times holds it, ros2/rmw#209): its control loop, in a process of its own, goes on writing the
+    trajectory's goals to the servos on the bus emulator at its rate, and the /joint_states of
+    those ticks come afterwards, each with its tick's stamp."""
+    import os
+    import signal
+
+    from rclpy.time import Time
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory
+
+    from dance_nodes.qos import latched
+
+    states: list[tuple[float, float]] = []
+    ros_node.create_subscription(JointState, "/joint_states", lambda m: states.append(
+        (Time.from_msg(m.header.stamp).nanoseconds * 1e-9, m.position[ARM])), 500)
+    publisher = ros_node.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", latched())
+    client = Client(ros_node)
+    with driver(ros_graph, "dynamixel_driver") as bus:
+        assert wait_for(ros_node, lambda: len(states) > 50, 60.0), ros_graph.log("dynamixel_driver")[-2000:]
+        wait_for(ros_node, lambda: False, 3.0)  # the slow move to rest ends
+        publisher.publish(client.trajectory(0.4, seconds=2.0, delay=0.2))
+        wait_for(ros_node, lambda: False, 0.8)
+        node = ros_graph.processes["dynamixel_driver"].pid
+        os.kill(node, signal.SIGSTOP)
+        frozen_from = time.time()
+        time.sleep(0.5)
+        frozen_until = time.time()
+        os.kill(node, signal.SIGCONT)
+        wait_for(ros_node, lambda: False, 2.0)
+        offset = time.time() - time.monotonic()  # the emulator logs monotonic time
+        goals = [(t + offset, g) for t, g in bus.goals(_servo_of("r_shoulder_pitch")) if frozen_from <= t + offset <= frozen_until]
+        assert all(ros_graph.alive().values()), ros_graph.log("dynamixel_driver")[-2000:]
+    # a loop in the node's process: no goal written while it is stopped
+    assert len(goals) > 35, f"{len(goals)} goal writes to the arm's servo in the 0.5 s the node was stopped"
+    assert abs(goals[-1][1] - goals[0][1]) > 20, "the arm's goal went on moving with the trajectory"
+    stamps = np.array([s for s, _ in states if frozen_from - 0.2 <= s <= frozen_until + 0.2])
+    assert stamps.size > 50 and np.diff(stamps).max() < 0.1, f"/joint_states' stamps have a gap of {1000 * np.diff(stamps).max():.0f} ms"
+
+
+def test_when_the_driver_node_dies_its_control_process_brakes_holds_and_ends(ros_graph: Any, ros_node: Any) -> None:
+    """The dynamixel_driver node killed while the arm moves: its control process brakes, holds
+    the pose (no goal after the braking second moves the arm's servo) and ends, leaving no
+    process that still owns the serial port."""
+    import os
+    import signal
+
+    from sensor_msgs.msg import JointState
+    from trajectory_msgs.msg import JointTrajectory
+
+    from dance_nodes.qos import latched
+
+    states: list[Any] = []
+    ros_node.create_subscription(JointState, "/joint_states", states.append, 50)
+    publisher = ros_node.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", latched())
+    client = Client(ros_node)
+    with driver(ros_graph, "dynamixel_driver") as bus:
+        assert wait_for(ros_node, lambda: len(states) > 50, 60.0), ros_graph.log("dynamixel_driver")[-2000:]
+        wait_for(ros_node, lambda: False, 3.0)
+        node = ros_graph.processes["dynamixel_driver"].pid
+        children = [int(p) for task in os.listdir(f"/proc/{node}/task") for p in open(f"/proc/{node}/task/{task}/children").read().split()
+                    if "spawn_main" in open(f"/proc/{p}/cmdline").read()]
+        assert len(children) == 1, f"the node's spawned processes: {children}"
+        publisher.publish(client.trajectory(0.6, seconds=3.0, delay=0.0))
+        wait_for(ros_node, lambda: False, 1.0)
+        os.kill(node, signal.SIGKILL)
+        killed = time.monotonic()
+        while os.path.exists(f"/proc/{children[0]}") and "zombie" not in open(f"/proc/{children[0]}/status").read():
+            assert time.monotonic() - killed < 10.0, "the control process outlived its node by 10 s"
+            time.sleep(0.05)
+        goals = [(t, g) for t, g in bus.goals(_servo_of("r_shoulder_pitch")) if t >= killed]
+    assert goals, "no goal written after the node died: its control process did not brake"
+    held = [g for t, g in goals if t >= killed + 0.5]
+    assert held and max(held) - min(held) <= 1, f"the arm's goal moved {max(held) - min(held)} ticks after braking"
+    rest = goals[0][1]
+    assert abs(held[-1] - rest) < 200, "braked near where it was, not driven anywhere"

@@ -101,6 +101,19 @@ def to_rest(robot: RobotDescription, start: np.ndarray) -> Trajectory:
     return slow_move(robot.joints.names, start, robot.joints.rest)
 
 
+@dataclass(frozen=True)
+class LoopStatus:
+    """What a goal and a node read of the control loop after a tick."""
+
+    generation: int  # the executor's: counts submit, reset and stop
+    ended_by: str  # why the last trajectory ended before its time ("stop", "reset", "")
+    busy: bool  # a trajectory runs or waits to start
+    stopped: bool  # commanding stopped by a fatal fault
+    last_message: str  # the latest fault or error, "" if none
+    tracking_error_rms: float  # rad, of the last tick
+    tracking_error_max: float  # rad, of the last tick
+
+
 @dataclass
 class ControlLoop:
     backend: Backend
@@ -119,6 +132,11 @@ class ControlLoop:
         hardware, whose time passes by itself; on a simulator, the pacer's (each to be followed by
         ``backend.step`` of one period)."""
         return self.pacer.instants(now) if self.backend.simulated else np.array([now])
+
+    def status(self) -> LoopStatus:
+        state, tracking = self.executor.state, self.executor.tracking
+        return LoopStatus(state.generation, state.ended_by, self.executor.busy, self.stopped,
+                          self.messages[-1] if self.messages else "", tracking.last_rms, tracking.last_max)
 
     def tick(self, now: float) -> tuple[JointStates | None, list[Fault]]:
         """One control period at ``now``: the states read (None unless the goal was written: then

@@ -1,27 +1,27 @@
-"""The ROS interface shared by mujoco_sim and dynamixel_driver: one DriverInterface over any Backend.
+"""The ROS interface shared by mujoco_sim and dynamixel_driver: one DriverInterface over any
+control loop (control_server.Control), which the nodes run in a process of their own
+(control_process.py), so that nothing in the node's process (DDS, its threads, the garbage
+collector) can hold up the servos.
 
 It subscribes dance_controller/joint_trajectory (header stamp = start time), serves the
-dance_controller/execute_trajectory action (the same, with feedback and an outcome), runs the
-executor at ``control_rate`` Hz, publishes /joint_states and /diagnostics, and serves
+dance_controller/execute_trajectory action (the same, with feedback and an outcome), publishes
+/joint_states (stamped with each control tick's time) and /diagnostics, and serves
 dance_controller/set_torque (std_srvs/SetBool: torque off only after moving to the rest pose)
-and dance_controller/stop (std_srvs/Trigger: brake and hold). The per-tick rules are the core's
-(controller.ControlLoop), the action's outcome rules too (goals.Goal); a lost bus is retried
-every ``RECOVER_PERIOD`` s. The control loop runs in a thread of its own, paced by the monotonic
-clock, as ros2_control's controller manager runs its update loop: an rclpy timer in a
-multi-threaded executor is at times not called for 0.3 to 2.5 s while nothing else runs (on a
-small machine whose cores are busy in bursts), and the robot's motion stalls with it. The trajectory
-subscription runs in the node's default callback group, diagnostics and reconnection in one of
-their own, the services in another, goals in threads of their own; all take ``lock`` to touch the
-executor or the backend. A trajectory on the topic is read from its message before the lock is taken, with
-Python's garbage collector paused: a whole song's dance arrives as one message of tens of
-thousands of points, and the collections its objects set off would hold the control thread up.
+and dance_controller/stop (std_srvs/Trigger: brake and hold). A thread of its own reads the
+loop's reports and publishes them; the action's outcome rules are goals.Goal's over the reports'
+status; a lost bus is retried every ``RECOVER_PERIOD`` s. The trajectory subscription runs in
+the node's default callback group, diagnostics and reconnection in one of their own, the services
+in another, goals in threads of their own. A trajectory on the topic is read from its message
+with Python's garbage collector paused: a whole song's dance arrives as one message of tens of
+thousands of points, and the collections its objects set off would hold the node up.
 """
 
 from __future__ import annotations
 
+import queue
 import threading
 import time
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -39,12 +39,18 @@ from trajectory_msgs.msg import JointTrajectory
 from dance_description import RobotDescription
 from dance_interfaces.action import ExecuteTrajectory
 from dance_nodes.qos import latched
-from servo_driver.backend import Backend
-from servo_driver.controller import ControlLoop, collection_paused, run_every
+from servo_driver.control_server import Control, Event
+from servo_driver.controller import collection_paused
 from servo_driver.errors import BackendError, TrajectoryRejected
-from servo_driver.executor import TrajectoryExecutor
 from servo_driver.goals import Goal, Outcome
 from servo_driver.trajectory import Trajectory
+
+
+class Reports(Protocol):
+    """Where a control loop puts its reports: a queue.SimpleQueue, a multiprocessing Queue."""
+
+    def get(self, block: bool = True, timeout: float | None = None) -> Any: ...
+
 
 LATCHED = latched()
 RECOVER_PERIOD = 0.5  # s between reconnection attempts
@@ -73,18 +79,16 @@ def _rows(arrays: list[Any], width: int) -> np.ndarray:
 
 
 class DriverInterface:
-    def __init__(self, node: Node, backend: Backend, robot: RobotDescription, rate: float, publish_clock: bool = False,
-                 paced: bool = True) -> None:
-        """``paced``: the control loop ticks in a thread of its own (False: the caller calls ``tick``)."""
-        self.node, self.backend, self.robot = node, backend, robot
-        state = backend.read_states()
-        self.executor = TrajectoryExecutor(robot.joints, rate, initial=state.position)
-        self.loop = ControlLoop(backend, self.executor)
-        self.lock = threading.Lock()
+    def __init__(self, node: Node, control: Control, reports: Reports, robot: RobotDescription,
+                 publish_clock: bool = False) -> None:
+        """``reports``: where ``control`` puts its TickReport and Event records."""
+        self.node, self.control, self.reports, self.robot = node, control, reports, robot
+        self.lock = threading.Lock()  # goals and acceptances
         self.goals: list[Goal] = []
         # submitted at acceptance, in acceptance order: execute callbacks run in threads of their
         # own and may start in either order, so submitting there could let an older goal replace a newer
         self.accepted: dict[bytes, Goal | str] = {}
+        self.control_lost = False
         self.joint_pub = node.create_publisher(JointState, "/joint_states", 10)
         self.diagnostics_pub = node.create_publisher(DiagnosticArray, "/diagnostics", 10)
         # the simulator's time for nodes run with use_sim_time:=true (mujoco_sim's publish_clock)
@@ -107,14 +111,12 @@ class DriverInterface:
                                           cancel_callback=lambda _: CancelResponse.ACCEPT,
                                           callback_group=ReentrantCallbackGroup())
         self.halt = threading.Event()
-        self.control = threading.Thread(target=self._control, name=f"{node.get_name()}-control", daemon=True)
-        if paced:
-            self.control.start()
+        self.publisher = threading.Thread(target=self._publish_reports, name=f"{node.get_name()}-reports", daemon=True)
+        self.publisher.start()
 
     def destroy(self) -> None:
         self.halt.set()
-        if self.control.is_alive():
-            self.control.join(timeout=5.0)
+        self.publisher.join(timeout=5.0)
         self.action_server.destroy()
         destroyers: dict[str, Any] = {"Subscription": self.node.destroy_subscription, "Service": self.node.destroy_service,
                                       "Timer": self.node.destroy_timer}
@@ -125,45 +127,36 @@ class DriverInterface:
         if self.clock_pub is not None:
             self.node.destroy_publisher(self.clock_pub)
 
-    @property
-    def stopped(self) -> bool:
-        return self.loop.stopped
-
-    def now(self) -> float:
-        return self.node.get_clock().now().nanoseconds * 1e-9
+    @staticmethod
+    def now() -> float:
+        return time.time()  # the control loop's clock
 
     def on_trajectory(self, data: bytes) -> None:
-        """A serialized JointTrajectory, read before taking the lock (the control loop waits for the
-        lock every tick, and a whole song's points take a few hundred ms to read)."""
+        """A serialized JointTrajectory, read here (a whole song's points take a few hundred ms)
+        and handed to the control loop."""
         try:
             with collection_paused():
                 trajectory = trajectory_from_msg(deserialize_message(data, JointTrajectory))
+            goal = self.control.submit(trajectory)
         except TrajectoryRejected as error:
             self.node.get_logger().error(f"trajectory rejected, holding the pose: {error}")
             return
-        with self.lock:
-            if self.stopped:
-                self.node.get_logger().error("trajectory refused: commanding is stopped after a fault")
-                return
-            try:
-                active = self.executor.submit(trajectory, self.now())
-            except TrajectoryRejected as error:
-                self.node.get_logger().error(f"trajectory rejected, holding the pose: {error}")
-                return
-        self.node.get_logger().info(f"trajectory of {active.duration:.1f} s starts in {active.start_time - self.now():.2f} s")
+        except BackendError as error:
+            self.node.get_logger().error(f"trajectory refused: {error}")
+            return
+        self.node.get_logger().info(f"trajectory of {goal.duration:.1f} s starts in {goal.start_time - self.now():.2f} s")
 
     def accept_goal(self, handle: ServerGoalHandle) -> None:
-        # read under the lock, unlike on_trajectory: goals replace each other in the order they
-        # take it, and two goals read in parallel could take it in either order
+        # submitted under the lock: goals replace each other in the order they take it
         with self.lock:
             try:
-                if self.stopped:
-                    raise TrajectoryRejected("commanding is stopped after a fault")
-                goal = Goal.submitted(self.loop, trajectory_from_msg(handle.request.trajectory), self.now())
+                goal = self.control.submit(trajectory_from_msg(handle.request.trajectory))
                 self.goals.append(goal)
                 submission: Goal | str = goal
             except TrajectoryRejected as error:
                 submission = f"trajectory rejected, holding the pose: {error}"
+            except BackendError as error:
+                submission = f"trajectory refused: {error}"
             self.accepted[bytes(handle.goal_id.uuid)] = submission
         handle.execute()
 
@@ -177,19 +170,22 @@ class DriverInterface:
             return result
         try:
             while True:
-                with self.lock:
-                    now = self.now()
-                    if handle.is_cancel_requested:
-                        self.executor.stop()
-                        verdict: tuple[Outcome, str] | None = (Outcome.PREEMPTED, "canceled: braking and holding the pose")
-                    else:
-                        verdict = goal.outcome(self.loop, now)
-                    tracking = self.executor.tracking
+                now = self.now()
+                if handle.is_cancel_requested:
+                    self._stop_quietly()
+                    verdict: tuple[Outcome, str] | None = (Outcome.PREEMPTED, "canceled: braking and holding the pose")
+                else:
+                    try:
+                        status = self.control.status()
+                        verdict = goal.outcome(status, now)
+                    except BackendError as error:
+                        verdict = (Outcome.ABORTED, str(error))
                 if verdict is not None:
                     break
-                handle.publish_feedback(ExecuteTrajectory.Feedback(
-                    progress=goal.progress(now), time_from_start=max(0.0, now - goal.trajectory.start_time),
-                    tracking_error_rms=tracking.last_rms, tracking_error_max=tracking.last_max))
+                feedback = ExecuteTrajectory.Feedback(progress=goal.progress(now), time_from_start=max(0.0, now - goal.start_time),
+                                                      tracking_error_rms=status.tracking_error_rms,
+                                                      tracking_error_max=status.tracking_error_max)
+                handle.publish_feedback(feedback)
                 time.sleep(FEEDBACK_PERIOD)
         finally:
             with self.lock:
@@ -205,82 +201,81 @@ class DriverInterface:
         return result
 
     def on_torque(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
-        with self.lock:
-            return self._torque(request, response)
-
-    def _torque(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
         try:
-            if request.data:
-                self.executor.reset(self.backend.read_states().position)
-                self.backend.set_torque(True)
-                response.message = "torque on"
-            else:
-                self.loop.torque_off_at_rest(self.robot, self.now())
-                response.message = "moving to the rest pose; torque goes off there"
+            response.message = self.control.set_torque(bool(request.data))
             response.success = True
         except BackendError as error:
             response.success, response.message = False, str(error)
         return response
 
     def on_stop(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
-        with self.lock:
-            self.executor.stop()
-        response.success, response.message = True, "braking and holding the current pose"
+        try:
+            self.control.stop()
+            response.success, response.message = True, "braking and holding the current pose"
+        except BackendError as error:
+            response.success, response.message = False, str(error)
         return response
 
-    def _control(self) -> None:
-        run_every(self.executor.dt, self.tick, self.halt, lambda error: self.node.get_logger().error(
-            f"control tick failed: {type(error).__name__}: {error}", throttle_duration_sec=1.0))
+    def _stop_quietly(self) -> None:
+        try:
+            self.control.stop()
+        except BackendError as error:
+            self.node.get_logger().error(f"stop failed: {error}")
 
-    def tick(self) -> None:
-        instants = self.loop.periods_due(self.now())
-        if len(instants) >= LATE_PERIODS:
-            self.node.get_logger().warning(f"control tick late: {len(instants)} periods of physics made up",
-                                           throttle_duration_sec=1.0)
-        state, faults = None, []
-        with self.lock:
-            for instant in instants:
-                read, new_faults = self.loop.tick(float(instant))
-                faults += new_faults
+    def _publish_reports(self) -> None:
+        """Publish each report of the control loop, in order; a report that waited (the node's
+        process was held up) keeps its tick's stamp."""
+        names = list(self.robot.joints.names)
+        logger = self.node.get_logger()
+        while not self.halt.is_set():
+            try:
+                report = self.reports.get(timeout=0.2)
+            except queue.Empty:
+                if not self.control.alive and not self.control_lost:
+                    self.control_lost = True
+                    logger.error("the control loop's process has ended: the servos hold their last goal; restart the driver")
+                continue
+            except (EOFError, OSError):
+                self.halt.wait(0.2)
+                continue
+            if isinstance(report, Event):
+                if report.level == "info":  # one call a severity: rclpy's logger holds a call site to one
+                    logger.info(report.message)
+                elif report.level == "warning":
+                    logger.warning(report.message)
+                else:
+                    logger.error(report.message)
+                continue
+            with self.lock:
                 for goal in self.goals:
-                    goal.observe(self.loop)
-                if read is None:
-                    break
-                state = read
-                self.backend.step(self.executor.dt)  # a simulator's physics; nothing on hardware
-        for fault in faults:
-            self.node.get_logger().error(fault.message)
-        if state is None:
-            return
-        if self.clock_pub is not None:
-            self.clock_pub.publish(Clock(clock=Time(seconds=self.backend.now()).to_msg()))
-        msg = JointState(name=list(self.robot.joints.names), position=state.position.tolist(),
-                         velocity=state.velocity.tolist(), effort=state.effort.tolist())
-        msg.header.stamp = self.node.get_clock().now().to_msg()
-        self.joint_pub.publish(msg)
+                    goal.observe(report.status)
+            if self.clock_pub is not None:
+                self.clock_pub.publish(Clock(clock=Time(seconds=report.backend_time).to_msg()))
+            msg = JointState(name=names, position=report.position.tolist(), velocity=report.velocity.tolist(),
+                             effort=report.effort.tolist())
+            msg.header.stamp = Time(seconds=report.stamp).to_msg()
+            self.joint_pub.publish(msg)
 
     def try_recover(self) -> None:
-        with self.lock:
-            recovered = self.loop.try_recover()
-        if recovered:
-            self.node.get_logger().warning("the bus is back: holding the current pose")
-
-    def _robot_level(self) -> bytes:
-        """ERROR while a fault stops commanding; WARN once faults were seen; else OK."""
-        if self.stopped:
-            return DiagnosticStatus.ERROR
-        return DiagnosticStatus.WARN if self.loop.messages else DiagnosticStatus.OK
+        try:
+            self.control.try_recover()
+        except BackendError:
+            pass  # an inactive loop or a lost process: /diagnostics says which
 
     def publish_diagnostics(self) -> None:
-        with self.lock:
-            array = self._diagnostics()
-        self.diagnostics_pub.publish(array)
+        self.diagnostics_pub.publish(self._diagnostics())
 
     def _diagnostics(self) -> DiagnosticArray:
         array = DiagnosticArray()
         array.header.stamp = self.node.get_clock().now().to_msg()
         name = self.node.get_name()
-        for servo in self.backend.health():
+        try:
+            snapshot = self.control.diagnostics()
+        except BackendError as error:
+            array.status.append(DiagnosticStatus(level=DiagnosticStatus.ERROR, name=f"{name}: robot", message=str(error),
+                                                 values=[KeyValue(key="commanding", value="stopped")]))
+            return array
+        for servo in snapshot.health:
             level = DiagnosticStatus.ERROR if servo.error_bits else DiagnosticStatus.OK
             array.status.append(DiagnosticStatus(
                 level=level, name=f"{name}: {servo.joint}", hardware_id=servo.joint,
@@ -289,16 +284,16 @@ class DriverInterface:
                         KeyValue(key="voltage", value=f"{servo.voltage:.1f}"),
                         KeyValue(key="error_bits", value=str(servo.error_bits)),
                         KeyValue(key="communication_errors", value=str(servo.communication_errors))]))
-        tracking = self.executor.tracking
+        status = snapshot.status
+        # ERROR while a fault stops commanding; WARN once faults were seen; else OK
+        level = DiagnosticStatus.ERROR if status.stopped else DiagnosticStatus.WARN if snapshot.recent_messages else DiagnosticStatus.OK
         array.status.append(DiagnosticStatus(
-            level=self._robot_level(), name=f"{name}: robot",
-            message="; ".join(self.loop.messages[-3:]) or "ok",
-            values=[KeyValue(key="tracking_error_rms", value=f"{tracking.last_rms:.4f}"),
-                    KeyValue(key="safety_interventions", value=str(self.executor.safety.stats.interventions)),
-                    KeyValue(key="control_stalls", value=str(self.executor.state.watchdog_trips)),
-                    KeyValue(key="commanding", value="stopped" if self.stopped else "on")]))
+            level=level, name=f"{name}: robot", message="; ".join(snapshot.recent_messages) or "ok",
+            values=[KeyValue(key="tracking_error_rms", value=f"{status.tracking_error_rms:.4f}"),
+                    KeyValue(key="safety_interventions", value=str(snapshot.safety_interventions)),
+                    KeyValue(key="control_stalls", value=str(snapshot.control_stalls)),
+                    KeyValue(key="commanding", value="stopped" if status.stopped else "on")]))
         return array
 
 
-LATE_PERIODS = 5  # a simulator's tick that makes up this many periods is logged (fewer: a timer's jitter)
 THREADS = 8  # a driver node's executor threads: goals hold a thread each while they run; the timers need theirs

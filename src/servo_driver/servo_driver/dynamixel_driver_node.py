@@ -1,15 +1,16 @@
 """Node dynamixel_driver, a lifecycle node with mujoco_sim's ROS interface.
 
-configure: open the port, ping every servo, set them up (a bad port or a missing servo fails
-the transition with the reason and leaves nothing running); activate: torque on where the
-robot stands, then a slow move to the rest pose; deactivate: a slow move back to rest, then
-torque off; cleanup: close the port. With ``autostart`` (default) it configures and activates
+configure: start the control loop's process (control_process.py), which opens the port, pings
+every servo and sets them up (a bad port or a missing servo fails the transition with the reason
+and leaves nothing running); activate: torque on where the robot stands, then a slow move to the
+rest pose; deactivate: a slow move back to rest, then torque off; cleanup: close the port and
+end the process. With ``autostart`` (default) it configures and activates
 itself, so a plain launch needs no lifecycle manager.
 """
 
 from __future__ import annotations
 
-import time
+import functools
 
 from rclpy.lifecycle import Node as LifecycleNode
 from rclpy.lifecycle import State, TransitionCallbackReturn
@@ -18,9 +19,8 @@ from dance_description import load_robot
 from dance_nodes.parameters import DYNAMIXEL_DRIVER
 from dance_nodes.schema import ParameterError, declare
 from dance_nodes.spin import run
-from servo_driver.controller import rest_and_torque_off, to_rest
+from servo_driver.control_process import ControlProcess, dynamixel_backend
 from servo_driver.driver_node import THREADS, DriverInterface
-from servo_driver.dynamixel.backend import DynamixelBackend
 from servo_driver.dynamixel.config import load_bus_config
 from servo_driver.errors import BackendError
 
@@ -35,7 +35,7 @@ class DynamixelDriverNode(LifecycleNode):
             declare(self, DYNAMIXEL_DRIVER)
         except ParameterError as error:
             raise SystemExit(str(error)) from None
-        self.backend: DynamixelBackend | None = None
+        self.control: ControlProcess | None = None
         self.interface: DriverInterface | None = None
         self.start_attempts = 0
         if self.get_parameter("autostart").value:
@@ -55,49 +55,42 @@ class DynamixelDriverNode(LifecycleNode):
 
     def on_configure(self, state: State) -> TransitionCallbackReturn:
         try:
-            robot = load_robot(self.get_parameter("robot").value)
+            name = self.get_parameter("robot").value
+            self.robot = load_robot(name)
             bus = load_bus_config(self.get_parameter("config").value, port=self.get_parameter("port").value or None,
                                   baudrate=int(self.get_parameter("baudrate").value) or None)
-            backend = DynamixelBackend(robot, bus)
-            backend.connect()
-            backend.configure()
+            self.control = ControlProcess.start(functools.partial(dynamixel_backend, name, bus), name,
+                                                float(self.get_parameter("control_rate").value))
         except (BackendError, ValueError) as error:
             self.get_logger().error(f"configure failed: {error}")
             return TransitionCallbackReturn.FAILURE
-        for warning in backend.warnings:
+        for warning in self.control.warnings:
             self.get_logger().warning(warning)
-        self.robot, self.backend = robot, backend
         self.get_logger().info(f"{len(bus.servos)} servos answer on {bus.port} at {bus.baudrate} baud")
         return TransitionCallbackReturn.SUCCESS
 
     def on_activate(self, state: State) -> TransitionCallbackReturn:
-        assert self.backend is not None
+        assert self.control is not None
         try:
-            self.backend.set_torque(True)
+            self.control.activate(rest=True)
         except BackendError as error:
             self.get_logger().error(f"activate failed: {error}")
             return TransitionCallbackReturn.FAILURE
-        self.interface = DriverInterface(self, self.backend, self.robot, float(self.get_parameter("control_rate").value))
-        self.interface.executor.submit(to_rest(self.robot, self.interface.executor.command), self.interface.now())
+        self.interface = DriverInterface(self, self.control, self.control.reports, self.robot)
         return super().on_activate(state)
 
     def _rest_then_torque_off(self) -> None:
-        """Torque goes off only from the rest pose: move there first, slowly."""
-        interface, backend = self.interface, self.backend
-        if interface is None or backend is None:
+        """Torque goes off only from the rest pose: the loop moves there first, slowly."""
+        if self.interface is None or self.control is None:
             return
-        with interface.lock:  # the control loop must not command meanwhile
-            if interface.stopped:
-                try:
-                    backend.set_torque(False)
-                except BackendError as error:
-                    self.get_logger().error(f"torque off failed: {error}")
-                return
-            for fault in rest_and_torque_off(interface.loop, self.robot, interface.now, time.sleep):
-                self.get_logger().error(f"moving to rest: {fault.message}")
+        try:
+            for message in self.control.deactivate(rest=True):
+                self.get_logger().error(f"moving to rest: {message}")
+        except BackendError as error:
+            self.get_logger().error(f"moving to rest: {error}")
 
     def _drop_interface(self) -> None:
-        if self.interface is not None:  # its control loop stops before the publishers it uses go
+        if self.interface is not None:  # its publishing stops before the publishers it uses go
             self.interface.destroy()
             self.interface = None
 
@@ -106,22 +99,24 @@ class DynamixelDriverNode(LifecycleNode):
         self._drop_interface()
         return super().on_deactivate(state)
 
+    def _close(self) -> None:
+        if self.control is not None:
+            self.control.close()
+            self.control = None
+
     def on_cleanup(self, state: State) -> TransitionCallbackReturn:
-        if self.backend is not None:
-            self.backend.close()
-            self.backend = None
+        self._close()
         return TransitionCallbackReturn.SUCCESS
 
     def on_shutdown(self, state: State) -> TransitionCallbackReturn:
-        if self.interface is not None:
-            self._rest_then_torque_off()
-            self._drop_interface()
-        if self.backend is not None:
-            self.backend.close()
+        self._rest_then_torque_off()
+        self._drop_interface()
+        self._close()
         return TransitionCallbackReturn.SUCCESS
 
     def destroy_node(self) -> None:
         self._drop_interface()
+        self._close()
         super().destroy_node()
 
 

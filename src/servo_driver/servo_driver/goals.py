@@ -3,7 +3,8 @@
 A goal succeeds when its trajectory ran to its end; it is preempted when a newer trajectory
 (from the topic or another goal) replaced it, or when it was canceled; it is aborted when a
 fault stopped commanding or the stop service braked it. Its tracking error is the largest
-seen over its own execution.
+seen over its own execution. A goal reads the loop through its ``LoopStatus``, which may come
+from another process a tick late: a status older than the goal's submission says nothing of it.
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import IntEnum
 
-from servo_driver.controller import ControlLoop
+from servo_driver.controller import ControlLoop, LoopStatus
 from servo_driver.trajectory import Trajectory
 
 
@@ -24,37 +25,41 @@ class Outcome(IntEnum):  # the values of ExecuteTrajectory.Result
 
 @dataclass
 class Goal:
-    trajectory: Trajectory  # as the executor runs it (absolute start time)
-    generation: int
+    start_time: float  # s on the executor's clock
+    end_time: float
+    generation: int  # the executor's generation its submission made
     tracking_error_max: float = 0.0
 
     @classmethod
     def submitted(cls, loop: ControlLoop, trajectory: Trajectory, now: float) -> Goal:
         """Submit ``trajectory`` (raises TrajectoryRejected) and follow it."""
         active = loop.executor.submit(trajectory, now)
-        return cls(active, loop.executor.state.generation)
+        return cls(active.start_time, active.end_time, loop.executor.state.generation)
+
+    @property
+    def duration(self) -> float:
+        return self.end_time - self.start_time
 
     def progress(self, now: float) -> float:
-        t = self.trajectory
-        return min(1.0, max(0.0, (now - t.start_time) / max(t.duration, 1e-9)))
+        return min(1.0, max(0.0, (now - self.start_time) / max(self.duration, 1e-9)))
 
-    def observe(self, loop: ControlLoop) -> None:
-        """Call each control tick while the goal runs."""
-        if loop.executor.state.generation == self.generation:
-            self.tracking_error_max = max(self.tracking_error_max, loop.executor.tracking.last_max)
+    def observe(self, status: LoopStatus) -> None:
+        """Call with each control tick's status while the goal runs."""
+        if status.generation == self.generation:
+            self.tracking_error_max = max(self.tracking_error_max, status.tracking_error_max)
 
-    def outcome(self, loop: ControlLoop, now: float) -> tuple[Outcome, str] | None:
+    def outcome(self, status: LoopStatus, now: float) -> tuple[Outcome, str] | None:
         """The outcome once there is one, with its message; None while the goal runs."""
-        executor = loop.executor
-        if loop.stopped:
-            reason = loop.messages[-1] if loop.messages else "a fault"
-            return Outcome.ABORTED, f"commanding stopped: {reason}"
-        if executor.state.generation != self.generation:
-            if executor.state.ended_by == "stop":
+        if status.generation < self.generation:
+            return None  # read before the goal was submitted
+        if status.stopped:
+            return Outcome.ABORTED, f"commanding stopped: {status.last_message or 'a fault'}"
+        if status.generation != self.generation:
+            if status.ended_by == "stop":
                 return Outcome.ABORTED, "stopped by dance_controller/stop: holding the pose"
-            if executor.state.ended_by == "reset":
+            if status.ended_by == "reset":
                 return Outcome.ABORTED, "the driver reset its command (torque on or a reconnection)"
             return Outcome.PREEMPTED, "replaced by a newer trajectory"
-        if not executor.busy and now >= self.trajectory.end_time:
+        if not status.busy and now >= self.end_time:
             return Outcome.SUCCEEDED, f"done; tracking error at most {self.tracking_error_max:.3f} rad"
         return None

@@ -1,6 +1,9 @@
-"""Node mujoco_sim: the MuJoCo twin with the same ROS interface as dynamixel_driver."""
+"""Node mujoco_sim: the MuJoCo twin with the same ROS interface as dynamixel_driver; its physics
+and control loop run in a process of their own (control_process.py)."""
 
 from __future__ import annotations
+
+import functools
 
 from rclpy.node import Node
 
@@ -8,9 +11,9 @@ from dance_description import load_robot
 from dance_nodes.parameters import MUJOCO_SIM
 from dance_nodes.schema import ParameterError, declare
 from dance_nodes.spin import run
+from servo_driver.control_process import ControlProcess, mujoco_backend
 from servo_driver.driver_node import THREADS, DriverInterface
 from servo_driver.errors import BackendError
-from servo_driver.mujoco_backend import MujocoBackend
 
 
 class MujocoSimNode(Node):
@@ -20,19 +23,20 @@ class MujocoSimNode(Node):
             params = declare(self, MUJOCO_SIM)
         except ParameterError as error:
             raise SystemExit(str(error)) from None
-        robot = load_robot(str(params["robot"]))
-        # the control loop paces itself, so physics steps as fast as it can inside each tick
-        backend = MujocoBackend(robot=robot, realtime=False, viewer=bool(params["viewer"]))
+        robot = str(params["robot"])
         try:
-            backend.connect()
-        except BackendError as error:
+            description = load_robot(robot)
+            self.control = ControlProcess.start(functools.partial(mujoco_backend, robot, bool(params["viewer"])),
+                                                robot, float(params["control_rate"]))
+            self.control.activate()
+        except (BackendError, ValueError) as error:
             raise SystemExit(f"mujoco_sim: {error}") from None
-        backend.set_torque(True)
-        self.interface = DriverInterface(self, backend, robot, float(params["control_rate"]),
+        self.interface = DriverInterface(self, self.control, self.control.reports, description,
                                          publish_clock=bool(params["publish_clock"]))
 
     def destroy_node(self) -> None:
-        self.interface.destroy()  # its control loop stops before the publishers it uses go
+        self.interface.destroy()  # its publishing stops before the publishers it uses go
+        self.control.close()
         super().destroy_node()
 
 

@@ -59,9 +59,9 @@ def run(loop: ControlLoop, goal: Goal, until: float, t: float = 0.0) -> tuple[tu
     verdict = None
     while t < until and verdict is None:
         loop.tick(t)
-        goal.observe(loop)
+        goal.observe(loop.status())
         t += loop.executor.dt
-        verdict = goal.outcome(loop, t)
+        verdict = goal.outcome(loop.status(), t)
     return verdict, t
 
 
@@ -82,11 +82,11 @@ def test_a_newer_trajectory_preempts_and_stop_or_a_fault_aborts() -> None:
     first = Goal.submitted(loop, wave(), 0.0)
     run(loop, first, 0.2)
     loop.executor.submit(wave(2.0), 0.2)
-    assert first.outcome(loop, 0.3) == (Outcome.PREEMPTED, "replaced by a newer trajectory")
+    assert first.outcome(loop.status(), 0.3) == (Outcome.PREEMPTED, "replaced by a newer trajectory")
 
     second = Goal.submitted(loop, wave(), 0.3)
     loop.executor.stop()
-    verdict = second.outcome(loop, 0.4)
+    verdict = second.outcome(loop.status(), 0.4)
     assert verdict is not None and verdict[0] == Outcome.ABORTED and "dance_controller/stop" in verdict[1]
 
     backend = StandIn()

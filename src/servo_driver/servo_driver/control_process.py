@@ -1,0 +1,185 @@
+"""A ControlServer in a process of its own, and the node's handle on it (ROS-free).
+
+``ControlProcess.start(make_backend, robot, rate)`` spawns a fresh Python (no DDS, no rclpy in
+it) that calls ``make_backend()`` (a picklable callable: ``mujoco_backend`` or
+``dynamixel_backend`` here, bound with functools.partial), serves the handle's requests over a
+pipe and puts every TickReport and Event on ``reports``, a queue whose writes never wait for the
+reader, so a node that stalls cannot stall the loop: its reports wait in the queue. The handle
+has ControlServer's requests; each raises what the server raised (BackendError,
+TrajectoryRejected), and BackendError once the process is gone.
+
+When the node's process dies, its end of the pipe closes: the server brakes, holds the pose a
+second and lets go of the backend (the servos keep their torque and the pose). Ctrl-C reaches
+the whole process group; the server ignores it, so that the node's shutdown can still move the
+robot to rest through it.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import multiprocessing.queues
+import signal
+import threading
+from collections.abc import Callable
+from multiprocessing.connection import Connection
+from typing import Any
+
+from servo_driver.backend import Backend
+from servo_driver.control_server import DiagnosticsSnapshot
+from servo_driver.controller import LoopStatus
+from servo_driver.errors import BackendError, TrajectoryRejected
+from servo_driver.goals import Goal
+from servo_driver.trajectory import Trajectory
+
+START_TIMEOUT = 60.0  # s for the process to import, connect and configure its backend
+REQUESTS = ("activate", "deactivate", "submit", "stop", "set_torque", "try_recover", "status", "diagnostics")
+
+
+def mujoco_backend(robot: str, viewer: bool = False) -> Backend:
+    """The MuJoCo twin of ``robot``, loaded, torque on; physics runs as fast as it can inside each
+    tick (the control loop paces itself)."""
+    from dance_description import load_robot
+    from servo_driver.mujoco_backend import MujocoBackend
+
+    backend = MujocoBackend(robot=load_robot(robot), realtime=False, viewer=viewer)
+    backend.connect()
+    backend.set_torque(True)
+    return backend
+
+
+def dynamixel_backend(robot: str, bus: Any) -> Backend:
+    """The servos of ``bus`` (a BusConfig) for ``robot``'s joints, connected and configured."""
+    from dance_description import load_robot
+    from servo_driver.dynamixel.backend import DynamixelBackend
+
+    backend = DynamixelBackend(load_robot(robot), bus)
+    backend.connect()
+    backend.configure()
+    return backend
+
+
+def _serve(make_backend: Callable[[], Backend], robot: str, rate: float, commands: Connection,
+           reports: multiprocessing.queues.Queue) -> None:
+    import gc
+
+    from dance_description import load_robot
+    from servo_driver.control_server import ControlServer
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    reports.cancel_join_thread()  # ending must not wait for a reader that has gone
+    try:
+        backend = make_backend()
+        server = ControlServer(backend, load_robot(robot), rate, reports.put)
+    except (BackendError, ValueError) as error:
+        commands.send(("failed", str(error)))
+        return
+    commands.send(("ready", list(getattr(backend, "warnings", []))))
+    gc.collect()
+    gc.freeze()  # what start-up made stays out of the collections the loop waits out
+    while True:
+        try:
+            name, args = commands.recv()
+        except (EOFError, OSError):
+            server.orphaned()
+            return
+        if name == "close":
+            server.close()
+            commands.send(("ok", None))
+            return
+        try:
+            if name not in REQUESTS:
+                raise BackendError(f"control process: no request {name!r} (expected one of {', '.join(REQUESTS)})")
+            commands.send(("ok", getattr(server, name)(*args)))
+        except (BackendError, TrajectoryRejected) as error:
+            commands.send(("raised", error))
+        except Exception as error:  # noqa: BLE001 - the node hears of it; the loop goes on
+            commands.send(("raised", BackendError(f"control process: {name} failed: {type(error).__name__}: {error}")))
+
+
+class ControlProcess:
+    """The node's handle on a ControlServer in its own process."""
+
+    def __init__(self, process: multiprocessing.process.BaseProcess, commands: Connection,
+                 reports: multiprocessing.queues.Queue, warnings: list[str]) -> None:
+        self.process, self.commands, self.reports, self.warnings = process, commands, reports, warnings
+        self.lock = threading.Lock()  # one request at a time: replies come in order
+
+    @classmethod
+    def start(cls, make_backend: Callable[[], Backend], robot: str, rate: float) -> ControlProcess:
+        """Spawn the process and wait for its backend. Raises BackendError with the backend's reason."""
+        context = multiprocessing.get_context("spawn")  # a fork would copy the DDS threads' locks
+        ours, theirs = context.Pipe()
+        reports = context.Queue()
+        process = context.Process(target=_serve, args=(make_backend, robot, rate, theirs, reports),
+                                  name="control", daemon=True)
+        process.start()
+        theirs.close()
+        if not ours.poll(START_TIMEOUT):
+            process.kill()
+            raise BackendError(f"the control process did not start in {START_TIMEOUT:.0f} s")
+        try:
+            kind, payload = ours.recv()
+        except EOFError:
+            process.join(5.0)
+            raise BackendError(f"the control process ended on start (exit code {process.exitcode})") from None
+        if kind == "failed":
+            process.join(5.0)
+            raise BackendError(payload)
+        return cls(process, ours, reports, payload)
+
+    @property
+    def alive(self) -> bool:
+        return self.process.is_alive()
+
+    def _request(self, name: str, *args: object) -> Any:
+        with self.lock:
+            try:
+                self.commands.send((name, args))
+                kind, payload = self.commands.recv()
+            except (EOFError, OSError):
+                raise BackendError(f"the control process has ended (exit code {self.process.exitcode})") from None
+        if kind == "raised":
+            raise payload
+        return payload
+
+    def activate(self, rest: bool = False) -> None:
+        self._request("activate", rest)
+
+    def deactivate(self, rest: bool = True) -> list[str]:
+        return list(self._request("deactivate", rest))
+
+    def submit(self, trajectory: Trajectory) -> Goal:
+        goal: Goal = self._request("submit", trajectory)
+        return goal
+
+    def stop(self) -> None:
+        self._request("stop")
+
+    def set_torque(self, enabled: bool) -> str:
+        return str(self._request("set_torque", enabled))
+
+    def try_recover(self) -> bool:
+        return bool(self._request("try_recover"))
+
+    def status(self) -> LoopStatus:
+        status: LoopStatus = self._request("status")
+        return status
+
+    def diagnostics(self) -> DiagnosticsSnapshot:
+        snapshot: DiagnosticsSnapshot = self._request("diagnostics")
+        return snapshot
+
+    def close(self) -> None:
+        """Stop the loop where it is, let go of the backend, end the process."""
+        if self.alive:
+            try:
+                self._request("close")
+            except BackendError:
+                pass
+        self.process.join(5.0)
+        if self.process.is_alive():
+            self.process.kill()
+            self.process.join(5.0)
+        self.commands.close()
+        self.reports.close()
+        self.reports.join_thread()
