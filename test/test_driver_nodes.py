@@ -462,3 +462,38 @@ def test_when_the_driver_node_dies_its_control_process_brakes_holds_and_ends(ros
     assert held and max(held) - min(held) <= 1, f"the arm's goal moved {max(held) - min(held)} ticks after braking"
     rest = goals[0][1]
     assert abs(held[-1] - rest) < 200, "braked near where it was, not driven anywhere"
+
+
+def test_when_the_control_process_dies_the_node_reports_it_and_stays_up(ros_graph: Any, ros_node: Any) -> None:
+    """mujoco_sim's control process killed (a crash in the physics, say): the node logs it once,
+    /diagnostics says so at ERROR, a trajectory is refused with the reason and the action's goal
+    rejected, and the node process itself stays up for whoever restarts it."""
+    import os
+    import signal
+
+    from diagnostic_msgs.msg import DiagnosticStatus
+    from trajectory_msgs.msg import JointTrajectory
+
+    from dance_interfaces.action import ExecuteTrajectory
+    from dance_nodes.qos import latched
+
+    client = Client(ros_node)
+    publisher = ros_node.create_publisher(JointTrajectory, "/dance_controller/joint_trajectory", latched())
+    with driver(ros_graph, "mujoco_sim"):
+        assert wait_for(ros_node, lambda: len(client.states) > 10, 60.0), ros_graph.log("mujoco_sim")[-2000:]
+        node = ros_graph.processes["mujoco_sim"].pid
+        control = [int(p) for task in os.listdir(f"/proc/{node}/task") for p in open(f"/proc/{node}/task/{task}/children").read().split()
+                   if "spawn_main" in open(f"/proc/{p}/cmdline").read()]
+        assert len(control) == 1, f"the node's spawned processes: {control}"
+        os.kill(control[0], signal.SIGKILL)
+        log = lambda: ros_graph.log("mujoco_sim")  # noqa: E731
+        assert wait_for(ros_node, lambda: "the control loop's process has ended" in log(), 10.0), log()[-2000:]
+        assert wait_for(ros_node, lambda: any(s.level == DiagnosticStatus.ERROR and "control process has ended" in s.message
+                                              for s in client.robot_status()), 5.0), [s.message for s in client.robot_status()[-3:]]
+        publisher.publish(client.trajectory(0.2))
+        assert wait_for(ros_node, lambda: "trajectory refused: the control process has ended" in log(), 10.0), log()[-2000:]
+        assert client.action.wait_for_server(timeout_sec=10.0)
+        result = client.result(client.send(client.trajectory(0.2)))
+        assert result.outcome == ExecuteTrajectory.Result.REJECTED and "control process has ended" in result.message, result.message
+        assert log().count("the control loop's process has ended") == 1, "reported once"
+        assert ros_graph.alive()["mujoco_sim"], "the node stays up"

@@ -150,6 +150,15 @@ def test_a_fast_swing_and_a_hymn_get_their_beats(song: str, tmp_path: Path) -> N
     assert len(analysis.segments) >= 2 and result["amlt"] >= 0.9, result  # type: ignore[attr-defined]
 
 
+def test_a_bar_line_the_network_is_surer_of_than_the_beat_counts_as_a_beat() -> None:
+    """A network that hears a bar line at a frame (its bar-line output above its beat output there)
+    has heard a beat: the decoders and the live filter observe the larger of the two."""
+    from music_analyzer.beats import beat_evidence
+
+    probabilities = np.array([[0.1, 0.9, 0.2, 0.0], [0.8, 0.1, 0.0, 0.3]])
+    np.testing.assert_array_equal(beat_evidence(probabilities), [0.8, 0.9, 0.2, 0.3])
+
+
 def test_activations_read_the_beat_network_they_are_given() -> None:
     from music_analyzer.beat_features import beat_features
     from music_analyzer.beat_network import Ensemble, model_paths
