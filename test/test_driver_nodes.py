@@ -5,6 +5,7 @@ torque and stop services, and /diagnostics during faults."""
 from __future__ import annotations
 
 import contextlib
+import os
 import queue
 import threading
 import time
@@ -497,3 +498,52 @@ def test_when_the_control_process_dies_the_node_reports_it_and_stays_up(ros_grap
         assert result.outcome == ExecuteTrajectory.Result.REJECTED and "control process has ended" in result.message, result.message
         assert log().count("the control loop's process has ended") == 1, "reported once"
         assert ros_graph.alive()["mujoco_sim"], "the node stays up"
+
+
+def test_the_hardware_drivers_lifecycle_goes_to_rest_before_torque_off_and_comes_back(ros_graph: Any, ros_node: Any) -> None:
+    """dynamixel_driver through its lifecycle services, as a lifecycle manager drives it: deactivate
+    moves the raised arm slowly back to rest and only then switches torque off, /joint_states
+    stop; cleanup lets go of the port and ends the control process; configure and activate bring
+    torque and /joint_states back, holding the pose."""
+    from lifecycle_msgs.msg import Transition
+    from lifecycle_msgs.srv import ChangeState
+
+    change = ros_node.create_client(ChangeState, "/dynamixel_driver/change_state")
+    client = Client(ros_node)
+    arm = _servo_of("r_shoulder_pitch")
+
+    def transition(kind: int) -> None:
+        assert change.wait_for_service(timeout_sec=30.0)
+        response = client.wait(change.call_async(ChangeState.Request(transition=Transition(id=kind))), 60.0)
+        assert response.success, f"transition {kind} failed: {ros_graph.log('dynamixel_driver')[-1500:]}"
+
+    with driver(ros_graph, "dynamixel_driver") as bus:
+        assert client.action.wait_for_server(timeout_sec=60.0), ros_graph.log("dynamixel_driver")[-2000:]
+        result = client.result(client.send(client.trajectory(0.5, seconds=1.0, delay=0.0)))
+        assert result.outcome == 0, result.message
+        asked = time.monotonic()
+        transition(Transition.TRANSITION_DEACTIVATE)
+        assert bus.register(arm, "torque_enable") == 0, "torque off after deactivate"
+        after = [(t, g) for t, g in bus.goals(arm) if t >= asked]
+        ticks = np.array([g for _, g in after])
+        assert after and after[-1][0] - after[0][0] >= 1.0, "a slow move of a second or more, not a drop"
+        rest_tick = ticks[-1]
+        assert abs(ticks[0] - rest_tick) > 100 and np.all(np.abs(np.diff(ticks)) < 40), "from the raised arm to rest, in small steps"
+        count = len(client.states)
+        time.sleep(0.5)
+        wait_for(ros_node, lambda: False, 0.5)
+        assert len(client.states) - count < 5, "no /joint_states while inactive"
+
+        transition(Transition.TRANSITION_CLEANUP)
+        node = ros_graph.processes["dynamixel_driver"].pid
+        spawned = [p for task in os.listdir(f"/proc/{node}/task") for p in open(f"/proc/{node}/task/{task}/children").read().split()
+                   if os.path.exists(f"/proc/{p}/cmdline") and "spawn_main" in open(f"/proc/{p}/cmdline").read()]
+        assert not spawned, f"the control process outlived cleanup: {spawned}"
+
+        transition(Transition.TRANSITION_CONFIGURE)
+        transition(Transition.TRANSITION_ACTIVATE)
+        assert bus.register(arm, "torque_enable") == 1, "torque on after activate"
+        count = len(client.states)
+        assert wait_for(ros_node, lambda: len(client.states) > count + 20, 10.0), "/joint_states back"
+        result = client.result(client.send(client.trajectory(0.2, seconds=1.0, delay=0.0)))
+        assert result.outcome == 0, result.message
