@@ -34,7 +34,7 @@ GRAPH = (
     NodeSpec("music_analyzer", "music_analyzer", "music_analyzer", "music_analyzer.yaml", live=False,
              arguments={"audio_file": "music", "n_clusters": "n_clusters"}),
     NodeSpec("music_analyzer", "music_player", "music_player", "music_player.yaml", live=False,
-             arguments={"latency_offset": "latency_offset"}),
+             arguments={"latency_offset": "latency_offset", "audio_output": "audio_output"}),
     NodeSpec("music_analyzer", "music_listener", "music_listener", "music_listener.yaml", live=True,
              arguments={"input": "input"}),
     NodeSpec("motion_library", "motion_library", "motion_library", "motion_library.yaml", arguments={"robot": "robot"}),
@@ -58,6 +58,8 @@ LAUNCH_ARGUMENTS = {
     "solver": ("", "planner solver: auto, exact, exhaustive or genetic (empty: dance_planner.yaml's)"),
     "latency_offset": ("", "s the audio output lags behind the servos; live:=true: s added to every predicted beat "
                        "(empty: music_player.yaml's, written by dance calibrate)"),
+    "audio_output": ("", "the sound device that plays the song: null (none), default, or a device's name or index "
+                     "(empty: music_player.yaml's)"),
     "execution": ("", "how the plan reaches the driver: topic (latched) or action (ExecuteTrajectory) (empty: the planner's)"),
     "live": ("false", "true: dance to music as it is heard (music_listener, online_planner) instead of a file"),
     "input": ("", "live:=true: sound device name or number, 'default', or an audio file played in real time "

@@ -24,7 +24,8 @@ MUSIC_ANALYZER = Schema("music_analyzer", (
 MUSIC_PLAYER = Schema("music_player", (
     Parameter("latency_offset", 0.0, "s the audio output lags behind the servos; the song starts this much earlier "
               "(dance calibrate writes it)", range=(-1.0, 1.0)),
-    Parameter("audio_output", "null", "null: keep time without sound", choices=("null",)),
+    Parameter("audio_output", "null", "null: keep time without sound; else the sound device that plays the song (a unique "
+              "part of its name, or its index; default: the system's)", read_only=True),
 ))
 
 MOTION_LIBRARY = Schema("motion_library", (

@@ -1,8 +1,11 @@
-"""Node music_player: plays the song so its first sample sounds at the plan's start stamp, and
-publishes /music/beat at each beat. With audio_output "null" (the default, and the fallback
-where no sound device exists) it keeps time without sound."""
+"""Node music_player: plays the song so its first sample sounds at the plan's start stamp (less
+``latency_offset``), and publishes /music/beat at each beat. ``audio_output`` names the sound
+device (playback.DevicePlayback); with "null" (the default), or where the device cannot be
+opened (the reason is logged), it keeps time without sound."""
 
 from __future__ import annotations
+
+import threading
 
 from builtin_interfaces.msg import Time
 from rclpy.node import Node
@@ -14,6 +17,8 @@ from dance_nodes.parameters import MUSIC_PLAYER
 from dance_nodes.qos import latched
 from dance_nodes.schema import ParameterError, declare
 from dance_nodes.spin import run
+from music_analyzer.errors import AnalysisError
+from music_analyzer.playback import DevicePlayback
 from music_analyzer.player import BeatClock
 
 LATCHED = latched()
@@ -29,6 +34,7 @@ class MusicPlayerNode(Node):
         self.analysis: MusicAnalysisMsg | None = None
         self.pending: DancePlan | None = None
         self.clock_: BeatClock | None = None
+        self.playback: DevicePlayback | None = None
         self.beat_pub = self.create_publisher(Beat, "/music/beat", 10)
         self.create_subscription(MusicAnalysisMsg, "/music/analysis", self.on_analysis, LATCHED)
         self.create_subscription(DancePlan, "/dance/plan", self.on_plan, LATCHED)
@@ -54,6 +60,25 @@ class MusicPlayerNode(Node):
             segment_starts=np.array([s.start for s in a.segments]), segment_ends=np.array([s.end for s in a.segments]),
             labels=a.labels, start=start)
         self.get_logger().info(f"playing {plan.audio} from t={start:.3f}")
+        device = str(self.get_parameter("audio_output").value)
+        if device != "null":  # decoding takes a second or so: not in the executor's thread, which publishes the beats
+            threading.Thread(target=self._sound, args=(device, plan.audio, start), name="playback", daemon=True).start()
+
+    def _sound(self, device: str, path: str, start: float) -> None:
+        from music_analyzer.audio import load_audio
+
+        if self.playback is not None:
+            self.playback.stop()
+        try:
+            playback = DevicePlayback(int(device) if device.isdigit() else device,
+                                      clock=lambda: self.get_clock().now().nanoseconds * 1e-9)
+            rate = int(playback.samplerate)
+            playback.start(load_audio(path, rate), rate, start)
+        except AnalysisError as error:
+            self.get_logger().error(f"{error}; keeping time without sound")
+            return
+        self.playback = playback
+        self.get_logger().info(f"sound on {playback.name} at {rate} Hz")
 
     def tick(self) -> None:
         if self.clock_ is None:
@@ -64,6 +89,9 @@ class MusicPlayerNode(Node):
             msg = Beat(index=index, downbeat=downbeat, segment_index=segment, label=label, song_time=song_time)
             msg.header.stamp = Time(sec=int(stamp), nanosec=int((stamp % 1) * 1e9))
             self.beat_pub.publish(msg)
+        if self.playback is not None and self.playback.error:
+            self.get_logger().error(f"{self.playback.error}; keeping time without sound")
+            self.playback = None
         if self.clock_.finished:
             self.get_logger().info("song finished")
             self.clock_ = None
