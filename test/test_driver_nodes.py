@@ -460,7 +460,8 @@ def test_when_the_driver_node_dies_its_control_process_brakes_holds_and_ends(ros
         goals = [(t, g) for t, g in bus.goals(_servo_of("r_shoulder_pitch")) if t >= killed]
     assert goals, "no goal written after the node died: its control process did not brake"
     held = [g for t, g in goals if t >= killed + 0.5]
-    assert held and max(held) - min(held) <= 1, f"the arm's goal moved {max(held) - min(held)} ticks after braking"
+    assert held, f"no goal written from 0.5 s after the node died: the last at {goals[-1][0] - killed:.2f} s"
+    assert max(held) - min(held) <= 1, f"the arm's goal moved {max(held) - min(held)} ticks after braking"
     rest = goals[0][1]
     assert abs(held[-1] - rest) < 200, "braked near where it was, not driven anywhere"
 

@@ -107,3 +107,16 @@ class DevicePlayback:
             self._stream.close()
             self._stream = None
         self.finished.set()
+
+
+def play_file(spec: str, path: str, at: float, clock: Callable[[], float] = time.time) -> DevicePlayback:
+    """The song at ``path``, decoded at the device's own rate, playing on the device ``spec`` names
+    (live.audio_input.device_spec) so that its first sample sounds at ``at`` on ``clock``. Raises
+    PlaybackError (the device) or the decoder's AnalysisError (the file)."""
+    from music_analyzer.audio import load_audio
+    from music_analyzer.live.audio_input import device_spec
+
+    playback = DevicePlayback(device_spec(spec), clock)
+    rate = int(playback.samplerate)
+    playback.start(load_audio(path, rate), rate, at)
+    return playback

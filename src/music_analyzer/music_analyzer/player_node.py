@@ -18,7 +18,7 @@ from dance_nodes.qos import latched
 from dance_nodes.schema import ParameterError, declare
 from dance_nodes.spin import run
 from music_analyzer.errors import AnalysisError
-from music_analyzer.playback import DevicePlayback
+from music_analyzer.playback import DevicePlayback, play_file
 from music_analyzer.player import BeatClock
 
 LATCHED = latched()
@@ -65,20 +65,14 @@ class MusicPlayerNode(Node):
             threading.Thread(target=self._sound, args=(device, plan.audio, start), name="playback", daemon=True).start()
 
     def _sound(self, device: str, path: str, start: float) -> None:
-        from music_analyzer.audio import load_audio
-
         if self.playback is not None:
             self.playback.stop()
         try:
-            playback = DevicePlayback(int(device) if device.isdigit() else device,
-                                      clock=lambda: self.get_clock().now().nanoseconds * 1e-9)
-            rate = int(playback.samplerate)
-            playback.start(load_audio(path, rate), rate, start)
+            self.playback = play_file(device, path, start, clock=lambda: self.get_clock().now().nanoseconds * 1e-9)
         except AnalysisError as error:
             self.get_logger().error(f"{error}; keeping time without sound")
             return
-        self.playback = playback
-        self.get_logger().info(f"sound on {playback.name} at {rate} Hz")
+        self.get_logger().info(f"sound on {self.playback.name} at {self.playback.sr} Hz")
 
     def tick(self) -> None:
         if self.clock_ is None:

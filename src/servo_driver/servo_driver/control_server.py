@@ -23,7 +23,7 @@ from typing import Protocol
 import numpy as np
 
 from dance_description import RobotDescription
-from servo_driver.backend import Backend, ServoStatus
+from servo_driver.backend import Backend, JointStates, ServoStatus
 from servo_driver.controller import ControlLoop, LoopStatus, rest_and_torque_off, run_every, to_rest
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.executor import TrajectoryExecutor
@@ -234,15 +234,18 @@ class ControlServer:
             if loop is None:
                 return
             instants = loop.periods_due(self.now())
+            last: tuple[float, JointStates] | None = None
             worst = 0.0  # a goal's tracking error is the largest of every period, made up or not
             for instant in instants:
                 state, new_faults = loop.tick(float(instant))
                 faults += [fault.message for fault in new_faults]
                 if state is None:
                     break
-                worst = max(worst, loop.executor.tracking.last_max)
+                last, worst = (float(instant), state), max(worst, loop.executor.tracking.last_max)
                 self.backend.step(loop.executor.dt)  # a simulator's physics; nothing on hardware
-                report = TickReport(float(instant), state.position, state.velocity, state.effort, self.backend.now(),
+            if last is not None:
+                stamp, state = last
+                report = TickReport(stamp, state.position, state.velocity, state.effort, self.backend.now(),
                                     replace(loop.status(), tracking_error_max=worst))
         if len(instants) >= LATE_PERIODS and self.throttle.due("late", time.monotonic()):
             self.sink(Event("warning", f"control tick late: {len(instants)} periods of physics made up"))

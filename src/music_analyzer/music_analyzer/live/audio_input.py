@@ -207,5 +207,10 @@ def open_input(spec: str, clock: Callable[[], float] = time.monotonic, realtime:
     path = Path(spec)
     if path.exists() or path.suffix.lower() in {".wav", ".flac", ".ogg", ".mp3", ".m4a", ".aiff", ".opus"}:
         return FileInput(path, clock, realtime=realtime)
-    device: str | int | None = None if spec in ("", "default") else int(spec) if spec.isdigit() else spec
-    return DeviceInput(device, clock, samplerate=samplerate)
+    return DeviceInput(device_spec(spec), clock, samplerate=samplerate)
+
+
+def device_spec(spec: str) -> str | int | None:
+    """A sound device as a user names it (a unique part of its name, an index, or ``default``) as
+    sounddevice takes it."""
+    return None if spec in ("", "default") else int(spec) if spec.isdigit() else spec
