@@ -43,15 +43,15 @@ def _playback_with_stand_in_stream(clock: list[float]) -> tuple[DevicePlayback, 
 
 
 def test_the_song_starts_where_the_clock_says_and_then_follows_the_devices_clock() -> None:
-    """At 100 Hz with buffers of 10 samples: the buffers before the start are silence mapped anew
-    each time; the song's first sample lands at the start; a clock read jittering by a few samples
-    moves nothing (no clicks); a drift past RESYNC moves the song back onto the clock."""
+    """At 1000 Hz with buffers of 10 samples: the buffers before the start are silence mapped anew
+    each time; the song's first sample lands at the start; a clock read jittering by 4 ms (under
+    RESYNC) moves nothing (no clicks); a drift past RESYNC moves the song back onto the clock."""
     import sounddevice
 
     clock = [1000.0]
     playback, stream = _playback_with_stand_in_stream(clock)
-    song = np.arange(1, 301, dtype=np.float32)  # sample k holds k + 1: where each lands shows
-    playback.start(song, 100, at=1000.5)
+    song = np.arange(1, 3001, dtype=np.float32)  # sample k holds k + 1: where each lands shows
+    playback.start(song, 1000, at=1000.5)
     fill = stream["callback"]
     out = np.zeros((10, 1), dtype=np.float32)
 
@@ -61,11 +61,11 @@ def test_the_song_starts_where_the_clock_says_and_then_follows_the_devices_clock
         return out[:, 0].copy()
 
     assert not buffer(1000.0).any() and not buffer(1000.1).any(), "silence before the start"
-    first = buffer(1000.42)  # sounds at 1000.47: three samples of silence, then the song
+    first = buffer(1000.447)  # sounds at 1000.497: three samples of silence, then the song
     np.testing.assert_array_equal(first, [0, 0, 0, 1, 2, 3, 4, 5, 6, 7])
-    np.testing.assert_array_equal(buffer(1000.52 + 0.004), np.arange(8, 18)), "jitter of 4 ms: the next samples in order"
+    np.testing.assert_array_equal(buffer(1000.457 + 0.004), np.arange(8, 18)), "jitter of 4 ms: the next samples in order"
     assert playback.resyncs == 0
-    late = buffer(1000.90)  # the device's clock lost 0.28 s on the caller's
-    assert playback.resyncs == 1 and late[0] == song[int(round((1000.95 - 1000.5) * 100))]
+    late = buffer(1000.90)  # the device's clock lost 0.43 s on the caller's
+    assert playback.resyncs == 1 and late[0] == song[450]
     with pytest.raises(sounddevice.CallbackStop):
         buffer(1004.0)
