@@ -307,10 +307,10 @@ def test_the_driver_keeps_its_control_rate_while_trajectories_stream_in(ros_grap
         during = np.array(stamps[streamed_from:])
         gaps = np.diff(during)
         rate = (during.size - 1) / (during[-1] - during[0])
-        # a loop that keeps its rate: 94-99 Hz here (dynamixel_driver on the emulator, which runs in this
-        # process: 86-91 Hz), no gap over 71 ms; one that stalls: gaps of 0.3-0.7 s
+        # a loop that keeps its rate: 99-100 Hz here (dynamixel_driver on the emulator: 91-93 Hz, 65 on
+        # a machine busy with more than this test), no gap over 50 ms; one that stalls: gaps of 0.3-0.7 s
         print(f"/joint_states at {rate:.1f} Hz, largest gap {1000 * gaps.max():.0f} ms")  # seen with pytest -s
-        assert gaps.max() < 0.2 and rate > 75.0, (f"/joint_states at {rate:.0f} Hz, its largest gap {1000 * gaps.max():.0f} ms, "
+        assert gaps.max() < 0.2 and rate > 50.0, (f"/joint_states at {rate:.0f} Hz, its largest gap {1000 * gaps.max():.0f} ms, "
                                                    f"{int(np.sum(gaps > 0.05))} gaps over 50 ms")
         assert all(ros_graph.alive().values())
 
@@ -418,10 +418,13 @@ def test_a_held_up_driver_node_does_not_hold_up_the_servos(ros_graph: Any, ros_n
         os.kill(node, signal.SIGCONT)
         wait_for(ros_node, lambda: False, 2.0)
         offset = time.time() - time.monotonic()  # the emulator logs monotonic time
-        goals = [(t + offset, g) for t, g in bus.goals(_servo_of("r_shoulder_pitch")) if frozen_from <= t + offset <= frozen_until]
+        written = [(t + offset, g) for t, g in bus.goals(_servo_of("r_shoulder_pitch"))]
+        goals = [(t, g) for t, g in written if frozen_from <= t <= frozen_until]
+        before = [t for t, _ in written if frozen_from - (frozen_until - frozen_from) <= t < frozen_from]
         assert all(ros_graph.alive().values()), ros_graph.log("dynamixel_driver")[-2000:]
-    # a loop in the node's process: no goal written while it is stopped
-    assert len(goals) > 35, f"{len(goals)} goal writes to the arm's servo in the 0.5 s the node was stopped"
+    # a loop in the node's process: no goal written while it is stopped; here as many as in the
+    # half second before (about 45 on an idle machine, fewer on a busy one)
+    assert len(goals) >= 0.8 * len(before) > 0, f"{len(goals)} goal writes to the arm's servo in the 0.5 s the node was stopped, {len(before)} before"
     assert abs(goals[-1][1] - goals[0][1]) > 20, "the arm's goal went on moving with the trajectory"
     stamps = np.array([s for s, _ in states if frozen_from - 0.2 <= s <= frozen_until + 0.2])
     assert stamps.size > 50 and np.diff(stamps).max() < 0.1, f"/joint_states' stamps have a gap of {1000 * np.diff(stamps).max():.0f} ms"
