@@ -12,7 +12,9 @@
    heard over each beat (chords, bass, sound, accent; beat-synchronous, so a bar is a few steps
    at any tempo) and the frame network's own bar-line activation;
 5. ``dbn.BarDecoder``: meter (2-7 beats a bar) and bar phase together, by Viterbi over the
-   beats, from those probabilities.
+   beats, from those probabilities;
+6. ``melody``: when the song is a melody alone, the bar phase its phrases imply, where a model
+   of where notes fall in the bar is surer of another than of the decoded one.
 
 The beat is the notated one (the dotted quarter in compound time); the planner chooses the
 level a clip is danced at. librosa's ``beat_track`` with its defaults is the baseline
@@ -26,10 +28,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from music_analyzer.bar_features import bar_features, bar_layout
-from music_analyzer.beat_features import FPS, BeatFeatures, beat_features
+from music_analyzer.beat_features import FPS, SR, BeatFeatures, beat_features
 from music_analyzer.beat_network import Ensemble, load_network
 from music_analyzer.dbn import TEMPO_PRIOR_WEIGHT, BarDecoder, BeatDecoder
 from music_analyzer.errors import AnalysisError
+from music_analyzer.melody import Notes, bar_shift, transcribe
 
 AUDIBLE_DB = -50.0  # beats are kept between the first and last frame this loud against the loudest
 # the beat decoder's tempo prior weight on the wide beat network's probabilities: its beats are
@@ -62,6 +65,7 @@ class Activations:
     features: np.ndarray  # (N_FEATURES, frames): what the networks heard (the bar features read it)
     evidence: np.ndarray  # (frames,) what the beat decoder reads: the probability of a beat or a bar line
     tempo_prior_weight: float = TEMPO_PRIOR_WEIGHT  # the beat decoder's, for that evidence
+    notes: Notes | None = None  # the transcribed notes (melody.transcribe); None: the bar phase is the bar network's alone
 
 
 def beat_evidence(probabilities: np.ndarray) -> np.ndarray:
@@ -99,7 +103,7 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     Activations
         Per 20 ms frame (50 frames a second): the beat network's beat and bar-line probabilities,
         the signal level (dB), the features the networks read, and the beat decoder's evidence
-        (a beat or a bar line) with its tempo prior weight.
+        (a beat or a bar line) with its tempo prior weight; and the song's notes.
     """
     features = beat_features(y, sr) if features is None else features
     out = (network or load_network("beat")).activations(features.values)
@@ -109,7 +113,7 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     else:
         evidence, weight = beat_evidence(out), TEMPO_PRIOR_WEIGHT
     return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values,
-                       evidence=evidence, tempo_prior_weight=weight)
+                       evidence=evidence, tempo_prior_weight=weight, notes=transcribe(y, features.values) if sr == SR else None)
 
 
 def bar_line_probabilities(act: Activations, frames: np.ndarray, network: Ensemble | None = None) -> np.ndarray:
@@ -166,9 +170,12 @@ def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decode
     index = np.round(frames).astype(int)
     bars = bar_decoder.decode(bar_line_probabilities(act, frames, bar_network))
     times = frames / FPS
+    positions = bars.positions
+    if act.notes is not None:
+        positions = (positions + bar_shift(act.notes, times, positions, bars.beats_per_bar)) % bars.beats_per_bar
     strength = float(np.median(evidence[np.clip(index, 0, evidence.size - 1)]))
-    return BeatTrack(tempo_bpm=float(60.0 / np.median(np.diff(times))), beats=times, downbeats=times[bars.positions == 0],
-                     beats_per_bar=bars.beats_per_bar, bar_positions=bars.positions, beat_strength=strength,
+    return BeatTrack(tempo_bpm=float(60.0 / np.median(np.diff(times))), beats=times, downbeats=times[positions == 0],
+                     beats_per_bar=bars.beats_per_bar, bar_positions=positions, beat_strength=strength,
                      steadiness=steadiness(act.beat, times, FPS))
 
 

@@ -78,11 +78,16 @@ def test_two_first_analyses_at_once_compile_nothing_into_numbas_cache(tmp_path: 
     assert not any(cache.rglob("*")), sorted(str(p) for p in cache.rglob("*"))
 
 
-def _analysed(part: str, pick, tmp_path: Path, fast_only: bool = True) -> tuple[dict, object]:  # noqa: ANN001 - a predicate
+def _built(part: str, pick, tmp_path: Path, fast_only: bool = True) -> tuple[Path, Truth]:  # noqa: ANN001 - a predicate
+    """The first corpus song of ``part`` that ``pick`` takes, rendered into ``tmp_path``: its audio and truth."""
     item = next(i for i in plan(part, fast_only=fast_only) if pick(i))
     built = make(item, tmp_path)
-    truth = Truth.from_dict(json.loads((tmp_path / built.truth).read_text()))
-    analysis = analyze(tmp_path / built.audio)
+    return tmp_path / built.audio, Truth.from_dict(json.loads((tmp_path / built.truth).read_text()))
+
+
+def _analysed(part: str, pick, tmp_path: Path, fast_only: bool = True) -> tuple[dict, object]:  # noqa: ANN001 - a predicate
+    audio, truth = _built(part, pick, tmp_path, fast_only)
+    analysis = analyze(audio)
     return score(truth, np.array(analysis.beats), np.array(analysis.downbeats),
                  [(s.start, s.end, s.label) for s in analysis.segments], analysis.beats_per_bar), analysis
 
@@ -121,6 +126,27 @@ def test_a_reel_melody_gets_its_bar_lines(song: str, tmp_path: Path) -> None:
     the five shipped members and right with the first two alone."""
     result, _ = _analysed("dev", lambda i: i.id == song, tmp_path, fast_only=False)
     assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
+
+
+# development validation reels (a reel, a hornpipe) whose bar lines the bar network hears a beat
+# late, on every bar: their melodies put them back (melody.bar_shift)
+@pytest.mark.parametrize("song", ["folk-ryansMammoth-HalfPennyReel", "folk-ryansMammoth-PomonaHornpipe"])
+def test_a_melody_alone_puts_back_the_bar_lines_the_bar_network_hears_a_beat_late(song: str, tmp_path: Path) -> None:
+    from dataclasses import replace
+
+    from music_analyzer.audio import load_audio
+    from music_analyzer.beats import activations, decode
+
+    audio, truth = _built("dev", lambda i: i.id == song, tmp_path, fast_only=False)
+    analysis = analyze(audio)
+    result = score(truth, np.array(analysis.beats), np.array(analysis.downbeats),
+                   [(s.start, s.end, s.label) for s in analysis.segments], analysis.beats_per_bar)
+    assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
+    act = activations(load_audio(audio, ANALYSIS_SR), ANALYSIS_SR)
+    assert act.notes is not None and act.notes.melody_alone, act.notes
+    alone = decode(replace(act, notes=None))  # the bar network's bar lines
+    assert score(truth, alone.beats, alone.downbeats)["downbeat_f"] <= 0.1
+    np.testing.assert_allclose(decode(act).downbeats, analysis.downbeats)
 
 
 # of the development part's 33 strathspeys the three-member beat network finds this one's beats

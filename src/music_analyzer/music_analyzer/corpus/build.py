@@ -65,6 +65,20 @@ def _rendering(seed: int, fast_only: bool) -> tuple[str, str]:
     return synth, effect
 
 
+def folk_files(side: str, paths: list[Path] | None = None) -> list[Path]:
+    """The tune files of one side (``dev`` or ``heldout``) of the split, in the plan's order."""
+    paths = paths if paths is not None else folk.tune_paths()
+    units = {p: folk_unit(p) for p in paths}
+    parts = split(list(units.values()), {unit: p.parent.name for p, unit in units.items()})
+    return sorted((p for p in paths if parts[units[p]] == side), key=lambda p: digest(p.name))
+
+
+def folk_unit(path: Path) -> str:
+    """A tune file's source unit, the corpus item's origin (not the path: where music21 is
+    installed must not matter)."""
+    return f"{path.parent.name}/{path.name}"
+
+
 def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = None) -> list[Item]:
     """Every song of ``part``, in a fixed order (the first N are a fair sample of the whole)."""
     if part not in PARTS:
@@ -81,16 +95,12 @@ def plan(part: str, fast_only: bool = False, folk_paths: list[Path] | None = Non
             synth, effect = _rendering(seed, fast_only)
             items.append(Item(id=f"mma-{g.name.replace('/', '-')}-{k}", source="mma", origin=g.name, part=part, seed=seed,
                               synth=synth, effect=effect, meter=g.meter, beats_per_bar=g.beats_per_bar))
-    paths = folk_paths if folk_paths is not None else folk.tune_paths()
-    units = {p: f"{p.parent.name}/{p.name}" for p in paths}  # not the path: where music21 is installed must not matter
-    folk_parts = split(list(units.values()), {unit: p.parent.name for p, unit in units.items()})
-    chosen = [p for p in paths if folk_parts[units[p]] == side]
-    chosen.sort(key=lambda p: digest(p.name))
+    chosen = folk_files(side, folk_paths)
 
     def folk_item(p: Path) -> Item:
         seed = digest(f"folk:{p.parent.name}/{p.name}")
         synth, effect = _rendering(seed, fast_only)
-        return Item(id=f"folk-{p.parent.name}-{p.stem}", source="folk", origin=f"{p.parent.name}/{p.name}", part=part,
+        return Item(id=f"folk-{p.parent.name}-{p.stem}", source="folk", origin=folk_unit(p), part=part,
                     seed=seed, synth=synth, effect=effect)
 
     items += [folk_item(chosen[k]) for k in FOLK_TUNES[part] if k < len(chosen)]
