@@ -34,11 +34,12 @@ from music_analyzer.corpus.build import folk_files, folk_unit  # noqa: E402
 from music_analyzer.corpus.split import is_validation  # noqa: E402
 from music_analyzer.melody import BAR_LINE, BEAT, BETWEEN, MelodyModel, note_features, shift_scores  # noqa: E402
 
-TUNES_PER_FILE = 8
+TUNES_PER_FILE = 8  # as the corpus reads a file (corpus.folk.read_tunes)
 
 
-def _read(path: Path) -> list[folk.Tune]:
-    return folk.read_tunes(path, limit=TUNES_PER_FILE)
+def _read(job: tuple[Path, int]) -> list[folk.Tune]:
+    path, limit = job
+    return folk.read_tunes(path, limit=limit)
 
 
 def note_classes(tune: folk.Tune) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -78,16 +79,18 @@ def main() -> None:
     parser.add_argument("--hidden", type=int, default=64, help="units of the hidden layer (default 64, the shipped model's)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--jobs", type=int, default=2, help="processes reading the scores")
+    parser.add_argument("--tunes-per-file", type=int, default=TUNES_PER_FILE,
+                        help=f"tunes read from each file (default {TUNES_PER_FILE}; an O'Neill's or Essen file holds dozens)")
     args = parser.parse_args()
-    if args.hidden < 1 or args.jobs < 1:
-        parser.error(f"--hidden and --jobs take 1 or more, got {args.hidden} and {args.jobs}")
+    if min(args.hidden, args.jobs, args.tunes_per_file) < 1:
+        parser.error(f"--hidden, --jobs and --tunes-per-file take 1 or more, got {args.hidden}, {args.jobs} and {args.tunes_per_file}")
     from sklearn.neural_network import MLPClassifier
     from sklearn.preprocessing import StandardScaler
 
     started = time.time()
     files = folk_files("dev")
     with Pool(args.jobs) as pool:
-        per_file = pool.map(_read, files, chunksize=4)
+        per_file = pool.map(_read, [(f, args.tunes_per_file) for f in files], chunksize=4)
     train = [t for f, tunes in zip(files, per_file) if not is_validation(folk_unit(f)) for t in tunes]
     validation = [t for f, tunes in zip(files, per_file) if is_validation(folk_unit(f)) for t in tunes]
     print(f"{len(files)} files: {len(train)} training tunes, {len(validation)} validation tunes ({time.time() - started:.0f} s)",
@@ -103,7 +106,7 @@ def main() -> None:
                         weights=tuple(w.astype(np.float32) for w in mlp.coefs_),
                         biases=tuple(b.astype(np.float32) for b in mlp.intercepts_), prior=prior)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    model.save(args.out, recipe=f"scripts/train_melody_model.py --hidden {args.hidden} --seed {args.seed}",
+    model.save(args.out, recipe=f"scripts/train_melody_model.py --hidden {args.hidden} --seed {args.seed} --tunes-per-file {args.tunes_per_file}",
                notes=str(y.size), tunes=str(len(train)))
     checks = phase_checks(MelodyModel.load(args.out), validation)
     print(f"{y.size} notes, {mlp.n_iter_} epochs; validation tunes: {checks}; {time.time() - started:.0f} s; wrote {args.out}")
