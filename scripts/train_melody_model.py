@@ -5,7 +5,8 @@ the scores of the development side's folk tunes (music21's corpus; no audio, no 
 
 Every tune file of the development side of the corpus split (corpus.build.folk_files) but the
 validation ones (corpus.split.is_validation, the files whose renderings pick the melody's
-settings in music_analyzer.melody) gives up to eight tunes. Each note's class comes from its
+settings in music_analyzer.melody) gives up to --tunes-per-file tunes (eight, as the corpus
+reads a file: corpus.folk.TUNES_PER_FILE). Each note's class comes from its
 tune's bar lines and notated beats (a pickup counted back from the first bar line, as the
 corpus's truth is): BAR_LINE, BEAT or BETWEEN. Its features are melody.note_features of the
 exact onsets (in notated beats) and pitches. A scikit-learn MLP (one hidden layer of 64,
@@ -33,8 +34,6 @@ from music_analyzer.corpus import folk  # noqa: E402
 from music_analyzer.corpus.build import folk_files, folk_unit  # noqa: E402
 from music_analyzer.corpus.split import is_validation  # noqa: E402
 from music_analyzer.melody import BAR_LINE, BEAT, BETWEEN, MelodyModel, note_features, shift_scores  # noqa: E402
-
-TUNES_PER_FILE = 8  # as the corpus reads a file (corpus.folk.read_tunes)
 
 
 def _read(job: tuple[Path, int]) -> list[folk.Tune]:
@@ -79,8 +78,8 @@ def main() -> None:
     parser.add_argument("--hidden", type=int, default=64, help="units of the hidden layer (default 64, the shipped model's)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--jobs", type=int, default=2, help="processes reading the scores")
-    parser.add_argument("--tunes-per-file", type=int, default=TUNES_PER_FILE,
-                        help=f"tunes read from each file (default {TUNES_PER_FILE}; an O'Neill's or Essen file holds dozens)")
+    parser.add_argument("--tunes-per-file", type=int, default=folk.TUNES_PER_FILE,
+                        help=f"tunes read from each file (default {folk.TUNES_PER_FILE}; an O'Neill's or Essen file holds dozens)")
     args = parser.parse_args()
     if min(args.hidden, args.jobs, args.tunes_per_file) < 1:
         parser.error(f"--hidden, --jobs and --tunes-per-file take 1 or more, got {args.hidden}, {args.jobs} and {args.tunes_per_file}")

@@ -13,6 +13,7 @@ The training script and the tracker compute features with this one function.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,6 +40,7 @@ class BeatFeatures:
 
     values: np.ndarray
     level_db: np.ndarray
+    salience: np.ndarray | None = None  # (pitches, frames) melody.salience_rows of the same spectrogram, when asked for
 
     @property
     def frames(self) -> int:
@@ -52,17 +54,23 @@ def _gain(y: np.ndarray) -> float:
     return TARGET_RMS / rms if rms > 1e-8 else 1.0
 
 
-def beat_features(y: np.ndarray, sr: int = SR) -> BeatFeatures:
-    """Features of mono ``y`` at ``sr`` (must be SR: the network was trained at that rate)."""
+def beat_features(y: np.ndarray, sr: int = SR,
+                  salience_rows: Callable[[np.ndarray], np.ndarray] | None = None) -> BeatFeatures:
+    """Features of mono ``y`` at ``sr`` (must be SR: the network was trained at that rate); with
+    ``salience_rows`` (melody.salience_rows), also those rows of the same 2048-point power
+    spectrogram of the unscaled signal, so that the melody's pitches cost no second one."""
     if sr != SR:
         raise ValueError(f"beat features need {SR} Hz audio, got {sr} Hz")
     y = np.asarray(y, dtype=np.float32)
     gain = _gain(y)
-    rows = framewise(y, N_FFT, HOP, lambda power: mel_rows(power, gain))
+    if salience_rows is None:
+        rows = framewise(y, N_FFT, HOP, lambda power: mel_rows(power, gain))
+    else:
+        rows = framewise(y, N_FFT, HOP, lambda power: np.vstack([mel_rows(power, gain), salience_rows(power)]))
     harmony = framewise(y, HARMONY_FFT, HOP, lambda power: harmony_rows(power, gain))
     mel = rows[:N_MELS]
     values, level_db = assemble(mel, rows[N_MELS], harmony, np.repeat(mel[:, :1], RISE_LAG, axis=1))
-    return BeatFeatures(values=values, level_db=level_db)
+    return BeatFeatures(values=values, level_db=level_db, salience=None if salience_rows is None else rows[N_MELS + 1:])
 
 
 @functools.cache

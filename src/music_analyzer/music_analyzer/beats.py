@@ -32,7 +32,7 @@ from music_analyzer.beat_features import FPS, SR, BeatFeatures, beat_features
 from music_analyzer.beat_network import Ensemble, load_network
 from music_analyzer.dbn import TEMPO_PRIOR_WEIGHT, BarDecoder, BeatDecoder
 from music_analyzer.errors import AnalysisError
-from music_analyzer.melody import Notes, bar_shift, transcribe
+from music_analyzer.melody import Notes, bar_shift, salience_rows, transcribe
 
 AUDIBLE_DB = -50.0  # beats are kept between the first and last frame this loud against the loudest
 # the beat decoder's tempo prior weight on the wide beat network's probabilities: its beats are
@@ -105,7 +105,7 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
         the signal level (dB), the features the networks read, and the beat decoder's evidence
         (a beat or a bar line) with its tempo prior weight; and the song's notes.
     """
-    features = beat_features(y, sr) if features is None else features
+    features = beat_features(y, sr, salience_rows=salience_rows) if features is None else features
     out = (network or load_network("beat")).activations(features.values)
     if reads_wide_network(network, wide_network):
         found = (wide_network or load_network("wide_beat")).activations(features.values)
@@ -113,7 +113,7 @@ def activations(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     else:
         evidence, weight = beat_evidence(out), TEMPO_PRIOR_WEIGHT
     return Activations(beat=out[0], downbeat=out[1], level_db=features.level_db, features=features.values,
-                       evidence=evidence, tempo_prior_weight=weight, notes=transcribe(y, features.values) if sr == SR else None)
+                       evidence=evidence, tempo_prior_weight=weight, notes=transcribe(y, features.values, features.salience) if sr == SR else None)
 
 
 def bar_line_probabilities(act: Activations, frames: np.ndarray, network: Ensemble | None = None) -> np.ndarray:

@@ -31,12 +31,12 @@ from typing import Any
 import numpy as np
 
 from music_analyzer import dsp
-from music_analyzer.beat_features import FMAX, FMIN, FPS, HOP, N_MELS, SR
+from music_analyzer.beat_features import FMAX, FMIN, FPS, HOP, N_FFT, N_MELS, SR
 from music_analyzer.spectra import framewise
 
 MODEL = Path(__file__).resolve().parent / "models" / "melody_mlp.npz"
 CONTEXT = 6  # notes each side of the one described
-PITCH_FFT = 2048
+PITCH_FFT = N_FFT  # the beat features' spectrogram: beat_features(salience_rows=salience_rows) reads it once for both
 PITCH_LOW, PITCH_HIGH = 43, 100  # MIDI G2 .. D#7: the candidate fundamentals
 HARMONICS, HARMONIC_DECAY = 6, 0.85
 MIN_GAP = 3  # frames between two onsets (60 ms)
@@ -82,10 +82,14 @@ def _harmonic_bank() -> tuple[np.ndarray, np.ndarray]:
     return pitches, bank
 
 
+def salience_rows(power: np.ndarray) -> np.ndarray:
+    """(pitches, frames) harmonic-sum salience of a PITCH_FFT-point power spectrogram."""
+    return _harmonic_bank()[1] @ np.sqrt(np.sqrt(power))
+
+
 def salience(y: np.ndarray) -> np.ndarray:
     """(pitches, frames) harmonic-sum salience of mono ``y`` at SR, frames as beat_features'."""
-    _, bank = _harmonic_bank()
-    return framewise(np.asarray(y, dtype=np.float32), PITCH_FFT, HOP, lambda power: bank @ np.sqrt(np.sqrt(power)))
+    return framewise(np.asarray(y, dtype=np.float32), PITCH_FFT, HOP, salience_rows)
 
 
 def onset_frames(features: np.ndarray) -> np.ndarray:
@@ -114,10 +118,11 @@ def _bass_share(features: np.ndarray, loud: np.ndarray) -> float:
     return float(magnitude[centres < BASS_HZ].sum() / (magnitude.sum() + 1e-9))
 
 
-def transcribe(y: np.ndarray, features: np.ndarray) -> Notes:
-    """The notes of mono ``y`` at SR, whose beat features (beat_features(y).values) are ``features``."""
+def transcribe(y: np.ndarray, features: np.ndarray, pitch_salience: np.ndarray | None = None) -> Notes:
+    """The notes of mono ``y`` at SR, whose beat features (beat_features(y).values) are ``features``
+    and whose ``salience(y)`` is ``pitch_salience`` when it was computed with them."""
     pitches, _ = _harmonic_bank()
-    sal = salience(y)
+    sal = salience(y) if pitch_salience is None else pitch_salience
     frames = min(sal.shape[1], features.shape[1])
     onsets = onset_frames(features[:, :frames])
     chosen = []

@@ -23,6 +23,8 @@ from music_analyzer.melody import (
     grid_classes,
     load_model,
     note_features,
+    salience,
+    salience_rows,
     transcribe,
 )
 
@@ -55,6 +57,16 @@ def test_the_notes_of_a_melody_alone_are_found_with_their_pitches() -> None:
     assert np.max(np.abs(notes.onsets - onsets)) <= 0.03, np.round(notes.onsets - onsets, 3)
     assert np.mean(notes.pitches % 12 == np.array(TUNE) % 12) >= 0.95, (notes.pitches, TUNE)
     assert notes.melody_alone, notes
+
+
+def test_the_salience_read_with_the_beat_features_is_the_melodys_own() -> None:
+    y, _ = melody(TUNE, 0.2)
+    plain, shared = beat_features(y, SR), beat_features(y, SR, salience_rows=salience_rows)
+    assert np.array_equal(plain.values, shared.values) and np.array_equal(plain.level_db, shared.level_db)
+    assert shared.salience is not None and np.array_equal(shared.salience, salience(y))
+    once, twice = transcribe(y, shared.values, shared.salience), transcribe(y, plain.values)
+    assert np.array_equal(once.onsets, twice.onsets) and np.array_equal(once.pitches, twice.pitches)
+    assert (once.clarity, once.bass_share) == (twice.clarity, twice.bass_share)
 
 
 def test_a_melody_over_a_bass_line_is_not_a_melody_alone() -> None:

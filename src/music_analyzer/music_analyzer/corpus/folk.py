@@ -19,6 +19,7 @@ import pretty_midi
 
 from music_analyzer.corpus.truth import Truth
 
+TUNES_PER_FILE = 8  # the most tunes the corpus reads from one file (an opus holds dozens)
 COLLECTIONS = ("ryansMammoth", "oneills1850", "nottingham-dataset", "essenFolksong")
 PROGRAMS = (40, 73, 21, 0, 78, 46, 24, 71, 105, 22, 68, 41, 110, 11)  # fiddle, flute, accordion, piano, whistle, harp, ...
 MIN_BARS, MAX_BARS = 12, 64
@@ -111,7 +112,7 @@ def as_played(bars: list[Bar], notes: list[Note], bar_length: float, beat_length
     return bars, notes
 
 
-def read_tunes(path: Path, limit: int = 8) -> list[Tune]:
+def read_tunes(path: Path, limit: int = TUNES_PER_FILE) -> list[Tune]:
     """Up to ``limit`` tunes of one corpus file (an opus holds many); tunes whose meter changes,
     or is not one a dancer counts (5/8, 7/8), are left out."""
     from music21 import converter, meter, note, stream
