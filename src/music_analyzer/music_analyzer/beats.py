@@ -14,7 +14,10 @@
 5. ``dbn.BarDecoder``: meter (2-7 beats a bar) and bar phase together, by Viterbi over the
    beats, from those probabilities;
 6. ``melody``: when the song is a melody alone, the bar phase its phrases imply, where a model
-   of where notes fall in the bar is surer of another than of the decoded one.
+   of where notes fall in the bar is surer of another than of the decoded one;
+7. ``melody_meter``: before 6., when the song is a melody alone decoded in two, three or four
+   beats a bar where its rhythm and phrases say so (a strathspey, a slip jig), the bar phase
+   then decoded again in that meter.
 
 The beat is the notated one (the dotted quarter in compound time); the planner chooses the
 level a clip is danced at. librosa's ``beat_track`` with its defaults is the baseline
@@ -23,7 +26,7 @@ level a clip is danced at. librosa's ``beat_track`` with its defaults is the bas
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -33,6 +36,7 @@ from music_analyzer.beat_network import Ensemble, load_network
 from music_analyzer.dbn import TEMPO_PRIOR_WEIGHT, BarDecoder, BeatDecoder
 from music_analyzer.errors import AnalysisError
 from music_analyzer.melody import Notes, bar_shift, salience_rows, transcribe
+from music_analyzer.melody_meter import melody_meter
 
 AUDIBLE_DB = -50.0  # beats are kept between the first and last frame this loud against the loudest
 # the beat decoder's tempo prior weight on the wide beat network's probabilities: its beats are
@@ -168,8 +172,11 @@ def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decode
         raise AnalysisError("fewer than two beats found")
     evidence = np.maximum(act.beat, act.downbeat)
     index = np.round(frames).astype(int)
-    bars = bar_decoder.decode(bar_line_probabilities(act, frames, bar_network))
+    probabilities = bar_line_probabilities(act, frames, bar_network)
+    bars = bar_decoder.decode(probabilities)
     times = frames / FPS
+    if act.notes is not None and (meter := melody_meter(act.notes, times, bars.beats_per_bar)) != bars.beats_per_bar:
+        bars = replace(bar_decoder, meters=(meter,)).decode(probabilities)
     positions = bars.positions
     if act.notes is not None:
         positions = (positions + bar_shift(act.notes, times, positions, bars.beats_per_bar)) % bars.beats_per_bar

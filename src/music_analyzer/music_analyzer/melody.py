@@ -18,7 +18,7 @@ leaps, the long notes. So, for a song whose sound is one melody alone:
 
 The model learnt bar lines from scores, so it hears the bar phase of a tune as its notation
 has it; it is not asked for the meter (it tells two from four beats a bar worse than the bar
-network).
+network; ``melody_meter`` reads the rhythm and the phrases for that).
 """
 
 from __future__ import annotations

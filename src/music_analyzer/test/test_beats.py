@@ -9,15 +9,16 @@ import re
 import shutil
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 import soundfile as sf
 
-from music_analyzer.analysis import analyze
-from music_analyzer.audio import ANALYSIS_SR
-from music_analyzer.beats import track_beats
+from music_analyzer.analysis import MusicAnalysis, analyze
+from music_analyzer.audio import ANALYSIS_SR, load_audio
+from music_analyzer.beats import Activations, activations, decode, track_beats
 from music_analyzer.corpus.build import make, plan
 from music_analyzer.corpus.score import score
 from music_analyzer.corpus.truth import Truth
@@ -128,25 +129,36 @@ def test_a_reel_melody_gets_its_bar_lines(song: str, tmp_path: Path) -> None:
     assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
 
 
-# development validation reels (a reel, a hornpipe) whose bar lines the bar network hears a beat
-# late, on every bar: their melodies put them back (melody.bar_shift)
-@pytest.mark.parametrize("song", ["folk-ryansMammoth-HalfPennyReel", "folk-ryansMammoth-PomonaHornpipe"])
-def test_a_melody_alone_puts_back_the_bar_lines_the_bar_network_hears_a_beat_late(song: str, tmp_path: Path) -> None:
-    from dataclasses import replace
-
-    from music_analyzer.audio import load_audio
-    from music_analyzer.beats import activations, decode
-
+def _melody_alone(song: str, tmp_path: Path) -> tuple[dict, MusicAnalysis, Activations, Truth]:
+    """A development song that is a melody alone: its analysis scored against its truth, and its activations."""
     audio, truth = _built("dev", lambda i: i.id == song, tmp_path, fast_only=False)
     analysis = analyze(audio)
     result = score(truth, np.array(analysis.beats), np.array(analysis.downbeats),
                    [(s.start, s.end, s.label) for s in analysis.segments], analysis.beats_per_bar)
-    assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
     act = activations(load_audio(audio, ANALYSIS_SR), ANALYSIS_SR)
     assert act.notes is not None and act.notes.melody_alone, act.notes
+    return result, analysis, act, truth
+
+
+# development validation reels (a reel, a hornpipe) whose bar lines the bar network hears a beat
+# late, on every bar: their melodies put them back (melody.bar_shift)
+@pytest.mark.parametrize("song", ["folk-ryansMammoth-HalfPennyReel", "folk-ryansMammoth-PomonaHornpipe"])
+def test_a_melody_alone_puts_back_the_bar_lines_the_bar_network_hears_a_beat_late(song: str, tmp_path: Path) -> None:
+    result, analysis, act, truth = _melody_alone(song, tmp_path)
+    assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
     alone = decode(replace(act, notes=None))  # the bar network's bar lines
     assert score(truth, alone.beats, alone.downbeats)["downbeat_f"] <= 0.1
     np.testing.assert_allclose(decode(act).downbeats, analysis.downbeats)
+
+
+# development validation tunes the bar network hears in two beats a bar: a strathspey (4/4) and a
+# slip jig (9/8); their rhythm and phrases give the meter (melody_meter)
+@pytest.mark.parametrize("song", ["folk-ryansMammoth-NealGowsWifeStrathspey", "folk-ryansMammoth-LeatherTheWigJig"])
+def test_a_melody_alone_gets_the_meter_the_bar_network_hears_in_two(song: str, tmp_path: Path) -> None:
+    result, analysis, act, truth = _melody_alone(song, tmp_path)
+    assert truth.beats_per_bar in (3, 4) and result["meter"] == 1.0, (truth.beats_per_bar, analysis.beats_per_bar)
+    assert result["downbeat_f"] >= 0.9 and result["starts_on_bars"] >= 0.9, result
+    assert decode(replace(act, notes=None)).beats_per_bar == 2  # the bar network's meter
 
 
 # of the development part's 33 strathspeys the three-member beat network finds this one's beats

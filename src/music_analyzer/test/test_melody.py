@@ -3,6 +3,7 @@ features, the shipped model on development validation tunes' scores (files it ne
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
@@ -10,7 +11,6 @@ import numpy as np
 import pytest
 
 from music_analyzer.beat_features import SR, beat_features
-from music_analyzer.corpus import folk
 from music_analyzer.melody import (
     BAR_LINE,
     BEAT,
@@ -18,7 +18,6 @@ from music_analyzer.melody import (
     CLARITY_MIN,
     MODEL,
     MelodyModel,
-    Notes,
     bar_shift,
     grid_classes,
     load_model,
@@ -115,31 +114,17 @@ def test_grid_classes_name_bar_lines_beats_and_the_notes_between() -> None:
     assert classes.tolist() == [BAR_LINE, BETWEEN, BEAT, BAR_LINE, BETWEEN]
 
 
-def _played(stem: str, bpm: float = 110.0) -> tuple[Notes, np.ndarray, np.ndarray]:
-    """A tune's notes as played at ``bpm`` (a clear melody alone) and its true beats and bar positions."""
-    path = next(p for p in folk.tune_paths() if p.stem == stem)
-    tune = folk.read_tunes(path)[0]
-    seconds = 60.0 / bpm / tune.beat_length
-    onsets = np.array([n[0] for n in tune.notes]) * seconds
-    notes = Notes(onsets=onsets, pitches=np.array([n[2] for n in tune.notes]), clarity=2 * CLARITY_MIN, bass_share=0.0)
-    first_bar = next(b[0] for b in tune.bars if b[1] >= max(c[1] for c in tune.bars) / 2) * seconds
-    beat = tune.beat_length * seconds
-    beats = np.arange(first_bar - 4 * beat, onsets[-1] + beat, beat)
-    positions = np.round((beats - first_bar) / beat).astype(int) % tune.beats_per_bar
-    return notes, beats, positions
-
-
 # development validation tunes (their files were left out of the model's training) whose renderings
 # the bar network hears a beat late
 @pytest.mark.parametrize("stem", ["HalfPennyReel", "GladiatorReel", "InimitableReel"])
-def test_a_reels_notes_put_back_the_bar_lines_heard_a_beat_late(stem: str) -> None:
-    notes, beats, positions = _played(stem)
+def test_a_reels_notes_put_back_the_bar_lines_heard_a_beat_late(stem: str, played: Callable) -> None:
+    notes, beats, positions = played(stem)
     assert bar_shift(notes, beats, positions, 2) == 0
     assert bar_shift(notes, beats, (positions + 1) % 2, 2) == 1
 
 
-def test_the_bar_lines_of_a_band_stay_as_decoded() -> None:
-    notes, beats, positions = _played("HalfPennyReel")
+def test_the_bar_lines_of_a_band_stay_as_decoded(played: Callable) -> None:
+    notes, beats, positions = played("HalfPennyReel")
     band = replace(notes, clarity=CLARITY_MIN - 0.1)
     assert bar_shift(band, beats, (positions + 1) % 2, 2) == 0
     assert bar_shift(replace(notes, bass_share=0.5), beats, (positions + 1) % 2, 2) == 0
