@@ -13,11 +13,11 @@
    at any tempo) and the frame network's own bar-line activation;
 5. ``dbn.BarDecoder``: meter (2-7 beats a bar) and bar phase together, by Viterbi over the
    beats, from those probabilities;
-6. ``melody``: when the song is a melody alone, the bar phase its phrases imply, where a model
-   of where notes fall in the bar is surer of another than of the decoded one;
-7. ``melody_meter``: before 6., when the song is a melody alone decoded in two, three or four
-   beats a bar where its rhythm and phrases say so (a strathspey, a slip jig), the bar phase
-   then decoded again in that meter.
+6. ``melody_meter``: when the song is a melody alone decoded in two, three or four beats a bar
+   where its rhythm and phrases say so (a strathspey, a slip jig), the bar phase then decoded
+   again in that meter;
+7. ``melody``: when the song is a melody alone, the bar phase its phrases imply, where a model
+   of where notes fall in the bar is surer of another than of the decoded one.
 
 The beat is the notated one (the dotted quarter in compound time); the planner chooses the
 level a clip is danced at. librosa's ``beat_track`` with its defaults is the baseline
