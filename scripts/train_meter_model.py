@@ -37,13 +37,15 @@ from music_analyzer.corpus.build import load  # noqa: E402
 from music_analyzer.corpus.split import is_validation  # noqa: E402
 from music_analyzer.corpus.truth import Truth  # noqa: E402
 from music_analyzer.dbn import BarDecoder  # noqa: E402
-from music_analyzer.melody_meter import DECODED, MIN_BEATS, THRESHOLD, MeterModel, rhythm_features  # noqa: E402
+from music_analyzer.melody_meter import DECODED, MIN_BEATS, MeterModel, rhythm_features  # noqa: E402
 
 METERS = (2, 3, 4)
 
 
 def on_the_notated_beat(beats: np.ndarray, truth: Truth) -> bool:
-    """Whether decoded ``beats`` (s) are the true ones: most on a true beat, at the same level."""
+    """Whether decoded ``beats`` (s) are the true ones: most on a true beat, at the same level.
+    Stricter than corpus.score.error_kind's beats right: as many beats as the truth's, so that a
+    song whose beats drop out for a stretch does not teach the model its rhythm."""
     period = float(np.median(np.diff(beats)))
     inside = beats[(beats >= truth.beats[0] - period / 2) & (beats <= truth.beats[-1] + period / 2)]
     if inside.size < MIN_BEATS:
@@ -56,9 +58,7 @@ def on_the_notated_beat(beats: np.ndarray, truth: Truth) -> bool:
 def heard(job: tuple[Path, str, Truth]) -> tuple[np.ndarray, int, bool] | None:
     """(rhythm features, true meter, on the notated beat) of a melody alone decoded in two."""
     corpus, audio, truth = job
-    loaded = load_audio(corpus / audio, ANALYSIS_SR)
-    y = loaded[0] if isinstance(loaded, tuple) else loaded
-    act = tracker.activations(y, ANALYSIS_SR)
+    act = tracker.activations(load_audio(corpus / audio, ANALYSIS_SR), ANALYSIS_SR)
     if act.notes is None or not act.notes.melody_alone or truth.beats.size < 4:
         return None
     frames = tracker.beat_frames(act)
@@ -98,8 +98,7 @@ def main() -> None:
     model = MeterModel.load(args.out)
     right = wrong = 0
     for features, meter, _ in validation:
-        p = model.probabilities(features)
-        chosen = int(model.meters[np.argmax(p)]) if p.max() > THRESHOLD else DECODED
+        chosen = model.choose(features, DECODED)
         right += chosen != DECODED and chosen == meter
         wrong += chosen != DECODED and meter == DECODED
     print(f"{len(train)} training songs ({', '.join(f'{m} beats: {int(np.sum(y == m))}' for m in METERS)}); "

@@ -88,6 +88,12 @@ class MeterModel:
         p = np.exp(logits - logits.max())
         return p / p.sum()
 
+    def choose(self, features: np.ndarray, decoded: int) -> int:
+        """The meter whose chance for ``features`` is above THRESHOLD, else ``decoded``."""
+        p = self.probabilities(features)
+        best = int(np.argmax(p))
+        return int(self.meters[best]) if p[best] > THRESHOLD else decoded
+
 
 @functools.cache
 def load_model() -> MeterModel:
@@ -100,7 +106,4 @@ def melody_meter(notes: Notes, beats: np.ndarray, beats_per_bar: int, model: Met
     ``beats_per_bar``."""
     if beats_per_bar != DECODED or not notes.melody_alone or beats.size < MIN_BEATS:
         return beats_per_bar
-    model = model or load_model()
-    p = model.probabilities(rhythm_features(notes.onsets, notes.pitches, beats))
-    best = int(np.argmax(p))
-    return int(model.meters[best]) if p[best] > THRESHOLD else beats_per_bar
+    return (model or load_model()).choose(rhythm_features(notes.onsets, notes.pitches, beats), beats_per_bar)
