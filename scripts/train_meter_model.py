@@ -80,12 +80,18 @@ def main() -> None:
     from sklearn.preprocessing import StandardScaler
 
     started = time.time()
-    songs = load(args.corpus, "dev")
+    try:
+        songs = load(args.corpus, "dev")
+    except FileNotFoundError as error:
+        parser.error(f"--corpus: {error}")
     with Pool(args.jobs) as pool:
         found = pool.map(heard, [(args.corpus, item.audio, truth) for item, truth in songs], chunksize=4)
     train = [f for (item, _), f in zip(songs, found) if f is not None and not is_validation(item.origin)
              and f[2] and f[1] in METERS]
     validation = [f for (item, _), f in zip(songs, found) if f is not None and is_validation(item.origin)]
+    if len({f[1] for f in train}) < 2:
+        parser.error(f"--corpus {args.corpus}: {len(train)} training songs that are a melody alone decoded in two, "
+                     "not two meters of them to learn from (a corpus built with python -m music_analyzer.corpus build?)")
     x = np.array([f[0] for f in train])
     y = np.array([f[1] for f in train])
     scaler = StandardScaler().fit(x)

@@ -3,6 +3,8 @@ validation tunes' scores (files it never learnt from) and on synthetic notes."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
@@ -82,3 +84,11 @@ def test_the_shipped_model_loads_as_saved_and_gives_probabilities(tmp_path: Path
     assert p.sum() == pytest.approx(1.0) and np.all(p >= 0)
     model.save(tmp_path / "m.npz", recipe="test")
     assert np.array_equal(MeterModel.load(tmp_path / "m.npz").probabilities(features), p)
+
+
+def test_the_training_script_names_a_corpus_that_is_not_there(tmp_path: Path) -> None:
+    script = Path(__file__).resolve().parents[3] / "scripts" / "train_meter_model.py"
+    run = subprocess.run([sys.executable, str(script), "--corpus", str(tmp_path / "none"), "--out", str(tmp_path / "m.npz")],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2 and "--corpus" in run.stderr and "manifest.json" in run.stderr, run.stderr
+    assert "Traceback" not in run.stderr and not (tmp_path / "m.npz").exists()
