@@ -467,6 +467,7 @@ def test_when_the_driver_node_dies_its_control_process_brakes_holds_and_ends(ros
     assert max(held) - min(held) <= 1, f"the arm's goal moved {max(held) - min(held)} ticks after braking"
     rest = goals[0][1]
     assert abs(held[-1] - rest) < 200, "braked near where it was, not driven anywhere"
+    assert "the node that commands the servos is gone" in ros_graph.log("dynamixel_driver"), "and says so in the node's log"
 
 
 def test_when_the_control_process_dies_the_node_reports_it_and_stays_up(ros_graph: Any, ros_node: Any) -> None:

@@ -8,8 +8,9 @@ reader, so a node that stalls cannot stall the loop: its reports wait in the que
 has ControlServer's requests; each raises what the server raised (BackendError,
 TrajectoryRejected), and BackendError once the process is gone.
 
-When the node's process dies, its end of the pipe closes: the server brakes, holds the pose a
-second and lets go of the backend (the servos keep their torque and the pose). Ctrl-C reaches
+When the node's process dies, its end of the pipe closes (or a reply finds no reader, if it died
+waiting for one): the server brakes, holds the pose a second and lets go of the backend (the
+servos keep their torque and the pose), saying so on stderr, the node's log. Ctrl-C reaches
 the whole process group; the server ignores it, so that the node's shutdown can still move the
 robot to rest through it.
 """
@@ -19,13 +20,14 @@ from __future__ import annotations
 import multiprocessing
 import multiprocessing.queues
 import signal
+import sys
 import threading
 from collections.abc import Callable
 from multiprocessing.connection import Connection
 from typing import Any
 
 from servo_driver.backend import Backend
-from servo_driver.control_server import DiagnosticsSnapshot
+from servo_driver.control_server import ControlServer, DiagnosticsSnapshot
 from servo_driver.controller import LoopStatus
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.goals import Goal
@@ -63,7 +65,6 @@ def _serve(make_backend: Callable[[], Backend], robot: str, rate: float, command
     import gc
 
     from dance_description import load_robot
-    from servo_driver.control_server import ControlServer
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     reports.cancel_join_thread()  # ending must not wait for a reader that has gone
@@ -71,29 +72,49 @@ def _serve(make_backend: Callable[[], Backend], robot: str, rate: float, command
         backend = make_backend()
         server = ControlServer(backend, load_robot(robot), rate, reports.put)
     except (BackendError, ValueError) as error:
-        commands.send(("failed", str(error)))
+        _reply(commands, "failed", str(error))
         return
-    commands.send(("ready", list(getattr(backend, "warnings", []))))
+    if not _reply(commands, "ready", list(getattr(backend, "warnings", []))):
+        server.close()  # the node died while this process started: the loop never ran
+        return
     gc.collect()
     gc.freeze()  # what start-up made stays out of the collections the loop waits out
     while True:
         try:
             name, args = commands.recv()
         except (EOFError, OSError):
-            server.orphaned()
+            _orphaned(server, "its end of the pipe closed")
             return
         if name == "close":
             server.close()
-            commands.send(("ok", None))
+            _reply(commands, "ok", None)
             return
         try:
             if name not in REQUESTS:
                 raise BackendError(f"control process: no request {name!r} (expected one of {', '.join(REQUESTS)})")
-            commands.send(("ok", getattr(server, name)(*args)))
+            kind, payload = "ok", getattr(server, name)(*args)
         except (BackendError, TrajectoryRejected) as error:
-            commands.send(("raised", error))
+            kind, payload = "raised", error
         except Exception as error:  # noqa: BLE001 - the node hears of it; the loop goes on
-            commands.send(("raised", BackendError(f"control process: {name} failed: {type(error).__name__}: {error}")))
+            kind, payload = "raised", BackendError(f"control process: {name} failed: {type(error).__name__}: {error}")
+        if not _reply(commands, kind, payload):
+            _orphaned(server, f"it went while waiting for the reply to {name}")
+            return
+
+
+def _reply(commands: Connection, kind: str, payload: object) -> bool:
+    """Send a reply; False when no one is there to read it (the node died waiting for it)."""
+    try:
+        commands.send((kind, payload))
+    except OSError:  # BrokenPipeError, ConnectionResetError
+        return False
+    return True
+
+
+def _orphaned(server: ControlServer, why: str, hold: float = 1.0) -> None:
+    print(f"control process: the node that commands the servos is gone ({why}): braking, holding the pose "
+          f"{hold:.0f} s, then letting go", file=sys.stderr, flush=True)
+    server.orphaned(hold)
 
 
 class ControlProcess:
