@@ -6,7 +6,8 @@ it) that calls ``make_backend()`` (a picklable callable: ``mujoco_backend`` or
 pipe and puts every TickReport and Event on ``reports``, a queue whose writes never wait for the
 reader, so a node that stalls cannot stall the loop: its reports wait in the queue. The handle
 has ControlServer's requests; each raises what the server raised (BackendError,
-TrajectoryRejected), and BackendError once the process is gone.
+TrajectoryRejected), and BackendError once the process is gone or when it does not answer in
+time (then it is ended: a hung loop must not hang the node).
 
 When the node's process dies, its end of the pipe closes (or a reply finds no reader, if it died
 waiting for one): the server brakes, holds the pose a second and lets go of the backend (the
@@ -34,6 +35,8 @@ from servo_driver.goals import Goal
 from servo_driver.trajectory import Trajectory
 
 START_TIMEOUT = 60.0  # s for the process to import, connect and configure its backend
+REPLY_TIMEOUT = 5.0  # s for a reply: the process answers in milliseconds unless it hangs (on a bus write, say)
+SLOW_REPLY_TIMEOUTS = {"deactivate": 60.0, "close": 15.0}  # a slow move to rest, a loop thread to join first
 REQUESTS = ("activate", "deactivate", "submit", "stop", "set_torque", "try_recover", "status", "diagnostics")
 
 
@@ -153,9 +156,17 @@ class ControlProcess:
         return self.process.is_alive()
 
     def _request(self, name: str, *args: object) -> Any:
+        """The reply to ``name``. A process that does not answer in time is hung: it is ended
+        (the servos keep their torque and their last goal) rather than left to hang the node."""
+        timeout = SLOW_REPLY_TIMEOUTS.get(name, REPLY_TIMEOUT)
         with self.lock:
             try:
                 self.commands.send((name, args))
+                if not self.commands.poll(timeout):
+                    self.process.kill()
+                    self.process.join(5.0)
+                    raise BackendError(f"the control process did not answer {name} in {timeout:g} s: it was ended "
+                                       "(the servos hold their last goal)")
                 kind, payload = self.commands.recv()
             except (EOFError, OSError):
                 raise BackendError(f"the control process has ended (exit code {self.process.exitcode})") from None

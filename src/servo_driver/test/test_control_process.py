@@ -1,10 +1,13 @@
 """The control loop's own process (control_process.py) when the node that commands it goes away:
 the process is spawned for real, its backend is the real Dynamixel SDK on the bus emulator, and
-"the node dies" is its end of the pipe closing, at the two moments a killed node can leave it."""
+"the node dies" is its end of the pipe closing, at the two moments a killed node can leave it;
+"the process hangs" is the process stopped (SIGSTOP)."""
 
 from __future__ import annotations
 
 import functools
+import os
+import signal
 import time
 from collections.abc import Iterator
 
@@ -12,9 +15,12 @@ import numpy as np
 import pytest
 
 from dance_description import load_robot
+from servo_driver import control_process
 from servo_driver.control_process import ControlProcess, dynamixel_backend
+from servo_driver.dummy_backend import DummyBackend
 from servo_driver.dynamixel.config import load_bus_config
 from servo_driver.dynamixel.emulator import BusEmulator
+from servo_driver.errors import BackendError
 from servo_driver.trajectory import Trajectory
 
 ROBOT = "humanoid20"
@@ -78,3 +84,27 @@ def test_a_node_gone_while_waiting_for_a_reply_leaves_the_arm_braked_and_held(mo
     assert ended_after(control, gone) >= 0.9, "let go of the servos before holding the pose a second"
     assert control.process.exitcode == 0, "the control process died of its unread reply"
     assert_braked_and_held(bus, gone)
+
+
+def test_a_hung_control_process_is_ended_and_named_instead_of_hanging_the_node(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A control process that stops answering (stuck in a write to a bus that no longer drains,
+    say): the request raises, naming itself, in the reply timeout; the process is ended, so the
+    node's next request says it has ended at once instead of waiting on it too."""
+    monkeypatch.setattr(control_process, "REPLY_TIMEOUT", 0.5)
+    control = ControlProcess.start(DummyBackend, ROBOT, RATE)
+    try:
+        control.activate()
+        assert not control.status().stopped
+        os.kill(control.process.pid, signal.SIGSTOP)
+        asked = time.monotonic()
+        with pytest.raises(BackendError, match=r"did not answer status in 0.5 s: it was ended"):
+            control.status()
+        assert time.monotonic() - asked < 4.0
+        assert not control.alive
+        asked = time.monotonic()
+        with pytest.raises(BackendError, match="the control process has ended"):
+            control.diagnostics()
+        assert time.monotonic() - asked < 0.5
+    finally:
+        control.process.kill()
+        control.process.join(5.0)
