@@ -15,7 +15,8 @@ loses.
 ``--beat-model``, ``--wide-beat-model`` and ``--bar-model`` score ours with other beat, wide beat
 or bar network members (the whole tracker, where bench/eval_bars.py holds the shipped beats
 fixed; ``--beat-model`` alone finds the beats too, as one network for both, so the shipped beat
-network alone is ``--beat-model`` with its three files), and ``--baseline`` a
+network alone is ``--beat-model`` with its three files), ``--bar-phase-model`` with bar members
+that decode the bar phase alone, in the meter the bar network gives, and ``--baseline`` a
 result written before with ``--json`` beside this one: each metric's mean difference over the
 songs both scored, with a paired bootstrap 95 % interval (the songs resampled), so that a change
 the songs cannot tell apart is seen as one.
@@ -83,9 +84,10 @@ def _segments_of(beats: np.ndarray, downbeats: np.ndarray) -> list[tuple[float, 
 
 
 def ours(path: Path, truth: Truth, beat_network: Ensemble | None = None, bar_network: Ensemble | None = None,
-         wide_beat_network: Ensemble | None = None) -> dict:
+         wide_beat_network: Ensemble | None = None, bar_phase_network: Ensemble | None = None) -> dict:
     try:
-        a = analyze(path, beat_network=beat_network, bar_network=bar_network, wide_beat_network=wide_beat_network)
+        a = analyze(path, beat_network=beat_network, bar_network=bar_network, wide_beat_network=wide_beat_network,
+                    bar_phase_network=bar_phase_network)
     except AnalysisError as error:
         if truth.beats.size == 0:
             return {"no_beat": float("no steady beat" in str(error))}
@@ -257,6 +259,9 @@ def main() -> None:
                              "(default: the shipped ones)")
     parser.add_argument("--bar-model", metavar="FILES",
                         help="ours with these bar network members, comma-separated (default: the shipped ones)")
+    parser.add_argument("--bar-phase-model", metavar="FILES",
+                        help="ours with the bar phase decoded from these bar network members, comma-separated, in the "
+                             "meter the bar network gives (default: the bar network's own decoding)")
     parser.add_argument("--baseline", type=Path, nargs="+", metavar="JSON",
                         help="a result written with --json (or one a fold): ours against its ours, song by song, with paired "
                              "bootstrap 95 %% intervals")
@@ -281,6 +286,7 @@ def main() -> None:
     beat_network = parse_members(parser, "--beat-model", args.beat_model, outputs=2) if args.beat_model else None
     bar_network = parse_members(parser, "--bar-model", args.bar_model, outputs=1) if args.bar_model else None
     wide_beat_network = parse_members(parser, "--wide-beat-model", args.wide_beat_model, outputs=2) if args.wide_beat_model else None
+    bar_phase_network = parse_members(parser, "--bar-phase-model", args.bar_phase_model, outputs=1) if args.bar_phase_model else None
     baseline = read_baseline(parser, args.baseline) if args.baseline else None
     rows, timing = [], {"ours": 0.0, **{p: 0.0 for p in peers}}
     with corpus_songs(parser, args) as songs:
@@ -290,7 +296,7 @@ def main() -> None:
         for name, source, path, truth in songs:
             row = {"song": name, "source": source, "meter_true": truth.beats_per_bar}
             started = time.perf_counter()
-            row["ours"] = ours(path, truth, beat_network, bar_network, wide_beat_network)
+            row["ours"] = ours(path, truth, beat_network, bar_network, wide_beat_network, bar_phase_network)
             timing["ours"] += time.perf_counter() - started
             for p in peers:
                 started = time.perf_counter()

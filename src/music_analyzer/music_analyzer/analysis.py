@@ -104,6 +104,7 @@ def analyze(
     beat_network: Ensemble | None = None,
     bar_network: Ensemble | None = None,
     wide_beat_network: Ensemble | None = None,
+    bar_phase_network: Ensemble | None = None,
 ) -> MusicAnalysis:
     """Beats, segments, the 30 features, structure and intensity of the song at ``path``.
 
@@ -118,8 +119,9 @@ def analyze(
         Beats per segment (>= 4); segments start on bar lines where the bars allow.
     progress : callable, optional
         Called with the name of each stage as it starts.
-    beat_network, bar_network, wide_beat_network : Ensemble, optional
-        Beat, bar or wide beat network members other than the shipped ones (an evaluation's
+    beat_network, bar_network, wide_beat_network, bar_phase_network : Ensemble, optional
+        Beat, bar or wide beat network members other than the shipped ones, and bar members
+        for the bar phase alone (``beats.decode``) (an evaluation's
         candidates; ``beats.activations`` says how a beat network alone is read).
 
     Returns
@@ -144,7 +146,8 @@ def analyze(
     sr = ANALYSIS_SR
     step("tracking beats")
     try:
-        track = track_beats(y, sr, network=beat_network, bar_network=bar_network, wide_network=wide_beat_network)
+        track = track_beats(y, sr, network=beat_network, bar_network=bar_network, wide_network=wide_beat_network,
+                            bar_phase_network=bar_phase_network)
     except AnalysisError as error:
         raise AnalysisError(f"{path}: no steady beat found ({error}); is it noise, silence or speech?") from None
     if track.steadiness < MIN_STEADINESS and track.beat_strength < MIN_BEAT_STRENGTH:

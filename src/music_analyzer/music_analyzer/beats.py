@@ -142,7 +142,7 @@ def beat_frames(act: Activations, beat_decoder: BeatDecoder | None = None) -> np
 
 
 def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decoder: BarDecoder | None = None,
-           bar_network: Ensemble | None = None) -> BeatTrack:
+           bar_network: Ensemble | None = None, bar_phase_network: Ensemble | None = None) -> BeatTrack:
     """Beats and bars from the activations (``track_beats`` without the network).
 
     Parameters
@@ -153,6 +153,10 @@ def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decode
         Decoders with settings other than the defaults.
     bar_network : Ensemble, optional
         Other bar network members than the shipped ones.
+    bar_phase_network : Ensemble, optional
+        Bar network members whose bar-line probabilities decode the bar phase, in the meter
+        ``bar_network``'s give (an evaluation's candidate; by default the meter's own decoding
+        gives the phase).
 
     Returns
     -------
@@ -175,7 +179,10 @@ def decode(act: Activations, beat_decoder: BeatDecoder | None = None, bar_decode
     probabilities = bar_line_probabilities(act, frames, bar_network)
     bars = bar_decoder.decode(probabilities)
     times = frames / FPS
-    if act.notes is not None and (meter := melody_meter(act.notes, times, bars.beats_per_bar)) != bars.beats_per_bar:
+    meter = bars.beats_per_bar if act.notes is None else melody_meter(act.notes, times, bars.beats_per_bar)
+    if bar_phase_network is not None:
+        bars = replace(bar_decoder, meters=(meter,)).decode(bar_line_probabilities(act, frames, bar_phase_network))
+    elif meter != bars.beats_per_bar:
         bars = replace(bar_decoder, meters=(meter,)).decode(probabilities)
     positions = bars.positions
     if act.notes is not None:
@@ -210,7 +217,8 @@ def steadiness(activation: np.ndarray, beats: np.ndarray, fps: float) -> float:
 
 
 def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, network: Ensemble | None = None,
-                bar_network: Ensemble | None = None, wide_network: Ensemble | None = None) -> BeatTrack:
+                bar_network: Ensemble | None = None, wide_network: Ensemble | None = None,
+                bar_phase_network: Ensemble | None = None) -> BeatTrack:
     """Beats, bar lines, meter and tempo of mono audio ``y``.
 
     Parameters
@@ -223,8 +231,8 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
         Precomputed ``beat_features(y, sr)``.
     network, wide_network : Ensemble, optional
         Other beat or wide beat network members than the shipped ones (``activations``).
-    bar_network : Ensemble, optional
-        Other bar network members than the shipped ones.
+    bar_network, bar_phase_network : Ensemble, optional
+        See ``decode``.
 
     Returns
     -------
@@ -236,7 +244,8 @@ def track_beats(y: np.ndarray, sr: int, features: BeatFeatures | None = None, ne
     AnalysisError
         Fewer than two beats are found.
     """
-    return decode(activations(y, sr, features, network, wide_network), bar_network=bar_network)
+    return decode(activations(y, sr, features, network, wide_network), bar_network=bar_network,
+                  bar_phase_network=bar_phase_network)
 
 
 def track_beats_librosa(y: np.ndarray, sr: int, hop_length: int = 512) -> tuple[float, np.ndarray]:

@@ -223,3 +223,29 @@ def test_activations_read_the_beat_network_they_are_given() -> None:
     wide_given = activations(y, ANALYSIS_SR, features, wide_network=first)
     np.testing.assert_array_equal(wide_given.beat, shipped.beat), "the wide network given leaves the beat network's"
     np.testing.assert_array_equal(wide_given.evidence, np.maximum(alone.beat, alone.downbeat))
+
+
+def test_a_bar_phase_network_moves_the_bar_lines_and_keeps_the_bar_networks_meter() -> None:
+    """``decode(bar_phase_network=...)`` (bench/eval_beats.py --bar-phase-model): the bar lines
+    are where those members hear them, in the meter the bar network decoded; the shipped bar
+    members given as the bar phase network change nothing."""
+    from music_analyzer.beat_network import load_network
+
+    act = activations(click_track(20.0, 120.0), ANALYSIS_SR)
+    shipped = decode(act)
+
+    class SecondBeatBarLines:
+        """Bar members that hear a bar line on the second beat and every fourth from it."""
+
+        mean = load_network("bar").mean
+
+        def activations(self, features: np.ndarray) -> np.ndarray:
+            return np.where(np.arange(features.shape[1]) % 4 == 1, 0.95, 0.05)[None, :]
+
+    moved = decode(act, bar_phase_network=SecondBeatBarLines())  # type: ignore[arg-type]
+    assert moved.beats_per_bar == shipped.beats_per_bar
+    np.testing.assert_array_equal(moved.beats, shipped.beats)
+    assert np.all(moved.bar_positions[1::4] == 0), moved.bar_positions[:12]
+    assert not np.array_equal(moved.bar_positions, shipped.bar_positions)
+    again = decode(act, bar_phase_network=load_network("bar"))
+    np.testing.assert_array_equal(again.bar_positions, shipped.bar_positions)
