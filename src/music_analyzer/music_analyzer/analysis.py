@@ -120,9 +120,9 @@ def analyze(
     progress : callable, optional
         Called with the name of each stage as it starts.
     beat_network, bar_network, wide_beat_network, bar_phase_network : Ensemble, optional
-        Beat, bar or wide beat network members other than the shipped ones, and bar members
-        for the bar phase alone (``beats.decode``) (an evaluation's
-        candidates; ``beats.activations`` says how a beat network alone is read).
+        An evaluation's candidates: beat, bar or wide beat network members other than the
+        shipped ones, and bar members for the bar phase alone (``beats.decode``);
+        ``beats.activations`` says how a beat network alone is read.
 
     Returns
     -------

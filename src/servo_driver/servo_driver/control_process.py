@@ -28,7 +28,7 @@ from multiprocessing.connection import Connection
 from typing import Any
 
 from servo_driver.backend import Backend
-from servo_driver.control_server import ControlServer, DiagnosticsSnapshot
+from servo_driver.control_server import ORPHANED_HOLD, ControlServer, DiagnosticsSnapshot
 from servo_driver.controller import LoopStatus
 from servo_driver.errors import BackendError, TrajectoryRejected
 from servo_driver.goals import Goal
@@ -114,10 +114,10 @@ def _reply(commands: Connection, kind: str, payload: object) -> bool:
     return True
 
 
-def _orphaned(server: ControlServer, why: str, hold: float = 1.0) -> None:
+def _orphaned(server: ControlServer, why: str) -> None:
     print(f"control process: the node that commands the servos is gone ({why}): braking, holding the pose "
-          f"{hold:.0f} s, then letting go", file=sys.stderr, flush=True)
-    server.orphaned(hold)
+          f"{ORPHANED_HOLD:g} s, then letting go", file=sys.stderr, flush=True)
+    server.orphaned()
 
 
 class ControlProcess:

@@ -32,6 +32,7 @@ from servo_driver.trajectory import Trajectory
 
 LATE_PERIODS = 5  # a simulator's tick that makes up this many periods is reported (fewer: a timer's jitter)
 REPORT_EVERY = 1.0  # s: the least time between two reports of one recurring kind (late ticks, tick errors)
+ORPHANED_HOLD = 1.0  # s the pose is held, after braking, once the node that commanded the loop is gone
 
 
 @dataclass(frozen=True)
@@ -153,7 +154,7 @@ class ControlServer:
         self.deactivate(rest=False)
         self.backend.close()
 
-    def orphaned(self, hold: float = 1.0) -> None:
+    def orphaned(self, hold: float = ORPHANED_HOLD) -> None:
         """The node that commanded the loop is gone: brake, hold the pose ``hold`` s, let go."""
         self.stop()
         self.halt.wait(hold)

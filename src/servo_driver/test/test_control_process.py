@@ -8,6 +8,7 @@ from __future__ import annotations
 import functools
 import os
 import signal
+import threading
 import time
 from collections.abc import Iterator
 
@@ -96,10 +97,12 @@ def test_a_hung_control_process_is_ended_and_named_instead_of_hanging_the_node(m
         control.activate()
         assert not control.status().stopped
         os.kill(control.process.pid, signal.SIGSTOP)
-        asked = time.monotonic()
-        with pytest.raises(BackendError, match=r"did not answer status in 0.5 s: it was ended"):
-            control.status()
-        assert time.monotonic() - asked < 4.0
+        raised: list[Exception] = []
+        asking = threading.Thread(target=lambda: raised.append(pytest.raises(BackendError, control.status).value), daemon=True)
+        asking.start()
+        asking.join(4.0)
+        assert not asking.is_alive(), "the request waits on the hung process"
+        assert raised and "did not answer status in 0.5 s: it was ended" in str(raised[0]), raised
         assert not control.alive
         asked = time.monotonic()
         with pytest.raises(BackendError, match="the control process has ended"):
